@@ -1,0 +1,45 @@
+# Build LAMMPS with the SPAM package compiled in.
+#
+# LAMMPS's own cmake/ tree is added as a subdirectory, unchanged; SPAM's sources are then added
+# to its `lammps` target and the style headers are regenerated with LAMMPS's own functions.
+# src/SPAM itself has the upstream package layout and needs none of this inside a LAMMPS tree.
+cmake_minimum_required(VERSION 3.16)
+project(spam LANGUAGES C CXX)
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (4Feb2025 or newer): its top folder or its src/")
+if(EXISTS "${LAMMPS_SOURCE_DIR}/src/version.h")
+  set(LAMMPS_TREE "${LAMMPS_SOURCE_DIR}")
+elseif(EXISTS "${LAMMPS_SOURCE_DIR}/version.h")
+  get_filename_component(LAMMPS_TREE "${LAMMPS_SOURCE_DIR}/.." ABSOLUTE)
+else()
+  message(FATAL_ERROR "Set -DLAMMPS_SOURCE_DIR to a LAMMPS source tree (tools/fetch-lammps.sh fetches one)")
+endif()
+file(STRINGS "${LAMMPS_TREE}/src/version.h" LAMMPS_VERSION_LINE REGEX "LAMMPS_VERSION")
+message(STATUS "SPAM: LAMMPS source tree ${LAMMPS_TREE} (${LAMMPS_VERSION_LINE})")
+
+# SPAM needs atom_style sph (SPH) and fix addtorque (EXTRA-FIX).
+set(PKG_SPH ON CACHE BOOL "" FORCE)
+set(PKG_EXTRA-FIX ON CACHE BOOL "" FORCE)
+set(BUILD_SHARED_LIBS ON CACHE BOOL "" FORCE)
+set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
+add_subdirectory("${LAMMPS_TREE}/cmake" lammps)
+
+set(SPAM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/src/SPAM")
+file(GLOB SPAM_SOURCES CONFIGURE_DEPENDS "${SPAM_DIR}/[^.]*.cpp")
+target_sources(lammps PRIVATE ${SPAM_SOURCES})
+target_include_directories(lammps PRIVATE "${SPAM_DIR}")
+RegisterStyles("${SPAM_DIR}")
+GenerateStyleHeaders("${CMAKE_CURRENT_BINARY_DIR}/lammps/styles")
+
+# The LAMMPS Python module, usable in place: build/python/lammps with liblammps.so beside it.
+add_custom_target(spam-python ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory "${LAMMPS_TREE}/python/lammps" "${CMAKE_BINARY_DIR}/python/lammps"
+  COMMAND ${CMAKE_COMMAND} -E create_symlink "$<TARGET_FILE:lammps>" "${CMAKE_BINARY_DIR}/python/lammps/liblammps.so"
+  DEPENDS lammps
+  COMMENT "Copying the LAMMPS Python module to ${CMAKE_BINARY_DIR}/python")
+
+option(SPAM_TESTS "Build SPAM's C++ unit tests (needs Debian's googletest)" ON)
+if(SPAM_TESTS)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

@@ -1,0 +1,97 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the SPAM package developers
+   Per-atom fields of pair spam/vdw from its last force evaluation
+------------------------------------------------------------------------- */
+
+#include "compute_spam_atom.h"
+
+#include "atom.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "pair_spam_vdw.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr int NCOLS = 10;    // rho T p u, grad v (4), grad T (2)
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSPAMAtom::ComputeSPAMAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), pair(nullptr), nmax(0), values(nullptr)
+{
+  if (narg > 3) error->all(FLERR, 3, "Unknown compute spam/atom keyword: {}", arg[3]);
+  peratom_flag = 1;
+  size_peratom_cols = NCOLS;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSPAMAtom::~ComputeSPAMAtom()
+{
+  memory->destroy(values);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSPAMAtom::init()
+{
+  pair = dynamic_cast<PairSPAMVdw *>(force->pair_match("^spam/vdw", 0));
+  if (!pair) error->all(FLERR, "Compute spam/atom requires pair_style spam/vdw");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSPAMAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(values);
+    memory->create(values, nmax, NCOLS, "spam/atom:values");
+    array_atom = values;
+  }
+
+  const double *temperature = pair->temperature_array();
+  if (!temperature)
+    error->all(FLERR, "Compute spam/atom needs a force evaluation of pair spam/vdw first (run 0)");
+  const double *const *gradv = pair->velocity_gradient();
+  const double *const *gradt = pair->temperature_gradient();
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *row = values[i];
+    for (int c = 0; c < NCOLS; c++) row[c] = 0.0;
+    if (!(mask[i] & groupbit)) continue;
+    row[0] = atom->rho[i];
+    row[1] = temperature[i];
+    row[2] = pair->pressure(i);
+    row[3] = atom->esph[i] / atom->mass[type[i]];
+    for (int c = 0; c < 4; c++) row[4 + c] = gradv[i][c];
+    row[8] = gradt[i][0];
+    row[9] = gradt[i][1];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeSPAMAtom::memory_usage()
+{
+  return (double) nmax * NCOLS * sizeof(double);
+}

@@ -1,0 +1,408 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the SPAM package developers
+   Classical 4th-order Runge-Kutta integration of x, v and esph = m u
+------------------------------------------------------------------------- */
+
+#include "fix_spam_rk4.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "integrate.h"
+#include "kspace.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "pair_spam_vdw.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+// post_force fixes that are stateless functions of the current state,
+// so that applying them in every RK4 stage keeps their meaning
+const char *const STAGE_FIX_STYLES[] = {
+    "addforce",   "addtorque",     "aveforce",    "enforce2d",   "gravity",
+    "lineforce",  "planeforce",    "setforce",    "viscous",     "wall/harmonic",
+    "wall/lj93",  "wall/lj126",    "wall/lj1043", "wall/morse"};
+
+bool is_stage_fix(const Fix *fix)
+{
+  for (const char *style : STAGE_FIX_STYLES)
+    if (strcmp(fix->style, style) == 0) return true;
+  return false;
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pair(nullptr), x0(nullptr), v0(nullptr), e0(nullptr), xsum(nullptr),
+    vsum(nullptr), esum(nullptr)
+{
+  time_integrate = 1;
+  restart_global = 1;
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  vector_flag = 1;
+  size_vector = 5;
+  global_freq = 1;
+  extvector = 1;
+  extlist = new int[5]{1, 1, 1, 1, 0};
+
+  temp_init = -1.0;
+  temp_applied = 0;
+  thermostat = 0;
+  temp_target = temp_damp = 0.0;
+  nmax = 0;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "temp") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix spam/rk4 temp", error);
+      temp_init = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (temp_init < 0.0)
+        error->all(FLERR, iarg + 1, "Fix spam/rk4 temp must be >= 0, got {}", temp_init);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "thermostat") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix spam/rk4 thermostat", error);
+      temp_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      temp_damp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (temp_target < 0.0)
+        error->all(FLERR, iarg + 1, "Fix spam/rk4 thermostat Ttarget must be >= 0, got {}",
+                   temp_target);
+      if (temp_damp <= 0.0)
+        error->all(FLERR, iarg + 2, "Fix spam/rk4 thermostat Tdamp must be > 0, got {}",
+                   temp_damp);
+      thermostat = 1;
+      iarg += 3;
+    } else
+      error->all(FLERR, iarg, "Unknown fix spam/rk4 keyword: {}", arg[iarg]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPAMRK4::~FixSPAMRK4()
+{
+  delete[] extlist;
+  memory->destroy(x0);
+  memory->destroy(v0);
+  memory->destroy(e0);
+  memory->destroy(xsum);
+  memory->destroy(vsum);
+  memory->destroy(esum);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPAMRK4::setmask()
+{
+  return INITIAL_INTEGRATE | POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPAMRK4::init()
+{
+  pair = dynamic_cast<PairSPAMVdw *>(force->pair_match("^spam/vdw", 0));
+  if (!pair) error->all(FLERR, "Fix spam/rk4 requires pair_style spam/vdw");
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix spam/rk4 does not support run_style respa");
+  if (force->kspace) error->all(FLERR, "Fix spam/rk4 does not support kspace styles");
+  if (neighbor->every != 1 || neighbor->delay != 0 || !neighbor->dist_check)
+    error->all(FLERR, "Fix spam/rk4 requires neigh_modify every 1 delay 0 check yes");
+
+  // other fixes: no second integrator; force-adding fixes must be ones that can act in
+  // every stage; fixes acting once per step (end_of_step, post_integrate, ...) keep their meaning
+  stage_fixes.clear();
+  for (auto &ifix : modify->get_fix_list()) {
+    if (ifix == this) continue;
+    if (ifix->time_integrate)
+      error->all(FLERR, "Fix spam/rk4 cannot be combined with time integrator fix {} (style {})",
+                 ifix->id, ifix->style);
+    const int mask = ifix->setmask();
+    if (!(mask & (PRE_FORCE | PRE_REVERSE | POST_FORCE))) continue;
+    if ((mask & (PRE_FORCE | PRE_REVERSE)) || !is_stage_fix(ifix))
+      error->all(FLERR,
+                 "Fix spam/rk4 cannot apply fix {} (style {}) in its RK4 stages; supported "
+                 "force fixes are addforce, addtorque, aveforce, enforce2d, gravity, lineforce, "
+                 "planeforce, setforce, viscous and wall/harmonic|lj93|lj126|lj1043|morse",
+                 ifix->id, ifix->style);
+    stage_fixes.push_back(ifix);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   temp keyword: set u_i so that T_i = temp_init, at the first run only
+   (not after read_restart); needs the densities, hence the extra pass
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::setup_pre_force(int /*vflag*/)
+{
+  if (temp_init < 0.0 || temp_applied) return;
+  pair->compute_densities();
+  double *esph = atom->esph;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) esph[i] = atom->mass[type[i]] * pair->internal_energy(i, temp_init);
+  temp_applied = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPAMRK4::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   one RK4 step of y = (x, v, m u): y' = (v, f/m, d(m u)/dt).
+   k1 is the force evaluation LAMMPS made at the end of the previous step
+   (or in setup); k2..k4 are evaluated here; LAMMPS's regular evaluation
+   after this step then is k1 of the next one.
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::initial_integrate(int /*vflag*/)
+{
+  grow_arrays();
+  const double dt = update->dt;
+  double **x = atom->x;
+  double **v = atom->v;
+  double *esph = atom->esph;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) {
+      x0[i][k] = x[i][k];
+      v0[i][k] = v[i][k];
+      xsum[i][k] = vsum[i][k] = 0.0;
+    }
+    e0[i] = esph[i];
+    esum[i] = 0.0;
+  }
+
+  // track how far atoms get from where the neighbor list was built
+  double maxdispsq = 0.0;
+  stage(1.0 / 6.0, 0.5 * dt, maxdispsq);
+  evaluate_forces();
+  stage(2.0 / 6.0, 0.5 * dt, maxdispsq);
+  evaluate_forces();
+  stage(2.0 / 6.0, dt, maxdispsq);
+  evaluate_forces();
+  stage(1.0 / 6.0, 0.0, maxdispsq);
+
+  // final state y0 + dt sum(b_s k_s); also bound where the next step's stages can get:
+  // current displacement plus this step's displacement
+  double **xhold = neighbor->get_xhold();
+  double reach = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double stepsq = 0.0;
+    for (int k = 0; k < 3; k++) {
+      x[i][k] = x0[i][k] + dt * xsum[i][k];
+      v[i][k] = v0[i][k] + dt * vsum[i][k];
+      stepsq += (x[i][k] - x0[i][k]) * (x[i][k] - x0[i][k]);
+    }
+    esph[i] = e0[i] + dt * esum[i];
+    reach = MAX(reach, sqrt(displacement_sq(i, xhold)) + sqrt(stepsq));
+  }
+
+  double local[2] = {maxdispsq, reach}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  const double halfskin = 0.5 * neighbor->skin;
+  if (global[0] > halfskin * halfskin)
+    error->all(FLERR,
+               "Fix spam/rk4: an atom moved {:.6g} > skin/2 = {:.6g} from its position at the last "
+               "neighbor list build within step {}; increase the neighbor skin or reduce the "
+               "timestep",
+               sqrt(global[0]), halfskin, update->ntimestep);
+  if (global[1] > halfskin) next_reneighbor = update->ntimestep;
+}
+
+/* ----------------------------------------------------------------------
+   add weight * k to the sums, with k = (v, f/m, desph) of the current state;
+   then, if advance > 0, move to the next stage state y0 + advance * k
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::stage(double weight, double advance, double &maxdispsq)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double *esph = atom->esph;
+  double *desph = atom->desph;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  double **xhold = neighbor->get_xhold();
+  const double ftm2v = force->ftm2v;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double minv = ftm2v / atom->mass[type[i]];
+    for (int k = 0; k < 3; k++) {
+      const double acc = f[i][k] * minv;
+      xsum[i][k] += weight * v[i][k];
+      vsum[i][k] += weight * acc;
+      if (advance > 0.0) {
+        x[i][k] = x0[i][k] + advance * v[i][k];
+        v[i][k] = v0[i][k] + advance * acc;
+      }
+    }
+    esum[i] += weight * desph[i];
+    if (advance > 0.0) {
+      esph[i] = e0[i] + advance * desph[i];
+      maxdispsq = MAX(maxdispsq, displacement_sq(i, xhold));
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   forces at a stage state, as Verlet computes them, plus the stage fixes
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::evaluate_forces()
+{
+  comm->forward_comm();
+  update->integrate->force_clear();
+  force->pair->compute(0, 0);
+  if (force->newton) comm->reverse_comm();
+  for (auto &ifix : stage_fixes) ifix->post_force(0);
+  add_thermostat();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPAMRK4::post_force(int /*vflag*/)
+{
+  add_thermostat();
+}
+
+/* ----------------------------------------------------------------------
+   thermostat: d(m_i u_i)/dt += m_i k (T_target - T_i) / T_damp
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::add_thermostat()
+{
+  if (!thermostat) return;
+  const double *temperature = pair->temperature_array();
+  const double kboltz = pair->boltzmann();
+  double *desph = atom->desph;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      desph[i] += atom->mass[type[i]] * kboltz * (temp_target - temperature[i]) / temp_damp;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPAMRK4::displacement_sq(int i, double **xhold) const
+{
+  const double dx = atom->x[i][0] - xhold[i][0];
+  const double dy = atom->x[i][1] - xhold[i][1];
+  const double dz = atom->x[i][2] - xhold[i][2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/* ----------------------------------------------------------------------
+   [1] kinetic energy, [2] internal energy, [3] their sum, [4] L_z about the
+   group's centre of mass, [5] mass-weighted mean temperature
+------------------------------------------------------------------------- */
+
+double FixSPAMRK4::compute_vector(int n)
+{
+  if (n == 3) {
+    double xcm[3], angmom[3];
+    const double masstotal = group->mass(igroup);
+    group->xcm(igroup, masstotal, xcm);
+    group->angmom(igroup, xcm, angmom);
+    return angmom[2];
+  }
+
+  double **v = atom->v;
+  const double *esph = atom->esph;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const double *temperature = pair ? pair->temperature_array() : nullptr;
+  double local[4] = {0.0, 0.0, 0.0, 0.0};    // ke, u, m T, m
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = atom->mass[type[i]];
+    local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    local[1] += esph[i];
+    if (temperature) local[2] += m * temperature[i];
+    local[3] += m;
+  }
+  double global[4];
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
+  global[0] *= force->mvv2e;
+
+  if (n == 0) return global[0];
+  if (n == 1) return global[1];
+  if (n == 2) return global[0] + global[1];
+  return global[3] > 0.0 ? global[2] / global[3] : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPAMRK4::write_restart(FILE *fp)
+{
+  double list[1] = {(double) temp_applied};
+  if (comm->me == 0) {
+    int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(list), 1, fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPAMRK4::restart(char *buf)
+{
+  auto list = (double *) buf;
+  temp_applied = (int) list[0];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPAMRK4::grow_arrays()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->grow(x0, nmax, 3, "spam/rk4:x0");
+  memory->grow(v0, nmax, 3, "spam/rk4:v0");
+  memory->grow(e0, nmax, "spam/rk4:e0");
+  memory->grow(xsum, nmax, 3, "spam/rk4:xsum");
+  memory->grow(vsum, nmax, 3, "spam/rk4:vsum");
+  memory->grow(esum, nmax, "spam/rk4:esum");
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPAMRK4::memory_usage()
+{
+  return (double) nmax * 14 * sizeof(double);
+}

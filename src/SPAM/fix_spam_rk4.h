@@ -1,0 +1,66 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(spam/rk4,FixSPAMRK4);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SPAM_RK4_H
+#define LMP_FIX_SPAM_RK4_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixSPAMRK4 : public Fix {
+ public:
+  FixSPAMRK4(class LAMMPS *, int, char **);
+  ~FixSPAMRK4() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+ private:
+  class PairSPAMVdw *pair;
+  std::vector<Fix *> stage_fixes;    // post_force fixes that act in every RK4 stage
+  double temp_init;                  // temp keyword: initial temperature, < 0 if not given
+  int temp_applied;                  // 1 once temp_init has been set (saved in restarts)
+  int thermostat;                    // 1 if the thermostat keyword was given
+  double temp_target, temp_damp;
+
+  int nmax;
+  double **x0, **v0, *e0;            // state at the start of the step
+  double **xsum, **vsum, *esum;      // weighted sum of the stage derivatives
+
+  void grow_arrays();
+  void stage(double weight, double advance, double &maxdispsq);
+  void evaluate_forces();
+  void add_thermostat();
+  double displacement_sq(int i, double **xhold) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
