@@ -66,7 +66,7 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = 5;
   global_freq = 1;
-  extvector = 1;
+  extvector = -1;    // per-entry: see extlist
   extlist = new int[5]{1, 1, 1, 1, 0};
 
   temp_init = -1.0;
@@ -117,7 +117,7 @@ FixSPAMRK4::~FixSPAMRK4()
 
 int FixSPAMRK4::setmask()
 {
-  return INITIAL_INTEGRATE | POST_FORCE;
+  return INITIAL_INTEGRATE | PRE_FORCE | POST_FORCE;    // PRE_FORCE for setup_pre_force()
 }
 
 /* ---------------------------------------------------------------------- */
@@ -215,7 +215,7 @@ void FixSPAMRK4::initial_integrate(int /*vflag*/)
   stage(1.0 / 6.0, 0.0, maxdispsq);
 
   // final state y0 + dt sum(b_s k_s); also bound where the next step's stages can get:
-  // current displacement plus this step's displacement
+  // current displacement plus twice this step's displacement (room for acceleration)
   double **xhold = neighbor->get_xhold();
   double reach = 0.0;
   for (int i = 0; i < nlocal; i++) {
@@ -227,7 +227,7 @@ void FixSPAMRK4::initial_integrate(int /*vflag*/)
       stepsq += (x[i][k] - x0[i][k]) * (x[i][k] - x0[i][k]);
     }
     esph[i] = e0[i] + dt * esum[i];
-    reach = MAX(reach, sqrt(displacement_sq(i, xhold)) + sqrt(stepsq));
+    reach = MAX(reach, sqrt(displacement_sq(i, xhold)) + 2.0 * sqrt(stepsq));
   }
 
   double local[2] = {maxdispsq, reach}, global[2];

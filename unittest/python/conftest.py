@@ -1,0 +1,99 @@
+"""Shared helpers for SPAM's pytest suite: where LAMMPS is, and how to run it.
+
+Tests drive LAMMPS two ways: in-process through the `lammps` Python module (fast, gives numpy
+arrays) and as the `lmp` binary under mpirun (for rank-count tests and error messages).
+"""
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))
+LMP = Path(os.environ.get("SPAM_LMP", BUILD / "lmp"))
+
+# the standard small test system: a 20 x 20 square lattice (spacing 1) in a 40 x 40 box
+SYSTEM = """
+units           lj
+dimension       2
+atom_style      sph
+atom_modify     map array
+boundary        {boundary}
+comm_modify     vel yes
+newton          {newton}
+lattice         sq 1.0
+region          box block 0 40 0 40 -0.5 0.5 units box
+create_box      1 box
+region          square block 10 29.9 10 29.9 -0.5 0.5 units box
+create_atoms    1 region square
+mass            * 1.0
+pair_style      spam/vdw h {h} H {H}
+pair_coeff      * * {coeff}
+neighbor        1.0 bin
+timestep        {dt}
+"""
+
+VDW = "eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0"
+
+
+def system(boundary="p p p", newton="on", h=3.0, H=6.0, coeff=VDW, dt=0.05):
+    return SYSTEM.format(boundary=boundary, newton=newton, h=h, H=H, coeff=coeff, dt=dt)
+
+
+def new_lammps():
+    from lammps import lammps
+    return lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+
+
+def commands(lmp, text):
+    for line in text.strip().splitlines():
+        lmp.command(line)
+
+
+def gather(lmp, name, ncols):
+    """Per-atom data of all atoms, ordered by atom ID."""
+    return np.array(lmp.gather(name, 1, ncols)).reshape(-1, ncols)
+
+
+def run_lmp(script, tmp_path, nprocs=1, args=(), check=True):
+    """Run build/lmp on `script` (text) with nprocs MPI ranks; returns the CompletedProcess."""
+    infile = tmp_path / "in.test"
+    infile.write_text(script)
+    cmd = [str(LMP), "-in", str(infile), "-log", str(tmp_path / "log.lammps"), *args]
+    if nprocs > 1:
+        cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "-np", str(nprocs), *cmd]
+    proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"lmp failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def thermo_table(logtext):
+    """All thermo blocks of a LAMMPS log as a list of (columns, 2d array)."""
+    blocks = []
+    lines = logtext.splitlines()
+    i = 0
+    while i < len(lines):
+        if re.match(r"^\s*Step\s", lines[i]):
+            cols = lines[i].split()
+            rows = []
+            i += 1
+            while i < len(lines) and re.match(r"^\s*-?\d", lines[i]) and len(lines[i].split()) == len(cols):
+                rows.append([float(t) for t in lines[i].split()])
+                i += 1
+            blocks.append((cols, np.array(rows)))
+        else:
+            i += 1
+    return blocks
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _lammps_available():
+    if not LMP.exists():
+        pytest.exit(f"{LMP} not found: run tools/setup.sh first", returncode=2)
+    if shutil.which("mpirun") is None:
+        pytest.exit("mpirun not found (Debian package openmpi-bin)", returncode=2)

@@ -1,0 +1,103 @@
+"""Conservation laws of the SPAM equations of motion under fix spam/rk4.
+
+- linear momentum: every pair force is antisymmetric, so P is conserved to round-off;
+- total energy sum m (v^2/2 + u): conserved by the equations of motion for any eta, eta_v,
+  kappa; RK4 leaves a drift that shrinks like dt^4;
+- angular momentum: with eta = 0 every force is central, so L_z is conserved up to the RK4
+  error (again ~dt^4); with eta > 0 the viscous forces are non-central and L_z decays.
+"""
+import numpy as np
+import pytest
+
+from conftest import VDW, commands, new_lammps, system
+
+T_END = 20.0
+DTS = (0.1, 0.05, 0.025)
+
+
+def run_drop(dt, coeff=VDW, boundary="p p p", spin=0.0, kick=0.0, t_end=T_END, nout=100):
+    """Square of 400 particles at T = 0.54 (+ random velocities / rigid rotation); returns
+    the fix spam/rk4 vector [ke, u, e, Lz, T] and the total momentum at nout+1 times."""
+    lmp = new_lammps()
+    commands(lmp, system(boundary=boundary, dt=dt, coeff=coeff))
+    commands(lmp, "fix int all spam/rk4 temp 0.54")
+    n = lmp.extract_global("nlocal")
+    x = lmp.numpy.extract_atom("x")
+    v = lmp.numpy.extract_atom("v")
+    rng = np.random.default_rng(7)
+    centre = x[:n, :2].mean(axis=0)
+    v[:n, 0] = -spin * (x[:n, 1] - centre[1]) + kick * rng.standard_normal(n)
+    v[:n, 1] = spin * (x[:n, 0] - centre[0]) + kick * rng.standard_normal(n)
+    v[:n, 0] += 0.05                      # net drift, so momentum conservation is not trivial
+    steps = int(round(t_end / dt))
+    out = []
+    for k in range(nout + 1):
+        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
+        vec = [lmp.extract_fix("int", 0, 1, i) for i in range(5)]
+        vel = lmp.numpy.extract_atom("v")[: lmp.extract_global("nlocal"), :2]
+        out.append(vec + list(vel.sum(axis=0)))
+    lmp.close()
+    return np.array(out)
+
+
+def test_linear_momentum_to_round_off():
+    data = run_drop(0.05, kick=0.2, t_end=5.0)
+    p = data[:, 5:7]
+    scale = 400 * 0.3
+    assert np.abs(p - p[0]).max() < 1e-12 * scale
+
+
+@pytest.fixture(scope="module")
+def energy_runs():
+    return {dt: run_drop(dt, kick=0.2) for dt in DTS}
+
+
+def max_drift(data, column):
+    return np.abs(data[:, column] - data[0, column]).max()
+
+
+def convergence_order(runs, column):
+    """Slope of log(max drift) against log(dt)."""
+    dts = sorted(runs)
+    return np.polyfit(np.log(dts), np.log([max_drift(runs[dt], column) for dt in dts]), 1)[0]
+
+
+def test_total_energy_drift_at_dt_005(energy_runs):
+    drift = max_drift(energy_runs[0.05], 2) / abs(energy_runs[0.05][0, 2])
+    # measured 5.7e-8 over t = 20 (max over 100 samples)
+    assert drift < 2e-7
+
+
+def test_total_energy_drift_scales_as_dt4(energy_runs):
+    # measured order 3.86 (drift ratios 14.0 and 15.1 per halving of dt)
+    assert 3.5 < convergence_order(energy_runs, 2) < 4.5
+
+
+def test_energy_moves_between_kinetic_and_internal(energy_runs):
+    assert np.ptp(energy_runs[0.05][:, 0]) > 1e4 * max_drift(energy_runs[0.05], 2)
+
+
+INVISCID = "eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.1 kappa 5.0"
+
+
+@pytest.fixture(scope="module")
+def spin_runs():
+    return {dt: run_drop(dt, coeff=INVISCID, boundary="s s p", spin=0.01) for dt in DTS}
+
+
+def test_angular_momentum_conserved_without_shear_viscosity(spin_runs):
+    lz = spin_runs[0.05][:, 3]
+    assert abs(lz[0]) > 1.0
+    assert max_drift(spin_runs[0.05], 3) < 1e-6 * abs(lz[0])
+
+
+def test_angular_momentum_error_scales_as_dt4(spin_runs):
+    # measured order 3.7 (ratios 13.3, 11.6 per halving; 14.1 for 0.025 -> 0.0125): the Lucy
+    # kernel is only C2 at r = h, so particles crossing the cutoffs cost a little of the 4th order
+    assert 3.5 < convergence_order(spin_runs, 3) < 4.5
+
+
+def test_angular_momentum_decays_with_shear_viscosity(spin_runs):
+    lz = run_drop(0.05, boundary="s s p", spin=0.01)[:, 3]
+    # eta = 1: L_z falls by ~1 % over t = 20, far beyond the inviscid integration error
+    assert lz[-1] < lz[0] - 1e4 * max_drift(spin_runs[0.05], 3)
