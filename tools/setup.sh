@@ -41,7 +41,8 @@ cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DLAMMPS_SOURCE_DIR="$la
   -DPython_EXECUTABLE=/usr/bin/python3 > "$build/cmake.log" 2>&1 \
   || { tail -30 "$build/cmake.log"; exit 1; }
 cmake --build "$build" -j"$(nproc)"
-"$build/lmp" -h | grep -q "spam/vdw" || { echo "setup: build/lmp lacks spam/vdw" >&2; exit 1; }
+styles=$("$build/lmp" -h)
+grep -q "spam/vdw" <<< "$styles" || { echo "setup: build/lmp lacks spam/vdw" >&2; exit 1; }
 echo "setup: built $build/lmp with SPAM"
 
 # 4. the main job: a drop condensing from a square of particles
@@ -49,6 +50,6 @@ if [ $run_example = 1 ]; then
   rundir=$build/run/drop
   mkdir -p "$rundir"
   cp "$repo/examples/drop/in.drop" "$rundir/"
-  (cd "$rundir" && "$build/lmp" -in in.drop)
+  (cd "$rundir" && mpirun --allow-run-as-root --oversubscribe -np "$(nproc)" "$build/lmp" -in in.drop)
   echo "setup: picture of the final drop: $rundir/drop.png"
 fi

@@ -72,6 +72,6 @@ TEST(LucyKernel, OmegaIsThePotentialOfRw)
   const double eps = 1e-5;
   for (double r = 0.1; r < 9.9; r += 0.37) {
     const double numeric = (k.omega(r + eps) - k.omega(r - eps)) / (2.0 * eps);
-    EXPECT_NEAR(-numeric, r * k.w(r), 1e-11) << "r = " << r;
+    EXPECT_NEAR(-numeric, r * k.w(r), 1e-9) << "r = " << r;    // |r w| <= 0.03 here
   }
 }

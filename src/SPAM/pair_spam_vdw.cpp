@@ -421,7 +421,6 @@ void PairSPAMVdw::settings(int narg, char **arg)
   cut_H = hlong;
   kernel_h.set_range(cut_h);
   kernel_H.set_range(cut_H);
-  if (!allocated) allocate();    // so that a missing pair_coeff gets our own message
 }
 
 /* ----------------------------------------------------------------------

@@ -16,7 +16,8 @@ REPO = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))
 LMP = Path(os.environ.get("SPAM_LMP", BUILD / "lmp"))
 
-# the standard small test system: a 20 x 20 square lattice (spacing 1) in a 40 x 40 box
+# the standard small test system: a 20 x 20 square lattice (spacing 1) in a 40 x 40 box;
+# IDs sorted by position, so that they do not depend on the number of ranks
 SYSTEM = """
 units           lj
 dimension       2
@@ -31,6 +32,7 @@ create_box      1 box
 region          square block 10 29.9 10 29.9 -0.5 0.5 units box
 create_atoms    1 region square
 mass            * 1.0
+reset_atoms     id sort yes
 pair_style      spam/vdw h {h} H {H}
 pair_coeff      * * {coeff}
 neighbor        1.0 bin
@@ -59,6 +61,12 @@ def gather(lmp, name, ncols):
     return np.array(lmp.gather(name, 1, ncols)).reshape(-1, ncols)
 
 
+def clean_env():
+    """The environment without the variables Open MPI sets in this process once the lammps
+    module has called MPI_Init; a child mpirun that sees them fails without a word."""
+    return {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+
+
 def run_lmp(script, tmp_path, nprocs=1, args=(), check=True):
     """Run build/lmp on `script` (text) with nprocs MPI ranks; returns the CompletedProcess."""
     infile = tmp_path / "in.test"
@@ -66,7 +74,7 @@ def run_lmp(script, tmp_path, nprocs=1, args=(), check=True):
     cmd = [str(LMP), "-in", str(infile), "-log", str(tmp_path / "log.lammps"), *args]
     if nprocs > 1:
         cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "-np", str(nprocs), *cmd]
-    proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600, env=clean_env())
     if check and proc.returncode != 0:
         raise AssertionError(f"lmp failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc

@@ -1,0 +1,101 @@
+"""Bad input stops with a LAMMPS error that names the command and the keyword; an unphysical
+state stops with a message naming the atom and the step."""
+import re
+
+import pytest
+
+from conftest import run_lmp, system
+
+BASE = system()
+FIX = "fix int all spam/rk4 temp 0.54\n"
+
+
+def base_with(old, new):
+    assert old in BASE
+    return BASE.replace(old, new)
+
+
+CASES = {
+    "dimension 3": (base_with("dimension       2", "dimension       3").replace("-0.5 0.5", "0 10")
+                    .replace("lattice         sq", "lattice         sc")
+                    + FIX + "run 1", r"Pair style spam/vdw requires a 2d simulation"),
+    "atom style without SPH fields": (base_with("atom_style      sph", "atom_style      atomic") + "run 0",
+                                      r"requires atom attributes rho and esph \(atom_style sph\)"),
+    "comm_modify vel no": (base_with("comm_modify     vel yes", "comm_modify     vel no") + "run 0",
+                           r"requires ghost velocities: use comm_modify vel yes"),
+    "units real": (base_with("units           lj", "units           real") + "run 0", r"requires units lj"),
+    "h <= 0": (base_with("pair_style      spam/vdw h 3.0", "pair_style      spam/vdw h 0.0"),
+               r"Pair style spam/vdw h must be > 0, got 0"),
+    "H < h": (base_with("H 6.0", "H 2.0"), r"Pair style spam/vdw needs H >= h, got H = 2 < h = 3"),
+    "h missing": (base_with("spam/vdw h 3.0 H 6.0", "spam/vdw H 6.0"), r"needs the keyword h"),
+    "h value missing": (base_with("spam/vdw h 3.0 H 6.0", "spam/vdw H 6.0 h"),
+                        r"Illegal pair_style spam/vdw h command: missing argument"),
+    "pair_style keyword": (base_with("H 6.0", "H 6.0 cut 3"), r"Unknown pair_style spam/vdw keyword: cut"),
+    "missing pair_coeff": (base_with("pair_coeff      * * eos vdw", "#") + "run 0",
+                           r"All pair coeffs are not set"),
+    "pair_coeff keyword": (base_with("kappa 5.0", "kappa 5.0 gamma 1"),
+                           r"Unknown pair_coeff spam/vdw keyword: gamma"),
+    "pair_coeff value missing": (base_with("kappa 5.0", "kappa"),
+                                 r"Illegal pair_coeff spam/vdw kappa command: missing argument"),
+    "unknown eos": (base_with("eos vdw", "eos ideal"), r"Unknown pair_coeff spam/vdw eos ideal"),
+    "eos missing": (base_with("eos vdw ", ""), r"needs the keyword eos"),
+    "vdw without b": (base_with(" b 0.5", ""), r"eos vdw needs a and b"),
+    "quadratic without A": (base_with("eos vdw a 2.0 b 0.5", "eos quadratic"), r"eos quadratic needs A"),
+    "quadratic with a": (base_with("eos vdw a 2.0 b 0.5", "eos quadratic A 1.0 a 2.0"),
+                         r"keywords a and b belong to eos vdw"),
+    "negative viscosity": (base_with("eta 1.0", "eta -1.0"), r"Pair_coeff spam/vdw eta must be >= 0, got -1"),
+    "pair_coeff types": (base_with("pair_coeff      * *", "pair_coeff      1 1"),
+                         r"Pair_coeff must start with \* \* for pair style spam/vdw"),
+    "fix keyword": (BASE + "fix int all spam/rk4 tmp 0.5\n", r"Unknown fix spam/rk4 keyword: tmp"),
+    "fix temp value missing": (BASE + "fix int all spam/rk4 temp\n",
+                               r"Illegal fix spam/rk4 temp command: missing argument"),
+    "fix thermostat value missing": (BASE + "fix int all spam/rk4 thermostat 0.5\n",
+                                     r"Illegal fix spam/rk4 thermostat command: missing argument"),
+    "fix thermostat Tdamp": (BASE + "fix int all spam/rk4 thermostat 0.5 0\n",
+                             r"thermostat Tdamp must be > 0, got 0"),
+    "second integrator": (BASE + FIX + "fix nve all nve\nrun 1",
+                          r"cannot be combined with time integrator fix nve \(style nve\)"),
+    "fix not possible in stages": (BASE + FIX + "fix lang all langevin 0.5 0.5 1.0 48279\nrun 1",
+                                   r"cannot apply fix lang \(style langevin\) in its RK4 stages"),
+    "neighbor every": (BASE + FIX + "neigh_modify every 2\nrun 1",
+                       r"requires neigh_modify every 1 delay 0 check yes"),
+    "rk4 without spam pair": (base_with("pair_style      spam/vdw h 3.0 H 6.0", "pair_style zero 6.0")
+                              .replace("pair_coeff      * * " + "eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0", "pair_coeff * *")
+                              + FIX + "run 1", r"Fix spam/rk4 requires pair_style spam/vdw"),
+    "compute keyword": (BASE + "compute s all spam/atom rho\n", r"Unknown compute spam/atom keyword: rho"),
+    "negative temperature": (BASE + "set atom 17 sph/e -100.0\nrun 0",
+                             r"atom 17 is unphysical at step 0: T = -\d"),
+    "rho b >= 1": (base_with("b 0.5", "b 1.5") + FIX + "run 0", r"unphysical at step 0: .*rho\*b = 1\.\d+"),
+}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_bad_input_gives_clear_error(tmp_path, name):
+    script, message = CASES[name]
+    proc = run_lmp(script + "\n", tmp_path, check=False)
+    assert proc.returncode != 0
+    errors = [line for line in proc.stdout.splitlines() if line.startswith("ERROR")]
+    assert errors, proc.stdout[-2000:]
+    assert re.search(message, errors[0]), errors[0]
+
+
+def test_unphysical_state_during_a_run_names_atom_and_step(tmp_path):
+    # a cold square (T = 0.02) released with an outward velocity field: cohesion turns the
+    # particles back and the rebound compresses the corners beyond rho b = 1 at step ~45
+    script = BASE + """
+fix int all spam/rk4 temp 0.02
+variable vx atom 0.04*(x-20)
+variable vy atom 0.04*(y-20)
+velocity all set v_vx v_vy 0
+run 400
+"""
+    proc = run_lmp(script, tmp_path, check=False)
+    errors = [line for line in proc.stdout.splitlines() if line.startswith("ERROR")]
+    assert proc.returncode != 0 and errors, proc.stdout[-2000:]
+    assert re.search(r"Pair spam/vdw: atom \d+ is unphysical at step [1-9]\d*: .*rho\*b = 1", errors[0]), errors[0]
+
+
+def test_error_on_four_ranks_names_the_same_atom(tmp_path):
+    proc = run_lmp(BASE + "set atom 17 sph/e -100.0\nrun 0\n", tmp_path, nprocs=4, check=False)
+    assert proc.returncode != 0
+    assert re.search(r"atom 17 is unphysical at step 0", proc.stdout)
