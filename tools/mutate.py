@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Break the physics on purpose and check that the tests guarding it go red.
+
+Each mutation edits one line of src/SPAM, rebuilds build/ (incrementally), runs the tests that
+guard it, and restores the source.  A mutation that leaves its tests green is reported as
+SURVIVED and the script exits 1.  Not part of tools/test.sh (it rebuilds several times).
+
+    python3 tools/mutate.py            # all mutations
+    python3 tools/mutate.py cohesion   # the ones whose name contains "cohesion"
+"""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+PAIR = "src/SPAM/pair_spam_vdw.cpp"
+FIX = "src/SPAM/fix_spam_rk4.cpp"
+KERNEL = "src/SPAM/spam_kernel.h"
+PY = "unittest/python/"
+
+MUTATIONS = [
+    # name, file, original text, broken text, tests that must fail
+    ("kernel normalisation 5/pi -> 6/pi", KERNEL, "norm = 5.0 / (MathConst::MY_PI * h * h);",
+     "norm = 6.0 / (MathConst::MY_PI * h * h);", ["ctest"]),
+    ("transposed velocity gradient", PAIR, "gv[1] += c * dvx * dely;", "gv[1] += c * dvy * delx;",
+     [PY + "test_gradients.py"]),
+    ("temperature gradient sign", PAIR, "const double dt = temperature[j] - temperature[i];",
+     "const double dt = temperature[i] - temperature[j];", [PY + "test_gradients.py"]),
+    ("cohesion energy term 2a as printed in Eq. (15)", PAIR,
+     "dei += heat - 0.5 * (fx * dvx + fy * dvy);",
+     "dei += heat - 0.5 * (fx * dvx + fy * dvy) - 0.5 * mimj * two_a * kernel_H.dw_over_r(r) * (delx * dvx + dely * dvy);",
+     [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
+    ("work term without the factor 1/2", PAIR, "dei += heat - 0.5 * (fx * dvx + fy * dvy);",
+     "dei += heat - (fx * dvx + fy * dvy);", [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
+    ("heat flux sign", PAIR, "heat = -mimj * ((qi[0] + qj[0]) * gx", "heat = mimj * ((qi[0] + qj[0]) * gx",
+     [PY + "test_transport.py::test_heat_conduction_rate"]),
+    ("shear viscosity doubled", PAIR, "const double sxx = eta * (gv[0] - gv[3]);",
+     "const double sxx = eta * (gv[0] - gv[3]);\n    const double eta = 2.0 * this->eta;",
+     [PY + "test_transport.py::test_shear_viscosity_rate"]),
+    ("non-antisymmetric pressure force", PAIR, "fx -= mimj * ((pi[0] + pj[0]) * gx",
+     "fx -= mimj * ((pi[0] + pi[0]) * gx", [PY + "test_conservation.py::test_linear_momentum_to_round_off"]),
+    ("shear stress sign", PAIR, "const double sxy = eta * (gv[1] + gv[2]);",
+     "const double sxy = eta * (gv[1] - gv[2]);", [PY + "test_conservation.py::test_angular_momentum_decays_with_shear_viscosity"]),
+    ("RK4 weights 1/6,2/6,2/6,1/6 -> 1/4 each", FIX, "stage(2.0 / 6.0, 0.5 * dt, maxdispsq);",
+     "stage(1.0 / 6.0, 0.5 * dt, maxdispsq);", [PY + "test_conservation.py::test_total_energy_drift_scales_as_dt4"]),
+    ("RK4 third stage at dt/2 instead of dt", FIX, "stage(2.0 / 6.0, dt, maxdispsq);",
+     "stage(2.0 / 6.0, 0.5 * dt, maxdispsq);", [PY + "test_conservation.py::test_total_energy_drift_scales_as_dt4"]),
+    ("ghost temperatures not communicated", PAIR, "      temperature[i] = buf[m++];", "      m++;",
+     [PY + "test_parallel.py::test_independent_of_ranks_and_newton"]),
+    ("temp keyword applied again after read_restart", FIX, "  temp_applied = (int) list[0];",
+     "  temp_applied = 0 * (int) list[0];", [PY + "test_parallel.py::test_restart_mid_run_equals_uninterrupted_run"]),
+    ("no negative-temperature check", PAIR, "(temperature[i] >= 0.0) &&", "(temperature[i] >= -1e300) &&",
+     [PY + "test_errors.py"]),
+]
+
+
+def run(cmd):
+    env = dict(os.environ, PYTHONPATH=str(REPO / "build/python"))
+    return subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True).returncode
+
+
+def main():
+    selected = [m for m in MUTATIONS if len(sys.argv) < 2 or sys.argv[1] in m[0]]
+    survived = []
+    for name, rel, old, new, tests in selected:
+        path = REPO / rel
+        original = path.read_text()
+        assert original.count(old) == 1, f"{name}: pattern not found once in {rel}"
+        try:
+            path.write_text(original.replace(old, new))
+            if run(["cmake", "--build", "build", "-j2"]) != 0:
+                print(f"BUILD FAILED  {name}")
+                survived.append(name)
+                continue
+            if tests == ["ctest"]:
+                red = run(["ctest", "--test-dir", "build"]) != 0
+            else:
+                red = run(["/usr/bin/python3", "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *tests]) != 0
+            print(f"{'KILLED   ' if red else 'SURVIVED '} {name}")
+            if not red:
+                survived.append(name)
+        finally:
+            path.write_text(original)
+    run(["cmake", "--build", "build", "-j2"])
+    sys.exit(1 if survived else 0)
+
+
+if __name__ == "__main__":
+    main()
