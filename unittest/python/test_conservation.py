@@ -101,3 +101,26 @@ def test_angular_momentum_decays_with_shear_viscosity(spin_runs):
     lz = run_drop(0.05, boundary="s s p", spin=0.01)[:, 3]
     # eta = 1: L_z falls by ~1 % over t = 20, far beyond the inviscid integration error
     assert lz[-1] < lz[0] - 1e4 * max_drift(spin_runs[0.05], 3)
+
+
+APPENDIX = "eos quadratic A 1.0 s 1.0 kB 1.0 eta 5.0 eta_v 1.0 kappa 5.0"
+
+
+@pytest.fixture(scope="module")
+def appendix_runs():
+    return {dt: run_drop(dt, coeff=APPENDIX, boundary="s s p", spin=0.01, kick=0.05) for dt in DTS}
+
+
+def test_appendix_model_conserves_energy(appendix_runs):
+    # eos quadratic with the extra attraction (A4)/(A5): measured 4.1e-8, order 4.2
+    assert max_drift(appendix_runs[0.05], 2) < 2e-7 * abs(appendix_runs[0.05][0, 2])
+    assert 3.5 < convergence_order(appendix_runs, 2) < 4.5
+
+
+def test_appendix_model_angular_momentum(appendix_runs):
+    # eta = 0: central forces only, measured 1.2e-11; eta = 5: L_z falls by 4.6 % over t = 20
+    inviscid = run_drop(0.05, coeff=APPENDIX.replace("eta 5.0", "eta 0.0"), boundary="s s p",
+                        spin=0.01, kick=0.05)
+    assert max_drift(inviscid, 3) < 1e-9 * abs(inviscid[0, 3])
+    lz = appendix_runs[0.05][:, 3]
+    assert lz[-1] < 0.97 * lz[0]

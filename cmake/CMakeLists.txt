@@ -1,4 +1,4 @@
-# Build LAMMPS with the SPAM package compiled in.
+# Build LAMMPS with the SPAM package compiled in:  cmake -S cmake -B build -DLAMMPS_SOURCE_DIR=...
 #
 # LAMMPS's own cmake/ tree is added as a subdirectory, unchanged; SPAM's sources are then added
 # to its `lammps` target and the style headers are regenerated with LAMMPS's own functions.
@@ -24,7 +24,8 @@ set(BUILD_SHARED_LIBS ON CACHE BOOL "" FORCE)
 set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
 add_subdirectory("${LAMMPS_TREE}/cmake" lammps)
 
-set(SPAM_DIR "${CMAKE_CURRENT_SOURCE_DIR}/src/SPAM")
+get_filename_component(SPAM_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+set(SPAM_DIR "${SPAM_ROOT}/src/SPAM")
 file(GLOB SPAM_SOURCES CONFIGURE_DEPENDS "${SPAM_DIR}/[^.]*.cpp")
 target_sources(lammps PRIVATE ${SPAM_SOURCES})
 target_include_directories(lammps PRIVATE "${SPAM_DIR}")
@@ -41,5 +42,5 @@ add_custom_target(spam-python ALL
 option(SPAM_TESTS "Build SPAM's C++ unit tests (needs Debian's googletest)" ON)
 if(SPAM_TESTS)
   enable_testing()
-  add_subdirectory(unittest)
+  add_subdirectory("${SPAM_ROOT}/unittest" unittest)
 endif()

@@ -1,0 +1,48 @@
+"""The long-range central forces (cohesion Eq. 14, attraction Eq. A4) exchange energy with the
+potential part of u only: they never heat or cool a particle.
+
+Two particles between h and H apart feel nothing but these forces (no neighbour within h), so
+they accelerate towards each other while T_i must stay constant to the RK4 error; with the
+printed prefactor 2a of Eq. (15) T would rise by the kinetic energy gained.
+"""
+import numpy as np
+import pytest
+
+from conftest import commands, gather, new_lammps
+
+TWO = """
+units lj
+dimension 2
+atom_style sph
+atom_modify map array
+boundary f f p
+comm_modify vel yes
+region box block 0 20 0 20 -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 single 7.5 10.0 0.0 units box
+create_atoms 1 single 12.5 10.0 0.0 units box
+mass * 1.0
+pair_style spam/vdw h 3.0 H 6.0
+pair_coeff * * {coeff}
+fix int all spam/rk4 temp 0.5
+compute spam all spam/atom
+timestep 0.05
+"""
+
+
+@pytest.mark.parametrize("coeff", ["eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 kappa 5.0",
+                                   "eos quadratic A 1.0 s 20.0 kB 1.0 eta 1.0 kappa 5.0"])
+def test_long_range_forces_do_not_change_temperature(coeff):
+    lmp = new_lammps()
+    commands(lmp, TWO.format(coeff=coeff))
+    lmp.command("run 0")
+    e0 = lmp.extract_fix("int", 0, 1, 2)
+    for _ in range(10):
+        lmp.command("run 20 pre no post no")
+        x = gather(lmp, "x", 3)[:, 0]
+        assert x[1] - x[0] > 3.0                  # still outside each other's h range
+        np.testing.assert_allclose(gather(lmp, "c_spam", 10)[:, 1], 0.5, rtol=1e-9)
+    ke = lmp.extract_fix("int", 0, 1, 0)
+    assert ke > 1e-4                              # they did move
+    assert lmp.extract_fix("int", 0, 1, 2) == pytest.approx(e0, rel=1e-10, abs=1e-12)
+    lmp.close()
