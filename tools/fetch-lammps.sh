@@ -22,6 +22,7 @@ if ! echo "$sha256  $cache/$tarball" | sha256sum -c --status 2>/dev/null; then
   keyring=/usr/share/keyrings/debian-archive-keyring.gpg
   list=/etc/apt/sources.list.d/spam-lammps-src.sources
   printf 'Types: deb-src\nURIs: %s\nSuites: %s\nComponents: main\nSigned-By: %s\n' "$uri" "$suite" "$keyring" > "$list"
+  trap 'rm -f "$list"' EXIT    # used for this download only: leave the system's apt sources as they were
   apt-get update -o Dir::Etc::sourcelist="$list" -o Dir::Etc::sourceparts=- -o APT::Get::List-Cleanup=0 -qq
   # apt-get source cannot unpack this version (its .dsc is missing on the archive), so ask apt
   # for the tarball's URI and let apt's own downloader fetch and verify it.

@@ -235,13 +235,11 @@ void PairSPAMVdw::gradient_pass()
     grad_t[i][0] = gt[0];
     grad_t[i][1] = gt[1];
 
-    // P = p 1 - sigma - eta_v div(v) 1, sigma = eta (grad v + grad v^T - div(v) 1) in 2d;
-    // p is the short-range part of the EOS, the cohesion acts through the H-range force
+    // P = p 1 - sigma - eta_v div(v) 1, sigma = eta (grad v + grad v^T - div(v) 1) in 2d
     const double div = gv[0] + gv[3];
     const double sxx = eta * (gv[0] - gv[3]);
     const double sxy = eta * (gv[1] + gv[2]);
-    const double p = (eos == EOS_VDW) ? rho[i] * kboltz * temperature[i] / (1.0 - rho[i] * bvdw)
-                                      : rho[i] * rho[i] - aquad;
+    const double p = short_range_pressure(rho[i], temperature[i]);
     const double rhosqinv = 1.0 / (rho[i] * rho[i]);
     ptensor[i][0] = (p - sxx - eta_v * div) * rhosqinv;
     ptensor[i][1] = -sxy * rhosqinv;
@@ -336,10 +334,28 @@ void PairSPAMVdw::force_pass()
 
 double PairSPAMVdw::thermal_energy(int i) const
 {
-  const double rhoi = atom->rho[i];
   const double ui = atom->esph[i] / atom->mass[atom->type[i]];
-  const double ucold = (eos == EOS_QUADRATIC) ? rhoi + aquad / rhoi : 0.0;
-  return ui - ucold - ecoh[i];
+  return ui - cold_energy(atom->rho[i]) - ecoh[i];
+}
+
+/* ----------------------------------------------------------------------
+   density-dependent part of u besides the cohesion: 0 (vdw), rho + A/rho
+   (quadratic: from du = p/rho^2 drho at constant entropy, see the doc)
+------------------------------------------------------------------------- */
+
+double PairSPAMVdw::cold_energy(double rho) const
+{
+  return (eos == EOS_QUADRATIC) ? rho + aquad / rho : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   pressure of the range-h terms: vdw repulsion rho k T/(1 - rho b), or
+   rho^2 - A; the vdw cohesion -a rho^2 acts through the H-range force
+------------------------------------------------------------------------- */
+
+double PairSPAMVdw::short_range_pressure(double rho, double temp) const
+{
+  return (eos == EOS_VDW) ? rho * kboltz * temp / (1.0 - rho * bvdw) : rho * rho - aquad;
 }
 
 /* ----------------------------------------------------------------------
@@ -349,20 +365,17 @@ double PairSPAMVdw::thermal_energy(int i) const
 
 double PairSPAMVdw::internal_energy(int i, double temp) const
 {
-  const double rhoi = atom->rho[i];
-  const double ucold = (eos == EOS_QUADRATIC) ? rhoi + aquad / rhoi : 0.0;
-  return kboltz * temp + ucold + ecoh[i];
+  return kboltz * temp + cold_energy(atom->rho[i]) + ecoh[i];
 }
 
 /* ----------------------------------------------------------------------
-   full EOS pressure of owned atom i: Eq. (12) or Eq. (A3)
+   full EOS pressure of owned atom i: Eq. (12) or Eq. (A3) (a = 0 there)
 ------------------------------------------------------------------------- */
 
 double PairSPAMVdw::pressure(int i) const
 {
   const double rhoi = atom->rho[i];
-  if (eos == EOS_QUADRATIC) return rhoi * rhoi - aquad;
-  return rhoi * kboltz * temperature[i] / (1.0 - rhoi * bvdw) - avdw * rhoi * rhoi;
+  return short_range_pressure(rhoi, temperature[i]) - avdw * rhoi * rhoi;
 }
 
 /* ---------------------------------------------------------------------- */

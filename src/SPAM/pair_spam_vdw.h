@@ -80,6 +80,8 @@ class PairSPAMVdw : public Pair {
   void gradient_pass();
   void force_pass();
   double thermal_energy(int i) const;
+  double cold_energy(double rho) const;
+  double short_range_pressure(double rho, double temp) const;
 };
 
 }    // namespace LAMMPS_NS
