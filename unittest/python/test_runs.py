@@ -86,3 +86,18 @@ def test_pair_style_runs_under_fix_nve_with_either_newton():
                                  ["run 20"])
     assert np.abs(runs["on"][:, 2:]).max() > 0.0
     np.testing.assert_array_equal(runs["on"], runs["off"])
+
+
+def test_thermostat_relaxes_each_particle_exponentially():
+    # two particles farther apart than H feel nothing but the thermostat:
+    # T(t) = Tt + (T0 - Tt) exp(-t/Tdamp), in every RK4 stage (else the rate would be 1/6)
+    from test_cohesion import TWO
+    script = TWO.format(coeff="eos vdw a 2.0 b 0.5 kB 1.0").replace("7.5 10.0", "2.0 10.0")
+    script = script.replace("spam/rk4 temp 0.5", "spam/rk4 temp 0.5 thermostat 0.8 2.0")
+    lmp = new_lammps()
+    commands(lmp, script + "run 0")
+    lmp.command("run 100")
+    expected = 0.8 + (0.5 - 0.8) * np.exp(-5.0 / 2.0)
+    np.testing.assert_allclose(gather(lmp, "c_spam", 10)[:, 1], expected, rtol=1e-8)
+    assert lmp.extract_fix("int", 0, 1, 4) == pytest.approx(expected, rel=1e-8)
+    lmp.close()
