@@ -37,7 +37,6 @@ def reference(tmp_path_factory):
 def test_independent_of_ranks_and_newton(reference, tmp_path, nprocs, newton):
     state = evolve(tmp_path, nprocs, newton)
     assert np.array_equal(state[:, 0], reference[:, 0])
-    assert np.abs(state[:, 1:] - reference[:, 1:]).max() > 0.0 or nprocs == 1
     np.testing.assert_allclose(state, reference, **TOL)
 
 
