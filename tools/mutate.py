@@ -19,38 +19,54 @@ FIX = "src/SPAM/fix_spam_rk4.cpp"
 KERNEL = "src/SPAM/spam_kernel.h"
 PY = "unittest/python/"
 
+# patterns that occur in more than one pass, pinned down by their indentation and neighbours
+COHESION_WORK = "        const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));"
+COHESION_WORK_2A = ("        const double fcoh = mi * mj * two_a * kernel_H.dw_over_r(r);\n"
+                    "        const double work = 0.5 * ((fx + fcoh * delx) * (v[i][0] - v[j][0])"
+                    " + (fy + fcoh * dely) * (v[i][1] - v[j][1]));")
+SHORT_WORK = "      const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));\n      fxi"
+SHORT_REACTION = "      if (newton_pair || j < nlocal) {\n        f[j][0] -= fx;"
+
 MUTATIONS = [
     # name, file, original text, broken text, tests that must fail
     ("kernel normalisation 5/pi -> 6/pi", KERNEL, "norm = 5.0 / (MathConst::MY_PI * h * h);",
      "norm = 6.0 / (MathConst::MY_PI * h * h);", ["ctest"]),
-    ("transposed velocity gradient", PAIR, "gv[1] += c * dvx * dely;", "gv[1] += c * dvy * delx;",
-     [PY + "test_gradients.py"]),
+    ("transposed velocity gradient", PAIR, "{dvx * gx, dvx * gy, dvy * gx, dvy * gy,",
+     "{dvx * gx, dvy * gx, dvx * gy, dvy * gy,", [PY + "test_gradients.py"]),
     ("temperature gradient sign", PAIR, "const double dt = temperature[j] - temperature[i];",
      "const double dt = temperature[i] - temperature[j];", [PY + "test_gradients.py"]),
-    ("cohesion energy term 2a as printed in Eq. (15)", PAIR,
-     "dei += heat - 0.5 * (fx * dvx + fy * dvy);",
-     "dei += heat - 0.5 * (fx * dvx + fy * dvy) - 0.5 * mimj * two_a * kernel_H.dw_over_r(r) * (delx * dvx + dely * dvy);",
+    ("gradient sum of the partner j with the wrong sign", PAIR, "gradient[j][c] += cj * g[c];",
+     "gradient[j][c] -= cj * g[c];", [PY + "test_gradients.py"]),
+    ("cohesion energy term 2a as printed in Eq. (15)", PAIR, COHESION_WORK, COHESION_WORK_2A,
      [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
-    ("cohesion energy term 2a, temperature test", PAIR,
-     "dei += heat - 0.5 * (fx * dvx + fy * dvy);",
-     "dei += heat - 0.5 * (fx * dvx + fy * dvy) - 0.5 * mimj * two_a * kernel_H.dw_over_r(r) * (delx * dvx + dely * dvy);",
+    ("cohesion energy term 2a, temperature test", PAIR, COHESION_WORK, COHESION_WORK_2A,
      [PY + "test_cohesion.py"]),
     ("attraction (A4) twice as strong as its potential", PAIR, "const double s_h2 = sattr / (cut_h * cut_h);",
      "const double s_h2 = 2.0 * sattr / (cut_h * cut_h);", [PY + "test_cohesion.py"]),
     ("cohesive energy share with the h-range density", PAIR,
-     "cohi += mj * (avdw * kernel_H.w(r) + s_half * kernel_H.omega(r));",
-     "cohi += mj * (avdw * kernel_h.w(r) * (rsq < cut_hsq) + s_half * kernel_H.omega(r));", [PY + "test_cohesion.py"]),
-    ("work term without the factor 1/2", PAIR, "dei += heat - 0.5 * (fx * dvx + fy * dvy);",
-     "dei += heat - (fx * dvx + fy * dvy);", [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
+     "const double coh = avdw * kernel_H.w(r) + s_half * kernel_H.omega(r);",
+     "const double coh = avdw * kernel_h.w(r) * (rsq < cut_hsq) + s_half * kernel_H.omega(r);",
+     [PY + "test_cohesion.py"]),
+    ("work term without the factor 1/2", PAIR, SHORT_WORK, SHORT_WORK.replace("0.5 * ", ""),
+     [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
     ("heat flux sign", PAIR, "heat = -mimj * ((qi[0] + qj[0]) * gx", "heat = mimj * ((qi[0] + qj[0]) * gx",
      [PY + "test_transport.py::test_heat_conduction_rate"]),
     ("shear viscosity doubled", PAIR, "const double sxx = eta * (gv[0] - gv[3]);",
      "const double sxx = eta * (gv[0] - gv[3]);\n    const double eta = 2.0 * this->eta;",
      [PY + "test_transport.py::test_shear_viscosity_rate"]),
-    ("non-antisymmetric pressure force", PAIR, "fx -= mimj * ((pi[0] + pj[0]) * gx",
-     "fx -= mimj * ((pi[0] + pi[0]) * gx", [PY + "test_conservation.py::test_linear_momentum_to_round_off"]),
+    ("short-range reaction forces not put on ghosts", PAIR, SHORT_REACTION, SHORT_REACTION.replace("newton_pair || ", ""),
+     [PY + "test_parallel.py::test_independent_of_ranks_and_newton"]),
     ("shear stress sign", PAIR, "const double sxy = eta * (gv[1] + gv[2]);",
      "const double sxy = eta * (gv[1] - gv[2]);", [PY + "test_conservation.py::test_angular_momentum_decays_with_shear_viscosity"]),
+    ("ghost density sums not reverse-communicated", PAIR, "  sum_ghost_contributions(COMM_DENSITY_SUM, NDENSITY);\n",
+     "", [PY + "test_parallel.py::test_independent_of_ranks_and_newton"]),
+    ("ghost gradient sums not reverse-communicated", PAIR, "  sum_ghost_contributions(COMM_GRADIENT_SUM, NGRADIENT);\n",
+     "", [PY + "test_parallel.py::test_independent_of_ranks_and_newton"]),
+    ("virial f.r left out with newton on", PAIR, "  if (vflag_fdotr) virial_fdotr_compute();\n", "",
+     [PY + "test_virial.py"]),
+    ("long-range virial not tallied per pair", PAIR,
+     "        if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);\n", "",
+     [PY + "test_virial.py"]),
     ("RK4 weights 1/6,2/6,2/6,1/6 -> 1/4 each", FIX, "stage(2.0 / 6.0, 0.5 * dt, maxdispsq);",
      "stage(1.0 / 6.0, 0.5 * dt, maxdispsq);", [PY + "test_conservation.py::test_total_energy_drift_scales_as_dt4"]),
     ("RK4 third stage at dt/2 instead of dt", FIX, "stage(2.0 / 6.0, dt, maxdispsq);",

@@ -71,8 +71,7 @@ void ComputeSPAMAtom::compute_peratom()
   const double *temperature = pair->temperature_array();
   if (!temperature)
     error->all(FLERR, "Compute spam/atom needs a force evaluation of pair spam/vdw first (run 0)");
-  const double *const *gradv = pair->velocity_gradient();
-  const double *const *gradt = pair->temperature_gradient();
+  const double *const *gradients = pair->gradients();
   const int *mask = atom->mask;
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -83,9 +82,7 @@ void ComputeSPAMAtom::compute_peratom()
     row[1] = temperature[i];
     row[2] = pair->pressure(i);
     row[3] = atom->esph[i] / atom->mass[type[i]];
-    for (int c = 0; c < 4; c++) row[4 + c] = gradv[i][c];
-    row[8] = gradt[i][0];
-    row[9] = gradt[i][1];
+    for (int c = 0; c < PairSPAMVdw::NGRADIENT; c++) row[4 + c] = gradients[i][c];
   }
 }
 

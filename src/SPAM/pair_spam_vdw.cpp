@@ -23,6 +23,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -34,25 +35,27 @@
 using namespace LAMMPS_NS;
 
 namespace {
-enum { COMM_DENSITY, COMM_FLUX };    // forward-comm stages
-constexpr int NDENSITY = 2;          // rho, T
-constexpr int NFLUX = 5;             // P/rho^2 (xx, xy, yy), Q/rho^2 (x, y)
+// communication stages: forward (owners to ghosts) and, with newton on, reverse (ghost sums)
+enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM };
+constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
+constexpr int NFLUX = 5;        // P/rho^2 (xx, xy, yy), Q/rho^2 (x, y)
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
-    Pair(lmp), temperature(nullptr), ecoh(nullptr), grad_v(nullptr), grad_t(nullptr),
-    ptensor(nullptr), qflux(nullptr)
+    Pair(lmp), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
+    ptensor(nullptr), qflux(nullptr), short_first(nullptr), short_j(nullptr), short_grad(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
   one_coeff = 1;
   manybody_flag = 1;
-  no_virial_fdotr_compute = 1;    // full neighbor list: the virial is tallied per pair
   comm_forward = NFLUX;
+  comm_reverse = NGRADIENT;
   comm_stage = COMM_DENSITY;
   nmax = 0;
+  max_short_first = max_short = 0;
 
   cut_h = cut_H = 0.0;
   eos = EOS_VDW;
@@ -67,10 +70,12 @@ PairSPAMVdw::~PairSPAMVdw()
 {
   memory->destroy(temperature);
   memory->destroy(ecoh);
-  memory->destroy(grad_v);
-  memory->destroy(grad_t);
+  memory->destroy(gradient);
   memory->destroy(ptensor);
   memory->destroy(qflux);
+  memory->destroy(short_first);
+  memory->destroy(short_j);
+  memory->destroy(short_grad);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -78,62 +83,104 @@ PairSPAMVdw::~PairSPAMVdw()
 }
 
 /* ----------------------------------------------------------------------
-   one force evaluation: three passes over the full neighbor list, each
-   followed by a forward comm of what the next pass needs of the ghosts
+   one force evaluation, three passes over pairs i < j:
+   1. long_range_pass over the half neighbor list (range H): densities,
+      cohesive energies, the central H-range forces; it also collects the
+      pairs closer than h with their kernel gradient (the short-pair list)
+   2. gradient_pass over the short pairs: grad v, grad T, then P and Q
+   3. short_range_force_pass over the short pairs: Eqs. (4) and (5)
+   With newton on, sums onto ghosts are reverse-communicated after 1 and 2;
+   what the next pass needs of the ghosts is forward-communicated.
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  compute_densities();
+  grow_arrays();
+  long_range_pass(true);
+  finish_densities();
   check_state();
   comm_stage = COMM_DENSITY;
   comm->forward_comm(this, NDENSITY);
 
   gradient_pass();
+  sum_ghost_contributions(COMM_GRADIENT_SUM, NGRADIENT);
+  flux_from_gradients();
   comm_stage = COMM_FLUX;
   comm->forward_comm(this, NFLUX);
 
-  force_pass();
+  short_range_force_pass();
+  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
-   rho_i (range h, Eq. 3), cohesive energy per mass and T_i of owned atoms
+   rho_i (range h, Eq. 3), cohesive energy per mass and T_i of owned atoms,
+   without forces (fix spam/rk4 uses it to set T before the first step)
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::compute_densities()
 {
   grow_arrays();
-  density_pass();
+  long_range_pass(false);
+  finish_densities();
 }
 
 /* ----------------------------------------------------------------------
-   pass 1: rho_i = sum_j m_j w_h(r_ij)   (self term included)
+   pass 1 over pairs i < j closer than H:
+   rho_i = sum_j m_j w_h(r_ij)   (self term included)
    ecoh_i = -sum_j m_j [a w_H(r_ij) + s/(2 h^2) omega_H(r_ij)], the share of
    atom i in the potential energy of the two central H-range forces, so that
-   u_i = k T_i + u_cold(rho_i) + ecoh_i  (see doc/pair_spam_vdw.rst)
+   u_i = k T_i + u_cold(rho_i) + ecoh_i  (see doc/pair_spam_vdw.rst).
+   With forces: the central forces cohesion 2a m_i m_j grad w_H (Eq. 14) and
+   attraction -s/h^2 m_i m_j w_H r_ij (Eq. A4); each does work f_ij.(v_i - v_j)
+   on the kinetic energy, and half of its negative goes into the internal
+   energy of each partner, which conserves the total energy exactly.
+   The pairs closer than h are stored with grad_i w_h for passes 2 and 3.
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::density_pass()
+void PairSPAMVdw::long_range_pass(bool with_forces)
 {
   double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
   double *rho = atom->rho;
-  int *type = atom->type;
-  double *mass = atom->mass;
+  double *desph = atom->desph;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
   const double cut_hsq = cut_h * cut_h;
   const double cut_Hsq = cut_H * cut_H;
   const double s_half = 0.5 * sattr / (cut_h * cut_h);
+  const double two_a = 2.0 * avdw;
+  const double s_h2 = sattr / (cut_h * cut_h);
+  const double rho_self = kernel_h.w(0.0);
+  const double coh_self = avdw * kernel_H.w(0.0) + s_half * kernel_H.omega(0.0);
+
+  const int ntotal = newton_pair ? nall : nlocal;
+  for (int i = 0; i < ntotal; i++) rho[i] = ecoh[i] = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    rho[i] = mass[type[i]] * rho_self;
+    ecoh[i] = -mass[type[i]] * coh_self;
+  }
+
+  grow_short_pairs(list->inum);
+  int npairs = 0;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double xtmp = x[i][0];
     const double ytmp = x[i][1];
+    const double mi = mass[type[i]];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
+    short_first[ii] = npairs;
+    if (npairs + jnum > max_short) grow_short_pairs(list->inum, npairs + jnum);
 
-    double rhoi = mass[type[i]] * kernel_h.w(0.0);
-    double cohi = mass[type[i]] * (avdw * kernel_H.w(0.0) + s_half * kernel_H.omega(0.0));
+    double rhoi = 0.0, cohi = 0.0, fxi = 0.0, fyi = 0.0, dei = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -143,12 +190,72 @@ void PairSPAMVdw::density_pass()
       if (rsq >= cut_Hsq) continue;
       const double r = sqrt(rsq);
       const double mj = mass[type[j]];
-      if (rsq < cut_hsq) rhoi += mj * kernel_h.w(r);
-      cohi += mj * (avdw * kernel_H.w(r) + s_half * kernel_H.omega(r));
+      const bool j_sums = newton_pair || j < nlocal;
+
+      const double coh = avdw * kernel_H.w(r) + s_half * kernel_H.omega(r);
+      cohi += mj * coh;
+      if (j_sums) ecoh[j] -= mi * coh;
+
+      if (rsq < cut_hsq) {
+        const double wh = kernel_h.w(r);
+        rhoi += mj * wh;
+        if (j_sums) rho[j] += mi * wh;
+        const double dw = kernel_h.dw_over_r(r);
+        short_j[npairs] = j;
+        short_grad[2 * npairs] = dw * delx;
+        short_grad[2 * npairs + 1] = dw * dely;
+        npairs++;
+      }
+
+      if (with_forces) {
+        const double fcentral = mi * mj * (two_a * kernel_H.dw_over_r(r) - s_h2 * kernel_H.w(r));
+        const double fx = fcentral * delx;
+        const double fy = fcentral * dely;
+        const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));
+        fxi += fx;
+        fyi += fy;
+        dei -= work;
+        if (j_sums) {
+          f[j][0] -= fx;
+          f[j][1] -= fy;
+          desph[j] -= work;
+        }
+        if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+      }
     }
 
-    rho[i] = rhoi;
-    ecoh[i] = -cohi;
+    rho[i] += rhoi;
+    ecoh[i] -= cohi;
+    if (with_forces) {
+      f[i][0] += fxi;
+      f[i][1] += fyi;
+      desph[i] += dei;
+    }
+  }
+  short_first[list->inum] = npairs;
+
+  sum_ghost_contributions(COMM_DENSITY_SUM, NDENSITY);
+}
+
+/* ----------------------------------------------------------------------
+   with newton on, add what the passes summed onto ghosts to their owners
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::sum_ghost_contributions(int stage, int nvalues)
+{
+  if (!force->newton_pair) return;
+  comm_stage = stage;
+  comm->reverse_comm(this, nvalues);
+}
+
+/* ----------------------------------------------------------------------
+   T_i of owned atoms from u_i, rho_i and ecoh_i
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::finish_densities()
+{
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
     temperature[i] = thermal_energy(i) / kboltz;
   }
 }
@@ -189,51 +296,61 @@ void PairSPAMVdw::check_state()
 }
 
 /* ----------------------------------------------------------------------
-   pass 2 (range h): velocity gradient Eq. (8) and temperature gradient
-   Eq. (10), grad_i w_ij = (dw/dr)/r (r_i - r_j); then P_i/rho_i^2 from
-   Eqs. (6)-(7) and Q_i/rho_i^2 from Eq. (9)
+   pass 2 over the short pairs: velocity gradient Eq. (8) and temperature
+   gradient Eq. (10) with grad_i w_ij = (dw/dr)/r (r_i - r_j) = -grad_j w_ji,
+   so both partners get (v_j - v_i) (x) grad_i w_ij, weighted by their
+   partner's mass
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::gradient_pass()
 {
-  double **x = atom->x;
   double **v = atom->v;
-  double *rho = atom->rho;
-  int *type = atom->type;
-  double *mass = atom->mass;
-  const double cut_hsq = cut_h * cut_h;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+
+  const int ntotal = newton_pair ? nlocal + atom->nghost : nlocal;
+  for (int i = 0; i < ntotal; i++)
+    for (int k = 0; k < NGRADIENT; k++) gradient[i][k] = 0.0;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const double xtmp = x[i][0];
-    const double ytmp = x[i][1];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
+    const double mi = mass[type[i]];
+    double gi[NGRADIENT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
-    double gv[4] = {0.0, 0.0, 0.0, 0.0};
-    double gt[2] = {0.0, 0.0};
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xtmp - x[j][0];
-      const double dely = ytmp - x[j][1];
-      const double rsq = delx * delx + dely * dely;
-      if (rsq >= cut_hsq) continue;
-      const double c = mass[type[j]] * kernel_h.dw_over_r(sqrt(rsq)) * 2.0 / (rho[i] + rho[j]);
+    for (int k = short_first[ii]; k < short_first[ii + 1]; k++) {
+      const int j = short_j[k];
+      const double gx = short_grad[2 * k];
+      const double gy = short_grad[2 * k + 1];
       const double dvx = v[j][0] - v[i][0];
       const double dvy = v[j][1] - v[i][1];
       const double dt = temperature[j] - temperature[i];
-      gv[0] += c * dvx * delx;
-      gv[1] += c * dvx * dely;
-      gv[2] += c * dvy * delx;
-      gv[3] += c * dvy * dely;
-      gt[0] += c * dt * delx;
-      gt[1] += c * dt * dely;
+      const double g[NGRADIENT] = {dvx * gx, dvx * gy, dvy * gx, dvy * gy, dt * gx, dt * gy};
+      const double scale = 2.0 / (rho[i] + rho[j]);
+      const double ci = mass[type[j]] * scale;
+      for (int c = 0; c < NGRADIENT; c++) gi[c] += ci * g[c];
+      if (newton_pair || j < nlocal) {
+        const double cj = mi * scale;
+        for (int c = 0; c < NGRADIENT; c++) gradient[j][c] += cj * g[c];
+      }
     }
+    for (int c = 0; c < NGRADIENT; c++) gradient[i][c] += gi[c];
+  }
+}
 
-    for (int k = 0; k < 4; k++) grad_v[i][k] = gv[k];
-    grad_t[i][0] = gt[0];
-    grad_t[i][1] = gt[1];
+/* ----------------------------------------------------------------------
+   P_i/rho_i^2 from Eqs. (6)-(7) and Q_i/rho_i^2 from Eq. (9), owned atoms
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::flux_from_gradients()
+{
+  const double *rho = atom->rho;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const double *gv = gradient[i];
+    const double *gt = gradient[i] + 4;
 
     // P = p 1 - sigma - eta_v div(v) 1, sigma = eta (grad v + grad v^T - div(v) 1) in 2d
     const double div = gv[0] + gv[3];
@@ -250,72 +367,54 @@ void PairSPAMVdw::gradient_pass()
 }
 
 /* ----------------------------------------------------------------------
-   pass 3: force on i from j (range h: Eq. 4; range H: cohesion Eq. 14 and
-   the attraction Eq. A4) and d(m_i u_i)/dt.  Every force f_ij does work
-   f_ij.(v_i - v_j) on the kinetic energy; half of its negative goes into
-   the internal energy of i (and of j, from j's own loop), which conserves
-   the total energy exactly.  The heat flux term is Eq. (5).
+   pass 3 over the short pairs: pressure-tensor force Eq. (4) and heat flux
+   Eq. (5); the work term as in pass 1.  f_ji = -f_ij and the heat i gets
+   is the heat j loses.
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::force_pass()
+void PairSPAMVdw::short_range_force_pass()
 {
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
-  double *esph = atom->esph;
+  const double *esph = atom->esph;
   double *desph = atom->desph;
-  int *type = atom->type;
-  double *mass = atom->mass;
-  const double cut_hsq = cut_h * cut_h;
-  const double cut_Hsq = cut_H * cut_H;
-  const double two_a = 2.0 * avdw;
-  const double s_h2 = sattr / (cut_h * cut_h);
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const double xtmp = x[i][0];
-    const double ytmp = x[i][1];
     const double mi = mass[type[i]];
     const double *pi = ptensor[i];
     const double *qi = qflux[i];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xtmp - x[j][0];
-      const double dely = ytmp - x[j][1];
-      const double rsq = delx * delx + dely * dely;
-      if (rsq >= cut_Hsq) continue;
-      const double r = sqrt(rsq);
+    for (int k = short_first[ii]; k < short_first[ii + 1]; k++) {
+      const int j = short_j[k];
+      const double gx = short_grad[2 * k];
+      const double gy = short_grad[2 * k + 1];
       const double mimj = mi * mass[type[j]];
-
-      // central H-range forces: cohesion 2a m_i m_j grad w_H and attraction -s/h^2 m_i m_j w_H r_ij
-      const double fcentral = mimj * (two_a * kernel_H.dw_over_r(r) - s_h2 * kernel_H.w(r));
-      double fx = fcentral * delx;
-      double fy = fcentral * dely;
-      double heat = 0.0;
-
-      if (rsq < cut_hsq) {
-        const double dw = kernel_h.dw_over_r(r);
-        const double gx = dw * delx;
-        const double gy = dw * dely;
-        const double *pj = ptensor[j];
-        const double *qj = qflux[j];
-        fx -= mimj * ((pi[0] + pj[0]) * gx + (pi[1] + pj[1]) * gy);
-        fy -= mimj * ((pi[1] + pj[1]) * gx + (pi[2] + pj[2]) * gy);
-        heat = -mimj * ((qi[0] + qj[0]) * gx + (qi[1] + qj[1]) * gy);
-      }
-
-      const double dvx = v[i][0] - v[j][0];
-      const double dvy = v[i][1] - v[j][1];
+      const double *pj = ptensor[j];
+      const double *qj = qflux[j];
+      const double fx = -mimj * ((pi[0] + pj[0]) * gx + (pi[1] + pj[1]) * gy);
+      const double fy = -mimj * ((pi[1] + pj[1]) * gx + (pi[2] + pj[2]) * gy);
+      const double heat = -mimj * ((qi[0] + qj[0]) * gx + (qi[1] + qj[1]) * gy);
+      const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));
       fxi += fx;
       fyi += fy;
-      dei += heat - 0.5 * (fx * dvx + fy * dvy);
-
-      if (evflag) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+      dei += heat - work;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        desph[j] -= heat + work;
+      }
+      if (evflag) {
+        const double delx = x[i][0] - x[j][0];
+        const double dely = x[i][1] - x[j][1];
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+      }
     }
 
     f[i][0] += fxi;
@@ -386,10 +485,30 @@ void PairSPAMVdw::grow_arrays()
   nmax = atom->nmax;
   memory->grow(temperature, nmax, "pair:temperature");
   memory->grow(ecoh, nmax, "pair:ecoh");
-  memory->grow(grad_v, nmax, 4, "pair:grad_v");
-  memory->grow(grad_t, nmax, 2, "pair:grad_t");
+  memory->grow(gradient, nmax, NGRADIENT, "pair:gradient");
   memory->grow(ptensor, nmax, 3, "pair:ptensor");
   memory->grow(qflux, nmax, 2, "pair:qflux");
+}
+
+/* ----------------------------------------------------------------------
+   room for the short pairs of ninum atoms: offsets, and at least npairs
+   pairs (grown by half again, so that growing is rare)
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::grow_short_pairs(int ninum, bigint npairs)
+{
+  if (ninum + 1 > max_short_first) {
+    max_short_first = ninum + 1;
+    memory->grow(short_first, max_short_first, "pair:short_first");
+  }
+  if (npairs > max_short) {
+    const bigint want = MAX(npairs, (bigint) (1.5 * max_short));
+    if (want > MAXSMALLINT / 2)
+      error->one(FLERR, "Pair spam/vdw: too many pairs closer than h on one rank ({})", want);
+    max_short = (int) want;
+    memory->grow(short_j, max_short, "pair:short_j");
+    memory->grow(short_grad, 2 * max_short, "pair:short_grad");
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -512,7 +631,7 @@ void PairSPAMVdw::init_style()
   if (strcmp(update->unit_style, "lj") != 0)
     error->all(FLERR, "Pair style spam/vdw requires units lj (reduced units), not {}",
                update->unit_style);
-  neighbor->add_request(this, NeighConst::REQ_FULL);
+  neighbor->add_request(this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -603,6 +722,39 @@ void PairSPAMVdw::unpack_forward_comm(int n, int first, double *buf)
 
 /* ---------------------------------------------------------------------- */
 
+int PairSPAMVdw::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  const int last = first + n;
+  for (int i = first; i < last; i++) {
+    if (comm_stage == COMM_DENSITY_SUM) {
+      buf[m++] = atom->rho[i];
+      buf[m++] = ecoh[i];
+    } else {
+      for (int c = 0; c < NGRADIENT; c++) buf[m++] = gradient[i][c];
+    }
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPAMVdw::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    if (comm_stage == COMM_DENSITY_SUM) {
+      atom->rho[j] += buf[m++];
+      ecoh[j] += buf[m++];
+    } else {
+      for (int c = 0; c < NGRADIENT; c++) gradient[j][c] += buf[m++];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
 void *PairSPAMVdw::extract(const char *str, int &dim)
 {
   dim = 0;
@@ -624,5 +776,8 @@ void *PairSPAMVdw::extract_peratom(const char *str, int &ncol)
 
 double PairSPAMVdw::memory_usage()
 {
-  return (double) nmax * 13 * sizeof(double);
+  double bytes = (double) nmax * (2 + NGRADIENT + NFLUX) * sizeof(double);
+  bytes += (double) max_short_first * sizeof(int);
+  bytes += (double) max_short * (sizeof(int) + 2 * sizeof(double));
+  return bytes;
 }

@@ -41,6 +41,8 @@ class PairSPAMVdw : public Pair {
   void read_restart(FILE *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   void *extract(const char *, int &) override;
   void *extract_peratom(const char *, int &) override;
   double memory_usage() override;
@@ -51,8 +53,9 @@ class PairSPAMVdw : public Pair {
   double pressure(int i) const;
   double boltzmann() const { return kboltz; }
   const double *temperature_array() const { return temperature; }
-  const double *const *velocity_gradient() const { return grad_v; }
-  const double *const *temperature_gradient() const { return grad_t; }
+  // per atom: dvx/dx, dvx/dy, dvy/dx, dvy/dy, dT/dx, dT/dy
+  const double *const *gradients() const { return gradient; }
+  static constexpr int NGRADIENT = 6;
 
  protected:
   double cut_h, cut_H;        // short range h of all SPAM terms, long range H of the cohesion
@@ -67,18 +70,29 @@ class PairSPAMVdw : public Pair {
   int nmax;                   // allocated length of the per-atom arrays
   double *temperature;        // T_i
   double *ecoh;               // cohesive energy per mass of atom i (H range)
-  double **grad_v;            // (dvx/dx, dvx/dy, dvy/dx, dvy/dy)_i, Eq. (8)
-  double **grad_t;            // (dT/dx, dT/dy)_i, Eq. (10)
+  double **gradient;          // (dvx/dx, dvx/dy, dvy/dx, dvy/dy)_i Eq. (8), (dT/dx, dT/dy)_i Eq. (10)
   double **ptensor;           // (Pxx, Pxy, Pyy)_i / rho_i^2, Eqs. (6)-(7)
   double **qflux;             // (Qx, Qy)_i / rho_i^2, Eq. (9)
-  int comm_stage;             // which fields pack_forward_comm() sends
+  int comm_stage;             // which fields the pack/unpack functions move
+
+  // pairs i < j closer than h, collected by the long-range pass: partners of
+  // ilist[ii] are short_j[short_first[ii] .. short_first[ii+1]-1], with
+  // grad_i w_h(r_ij) = (short_grad[2k], short_grad[2k+1])
+  int *short_first;
+  int *short_j;
+  double *short_grad;
+  int max_short_first, max_short;
 
   void allocate();
   void grow_arrays();
-  void density_pass();
+  void grow_short_pairs(int ninum, bigint npairs = 0);
+  void long_range_pass(bool with_forces);
+  void sum_ghost_contributions(int stage, int nvalues);
+  void finish_densities();
   void check_state();
   void gradient_pass();
-  void force_pass();
+  void flux_from_gradients();
+  void short_range_force_pass();
   double thermal_energy(int i) const;
   double cold_energy(double rho) const;
   double short_range_pressure(double rho, double temp) const;

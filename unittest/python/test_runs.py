@@ -85,7 +85,8 @@ def test_pair_style_runs_under_fix_nve_with_either_newton():
         runs[newton], _ = evolve(system(newton=newton) + START + "set group all sph/e 0.0\nfix nve all nve\n",
                                  ["run 20"])
     assert np.abs(runs["on"][:, 2:]).max() > 0.0
-    np.testing.assert_array_equal(runs["on"], runs["off"])
+    # newton on sums ghost contributions in another order: equal to round-off
+    np.testing.assert_allclose(runs["on"], runs["off"], rtol=1e-10, atol=1e-12)
 
 
 def test_thermostat_relaxes_each_particle_exponentially():
