@@ -1,0 +1,173 @@
+"""Readers for LAMMPS output: log files (thermo blocks), text dumps (`dump custom`) and
+`fix ave/time` files (vector mode: blocks of rows; scalar mode: one row per step).
+
+Every reader takes a path (str or Path; '.gz' is read through gzip) or the text itself
+(any string containing a newline).
+"""
+import gzip
+import re
+from pathlib import Path
+
+import numpy as np
+
+_NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^[-+]?(nan|inf)$", re.IGNORECASE)
+
+
+def _text(source):
+    if isinstance(source, str) and "\n" in source:
+        return source
+    path = Path(source)
+    if path.suffix == ".gz":
+        with gzip.open(path, "rt") as fh:
+            return fh.read()
+    return path.read_text()
+
+
+def _numeric(tokens):
+    return bool(tokens) and all(_NUMBER.match(t) for t in tokens)
+
+
+class ThermoBlock(dict):
+    """One run's thermo output: a dict column name -> numpy array, plus
+    .columns (names in order), .data (2d array), .warnings (lines found inside the block) and
+    .loop_time (seconds from the "Loop time of ..." line, None if the run did not finish)."""
+
+    def __init__(self, columns, rows, warnings=(), loop_time=None):
+        data = np.array(rows, dtype=float).reshape(-1, len(columns))
+        super().__init__((c, data[:, i]) for i, c in enumerate(columns))
+        self.columns, self.data = list(columns), data
+        self.warnings, self.loop_time = list(warnings), loop_time
+
+    def __repr__(self):
+        return f"ThermoBlock({len(self.data)} rows, columns={self.columns})"
+
+
+def read_log(source):
+    """All thermo blocks of a LAMMPS log (one per `run`/`minimize`) as a list of ThermoBlock.
+
+    A block starts at a header line whose first word is "Step" and holds the following rows of
+    numbers with as many fields as the header; WARNING lines inside it are kept aside; it ends
+    at "Loop time of", or at the first other line that is not such a row (e.g. a run that
+    crashed, or a half-written last row)."""
+    lines = _text(source).splitlines()
+    blocks, i = [], 0
+    while i < len(lines):
+        header = lines[i].split()
+        if not header or header[0] != "Step" or any(_NUMBER.match(t) for t in header):
+            i += 1
+            continue
+        rows, warnings, loop_time = [], [], None
+        i += 1
+        while i < len(lines):
+            line = lines[i]
+            tokens = line.split()
+            if line.lstrip().startswith("WARNING"):
+                warnings.append(line.strip())
+            elif len(tokens) == len(header) and _numeric(tokens):
+                rows.append([float(t) for t in tokens])
+            else:
+                if line.startswith("Loop time of"):
+                    loop_time = float(tokens[3])
+                break
+            i += 1
+        blocks.append(ThermoBlock(header, rows, warnings, loop_time))
+    return blocks
+
+
+class Snapshot:
+    """One dump snapshot: .timestep, .natoms, .box (3 x 2 array of lo, hi; for a triclinic box
+    3 x 3 with the tilt factors in the last column, as LAMMPS writes it), .boundary (e.g.
+    "pp pp pp"), and the per-atom columns, sorted by id if there is an id column, by name:
+    snap["x"], or snap.columns (dict)."""
+
+    def __init__(self, timestep, box, boundary, columns):
+        self.timestep, self.box, self.boundary, self.columns = timestep, box, boundary, columns
+        self.natoms = len(next(iter(columns.values()))) if columns else 0
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def __contains__(self, name):
+        return name in self.columns
+
+    def __repr__(self):
+        return f"Snapshot(timestep={self.timestep}, natoms={self.natoms}, columns={list(self.columns)})"
+
+
+def read_dump(source):
+    """All snapshots of a text dump (`dump custom` / `dump atom`) as a list of Snapshot.
+    Columns named id, type, mol, proc, procp1 become integer arrays, the rest float."""
+    lines = _text(source).splitlines()
+    snaps, i = [], 0
+    timestep, natoms, box, boundary = None, 0, None, ""
+    while i < len(lines):
+        line = lines[i].strip()
+        if line == "ITEM: TIMESTEP":
+            timestep = int(lines[i + 1].split()[0])
+            i += 2
+        elif line == "ITEM: NUMBER OF ATOMS":
+            natoms = int(lines[i + 1])
+            i += 2
+        elif line.startswith("ITEM: BOX BOUNDS"):
+            words = line.split()[3:]
+            boundary = " ".join(w for w in words if w not in ("xy", "xz", "yz", "abc", "origin"))
+            box = np.array([[float(t) for t in lines[i + j].split()] for j in (1, 2, 3)])
+            i += 4
+        elif line.startswith("ITEM: ATOMS"):
+            names = line.split()[2:]
+            body = " ".join(lines[i + 1:i + 1 + natoms]).split()
+            data = np.array(body, dtype=float).reshape(natoms, len(names))
+            if "id" in names:
+                data = data[np.argsort(data[:, names.index("id")], kind="stable")]
+            cols = {}
+            for j, name in enumerate(names):
+                cols[name] = data[:, j].astype(int) if name in ("id", "type", "mol", "proc", "procp1") \
+                    else data[:, j]
+            snaps.append(Snapshot(timestep, box, boundary, cols))
+            i += 1 + natoms
+        else:
+            i += 1
+    return snaps
+
+
+class AveTimeBlocks(list):
+    """`fix ave/time` vector-mode output: a list of (step, 2d array) with .columns, the names
+    from the "# Row ..." header line (the first column is the row index)."""
+
+    def __init__(self, blocks, columns):
+        super().__init__(blocks)
+        self.columns = columns
+
+
+def _comment_headers(lines):
+    return [ln[1:].split() for ln in lines if ln.startswith("#")]
+
+
+def read_ave_time(source):
+    """Vector-mode `fix ave/time` output (also `fix ave/chunk`, whose block lines carry a third
+    number): lines "step nrows [...]" each followed by nrows rows.  Returns AveTimeBlocks, a
+    list of (step, array of shape (nrows, ncols))."""
+    lines = _text(source).splitlines()
+    headers = _comment_headers(lines)
+    columns = headers[-1] if headers else []
+    body = [ln.split() for ln in lines if ln.strip() and not ln.startswith("#")]
+    blocks, i = [], 0
+    while i < len(body):
+        step, nrows = int(body[i][0]), int(body[i][1])
+        rows = body[i + 1:i + 1 + nrows]
+        if len(rows) < nrows:  # a file cut short while being written
+            break
+        blocks.append((step, np.array(rows, dtype=float)))
+        i += 1 + nrows
+    return AveTimeBlocks(blocks, columns)
+
+
+def read_ave_time_scalar(source):
+    """Scalar-mode `fix ave/time` output ("# TimeStep c_a v_b ..." then one row per step) as a
+    dict column name -> numpy array."""
+    lines = _text(source).splitlines()
+    names = _comment_headers(lines)[-1]
+    rows = [ln.split() for ln in lines if ln.strip() and not ln.startswith("#")]
+    rows = [r for r in rows if len(r) == len(names)]
+    data = np.array(rows, dtype=float).reshape(-1, len(names))
+    return {n: data[:, j] for j, n in enumerate(names)}

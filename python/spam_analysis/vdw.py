@@ -1,0 +1,191 @@
+"""Two-dimensional van der Waals fluid in the paper's per-mass reduced units.
+
+Nugent & Posch, Phys. Rev. E 62, 4968 (2000), Eqs. (12), (13), (16), (17), (19).
+All quantities are per unit mass: k = k_B/m, a = a_vdW/m^2, b = b_vdW/m, and the defaults
+a = 2, b = 1/2, k = 1 are the paper's (m = 1).
+
+    p(rho, T) = rho k T / (1 - b rho) - a rho^2                          (Eq. 12)
+    u(rho, T) = k T - a rho                                              (Eq. 13)
+    f(rho, T) = k T (1 - ln T) - k T ln(1/rho - b) - a rho   (Helmholtz free energy per mass)
+    g(rho, T) = f + p / rho                                  (chemical potential per mass)
+
+f is fixed (up to a constant times T) by p = rho^2 df/drho and u = f - T df/dT.
+"""
+import math
+from collections import namedtuple
+
+import numpy as np
+from scipy.optimize import brentq
+
+A, B, K = 2.0, 0.5, 1.0
+
+Coexistence = namedtuple("Coexistence", "rho_gas rho_liquid p_sat")
+CriticalPoint = namedtuple("CriticalPoint", "T rho p")
+
+
+# --- equations of state ------------------------------------------------------------------------
+
+def pressure(rho, T, a=A, b=B, k=K):
+    """Eq. (12), p = rho k T / (1 - b rho) - a rho^2 (written so that tiny rho keeps its digits)."""
+    rho = np.asarray(rho, dtype=float)
+    return rho * (k * T / (1.0 - b * rho) - a * rho)
+
+
+def dp_drho(rho, T, a=A, b=B, k=K):
+    return k * T / (1.0 - b * np.asarray(rho, float)) ** 2 - 2.0 * a * np.asarray(rho, float)
+
+
+def d2p_drho2(rho, T, a=A, b=B, k=K):
+    return 2.0 * b * k * T / (1.0 - b * np.asarray(rho, float)) ** 3 - 2.0 * a
+
+
+def internal_energy(rho, T, a=A, k=K):
+    """Eq. (13), internal energy per mass u = k T - a rho."""
+    return k * T - a * np.asarray(rho, float)
+
+
+def helmholtz(rho, T, a=A, b=B, k=K):
+    """Helmholtz free energy per mass, f = kT(1 - ln T) - kT ln(1/rho - b) - a rho."""
+    rho = np.asarray(rho, float)
+    return k * T * (1.0 - np.log(T)) - k * T * (np.log1p(-b * rho) - np.log(rho)) - a * rho
+
+
+def chemical_potential(rho, T, a=A, b=B, k=K):
+    """Chemical potential (Gibbs free energy) per mass, g = f + p/rho."""
+    rho = np.asarray(rho, float)
+    return helmholtz(rho, T, a, b, k) + k * T / (1.0 - b * rho) - a * rho
+
+
+# --- critical point and spinodals --------------------------------------------------------------
+
+def spinodal_temperature(rho, a=A, b=B, k=K):
+    """The temperature at which dp/drho = 0 at density rho: k T = 2 a rho (1 - b rho)^2."""
+    rho = np.asarray(rho, float)
+    return 2.0 * a * rho * (1.0 - b * rho) ** 2 / k
+
+
+def critical_point(a=A, b=B, k=K):
+    """The critical point (T_c, rho_c, p_c), found numerically: along the spinodal dp/drho = 0,
+    the density where also d2p/drho2 = 0.  Closed forms: 8a/(27bk), 1/(3b), a/(27b^2)."""
+    def curvature_on_spinodal(rho):
+        return d2p_drho2(rho, spinodal_temperature(rho, a, b, k), a, b, k)
+    eps = 1e-9
+    rho_c = brentq(curvature_on_spinodal, eps / b, (1.0 - eps) / b, xtol=1e-15, rtol=1e-15)
+    T_c = float(spinodal_temperature(rho_c, a, b, k))
+    return CriticalPoint(T_c, rho_c, float(pressure(rho_c, T_c, a, b, k)))
+
+
+def critical_point_closed_form(a=A, b=B, k=K):
+    return CriticalPoint(8.0 * a / (27.0 * b * k), 1.0 / (3.0 * b), a / (27.0 * b * b))
+
+
+def spinodal(T, a=A, b=B, k=K):
+    """The two spinodal densities (rho_1 < rho_c < rho_2) at T < T_c, where dp/drho = 0."""
+    T_c, rho_c, _ = critical_point_closed_form(a, b, k)
+    if not 0.0 < T < T_c:
+        raise ValueError(f"spinodal needs 0 < T < T_c = {T_c}, got {T}")
+
+    def f(rho):
+        return spinodal_temperature(rho, a, b, k) - T
+    rho_1 = brentq(f, 0.0, rho_c, xtol=1e-300, rtol=1e-14)
+    rho_2 = brentq(f, rho_c, 1.0 / b, xtol=1e-300, rtol=1e-14)
+    return rho_1, rho_2
+
+
+def spinodal_curve(Ts, a=A, b=B, k=K):
+    """Arrays (rho_1, rho_2) of the spinodal densities at each temperature in Ts."""
+    pairs = np.array([spinodal(T, a, b, k) for T in np.atleast_1d(Ts)])
+    return pairs[:, 0], pairs[:, 1]
+
+
+# --- Maxwell construction ------------------------------------------------------------------------
+
+def _gas_density(p, T, rho_1, a, b, k):
+    """The gas-branch (0 < rho <= rho_1) density at pressure p > 0, solved in ln(rho)."""
+    if p >= pressure(rho_1, T, a, b, k):
+        return rho_1
+    # on this branch p <= 1.5 rho k T, so rho = p/(3kT) has a pressure below p
+    s = brentq(lambda s: math.log(pressure(math.exp(s), T, a, b, k)) - math.log(p),
+               math.log(p / (3.0 * k * T)), math.log(rho_1), xtol=1e-15, rtol=1e-15)
+    return math.exp(s)
+
+
+def _liquid_density(p, T, rho_2, a, b, k):
+    """The liquid-branch (rho_2 <= rho < 1/b) density at pressure p."""
+    if p <= pressure(rho_2, T, a, b, k):
+        return rho_2
+    x = 1.0 - b * rho_2  # 1 - b rho, shrunk until the pressure exceeds p
+    while pressure((1.0 - x) / b, T, a, b, k) <= p:
+        x *= 0.5
+    return brentq(lambda r: pressure(r, T, a, b, k) - p, rho_2, (1.0 - x) / b,
+                  xtol=1e-300, rtol=1e-15)
+
+
+def coexistence(T, a=A, b=B, k=K):
+    """Coexisting vapour and liquid at T < T_c by Maxwell's rule: equal pressure and equal
+    chemical potential (equivalently, equal areas of the p(1/rho) loop above and below p_sat).
+
+    Solved as one equation in ln p between the spinodal pressures, each branch density solved
+    separately, so that it works from very low T (vapour densities ~1e-30 at T = 0.05) up to
+    1 - T/T_c ~ 1e-6.  Returns Coexistence(rho_gas, rho_liquid, p_sat)."""
+    rho_1, rho_2 = spinodal(T, a, b, k)
+    p_hi = float(pressure(rho_1, T, a, b, k))
+    p_lo = float(pressure(rho_2, T, a, b, k))
+    ln_lo = math.log(p_lo) if p_lo > 0.0 else -700.0
+
+    def dg(ln_p):  # g_liquid - g_gas: > 0 below p_sat, < 0 above
+        p = math.exp(ln_p)
+        return float(chemical_potential(_liquid_density(p, T, rho_2, a, b, k), T, a, b, k)
+                     - chemical_potential(_gas_density(p, T, rho_1, a, b, k), T, a, b, k))
+    ln_p = brentq(dg, ln_lo, math.log(p_hi), xtol=1e-14, rtol=1e-15)
+    p = math.exp(ln_p)
+    return Coexistence(_gas_density(p, T, rho_1, a, b, k), _liquid_density(p, T, rho_2, a, b, k), p)
+
+
+def coexistence_curve(Ts, a=A, b=B, k=K):
+    """Coexistence(rho_gas, rho_liquid, p_sat) with one array entry per temperature in Ts."""
+    rows = np.array([coexistence(T, a, b, k) for T in np.atleast_1d(Ts)])
+    return Coexistence(rows[:, 0], rows[:, 1], rows[:, 2])
+
+
+# --- surface tension ---------------------------------------------------------------------------
+
+def gamma_laplace(p_liquid, p_gas, R):
+    """Laplace relation in 2d, Eq. (16): gamma = (p_l - p_g) R."""
+    return (p_liquid - p_gas) * R
+
+
+def rayleigh_period(R, rho, gamma):
+    """Rayleigh's period of the n = 2 shape oscillation of a 2d drop, Eq. (19):
+    tau = 2 pi sqrt(R^3 rho / (6 gamma))."""
+    return 2.0 * np.pi * np.sqrt(R ** 3 * rho / (6.0 * gamma))
+
+
+def gamma_tau(tau, R, rho):
+    """Surface tension from the oscillation period, Eq. (19) inverted:
+    gamma = 4 pi^2 R^3 rho / (6 tau^2)."""
+    return 4.0 * np.pi ** 2 * R ** 3 * rho / (6.0 * tau ** 2)
+
+
+def equimolar_radius(r, rho, rho_liquid=None, rho_gas=None):
+    """Equimolar radius of a radial density profile, first equality of Eq. (17):
+    R^2 = 2/(rho_l - rho_g) * int_0^inf (rho(r) - rho_g) r dr.
+
+    r must be increasing and reach the vapour; rho_liquid and rho_gas default to rho[0] and
+    rho[-1] (the paper's rho(0) and rho(inf)).  The trapezoid rule runs from r = 0: if r[0] > 0,
+    the point r = 0 (where the integrand r (rho - rho_g) vanishes) is added, which makes the
+    innermost interval exact for a flat core.  Beyond r[-1], rho = rho_gas is assumed."""
+    r = np.asarray(r, float)
+    rho = np.asarray(rho, float)
+    if r.ndim != 1 or r.shape != rho.shape or r.size < 2:
+        raise ValueError("r and rho must be 1d arrays of the same length >= 2")
+    if np.any(np.diff(r) <= 0) or r[0] < 0:
+        raise ValueError("r must be non-negative and strictly increasing")
+    rho_l = rho[0] if rho_liquid is None else rho_liquid
+    rho_g = rho[-1] if rho_gas is None else rho_gas
+    integrand = (rho - rho_g) * r
+    if r[0] > 0:
+        r = np.concatenate(([0.0], r))
+        integrand = np.concatenate(([0.0], integrand))
+    integral = np.sum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(r))
+    return float(np.sqrt(2.0 * integral / (rho_l - rho_g)))
