@@ -1,0 +1,512 @@
+"""python/spam_analysis: the vdW theory, LAMMPS readers, fits, figures and the paper table.
+
+Pure Python (no LAMMPS).  The vdW tests check physics with independent numerics: the critical
+point from finite differences of p(rho), the Maxwell construction by direct integration of the
+loop, the mean-field limits near T_c (including the 2/5 slope of the rectilinear diameter) and
+at low T; equimolar radii of profiles whose answer is known in closed form.
+"""
+import gzip
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+from scipy.optimize import brentq
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+
+from spam_analysis import fits, lammpsio, report, vdw  # noqa: E402
+
+TC, RHOC, PC = 32 / 27, 2 / 3, 8 / 27
+
+
+# --- vdW theory ----------------------------------------------------------------------------------
+
+def fd1(f, x, h):
+    return (f(x + h) - f(x - h)) / (2 * h)
+
+
+def fd2(f, x, h):
+    return (f(x + h) - 2 * f(x) + f(x - h)) / h ** 2
+
+
+@pytest.mark.parametrize("a,b,k", [(2.0, 0.5, 1.0), (1.0, 1.0, 2.0), (3.0, 0.25, 0.5)])
+def test_critical_point_from_eos_derivatives(a, b, k):
+    cp = vdw.critical_point(a, b, k)
+    closed = (8 * a / (27 * b * k), 1 / (3 * b), a / (27 * b * b))
+    np.testing.assert_allclose(cp, closed, rtol=1e-12)
+    p = lambda rho: vdw.pressure(rho, cp.T, a, b, k)  # noqa: E731
+    scale = cp.p / cp.rho
+    assert abs(fd1(p, cp.rho, 1e-4 * cp.rho)) < 1e-7 * scale
+    assert abs(fd2(p, cp.rho, 1e-3 * cp.rho)) < 1e-5 * scale / cp.rho
+    assert abs(p(cp.rho) - cp.p) < 1e-14 * cp.p
+    rho = np.linspace(0.01, 0.99, 2000) / b  # a loop (dp/drho < 0) only below T_c
+    assert np.all(np.diff(vdw.pressure(rho, 1.001 * cp.T, a, b, k)) > 0)
+    assert np.any(np.diff(vdw.pressure(rho, 0.999 * cp.T, a, b, k)) < 0)
+
+
+def test_paper_critical_point():
+    np.testing.assert_allclose(vdw.critical_point(), (TC, RHOC, PC), rtol=1e-12)
+    assert round(vdw.critical_point().T, 2) == 1.19  # Fig. 1 caption
+
+
+@pytest.mark.parametrize("rho,T", [(1e-3, 0.5), (0.3, 0.9), (1.2, 0.54), (1.8, 1.3)])
+def test_free_energy_is_consistent_with_eqs_12_13(rho, T):
+    f = lambda r, t: float(vdw.helmholtz(r, t))  # noqa: E731
+    # p = rho^2 df/drho (Eq. 12), u = f - T df/dT (Eq. 13), g = f + p/rho, dg/drho = (dp/drho)/rho
+    p = rho ** 2 * fd1(lambda r: f(r, T), rho, 1e-6 * rho)
+    assert p == pytest.approx(float(vdw.pressure(rho, T)), rel=1e-7, abs=1e-10)
+    u = f(rho, T) - T * fd1(lambda t: f(rho, t), T, 1e-6)
+    assert u == pytest.approx(float(vdw.internal_energy(rho, T)), rel=1e-7, abs=1e-10)
+    g = lambda r: float(vdw.chemical_potential(r, T))  # noqa: E731
+    assert g(rho) == pytest.approx(f(rho, T) + float(vdw.pressure(rho, T)) / rho, rel=1e-13)
+    assert fd1(g, rho, 1e-6 * rho) == pytest.approx(float(vdw.dp_drho(rho, T)) / rho, rel=1e-6)
+
+
+@pytest.mark.parametrize("T", [0.2, 0.3, 0.54, 0.6, 0.8, 0.91, 1.0, 1.15])
+def test_maxwell_equal_pressure_and_chemical_potential(T):
+    rho_g, rho_l, p_sat = vdw.coexistence(T)
+    rho_1, rho_2 = vdw.spinodal(T)
+    assert 0 < rho_g < rho_1 < RHOC < rho_2 < rho_l < 2.0
+    assert vdw.pressure(rho_g, T) == pytest.approx(p_sat, rel=1e-10)
+    assert vdw.pressure(rho_l, T) == pytest.approx(p_sat, rel=1e-7, abs=1e-13)
+    assert vdw.chemical_potential(rho_l, T) == pytest.approx(vdw.chemical_potential(rho_g, T), abs=1e-12)
+    # the spinodals are where the isotherm is flat (finite differences of p only)
+    for r in (rho_1, rho_2):
+        assert abs(fd1(lambda x: vdw.pressure(x, T), r, 1e-6)) < 1e-8
+
+
+@pytest.mark.parametrize("T", [0.3, 0.54, 0.8, 1.1])
+def test_maxwell_equal_areas_by_direct_integration(T):
+    """int_{v_l}^{v_g} (p(v) - p_sat) dv = 0 in the p-v plane (v = 1/rho), integrated in ln v
+    with the loop's extrema as break points; a 1 % wrong p_sat leaves a clear net area."""
+    rho_g, rho_l, p_sat = vdw.coexistence(T)
+    rho_1, rho_2 = vdw.spinodal(T)
+    rho_mid = brentq(lambda r: vdw.pressure(r, T) - p_sat, rho_1, rho_2)  # the loop's middle crossing
+    breaks = sorted(math.log(1 / r) for r in (rho_1, rho_mid, rho_2))
+
+    def area(p0, absolute=False, epsabs=0.0):
+        def f(s):
+            d = (vdw.pressure(math.exp(-s), T) - p0) * math.exp(s)
+            return abs(d) if absolute else d
+        return quad(f, math.log(1 / rho_l), math.log(1 / rho_g), points=breaks, limit=200,
+                    epsabs=epsabs, epsrel=1e-10)[0]
+    scale = area(p_sat, absolute=True)
+    assert abs(area(p_sat, epsabs=1e-12 * scale)) < 1e-9 * scale
+    assert abs(area(1.01 * p_sat, epsabs=1e-12 * scale)) > 1e-4 * scale
+
+
+@pytest.mark.parametrize("eps", [1e-3, 1e-4, 1e-5])
+def test_coexistence_near_critical_point_is_mean_field(eps):
+    """Near T_c: rho_l - rho_g = 4 rho_c sqrt(1 - T/T_c) (1 + O(eps)), the rectilinear diameter
+    (rho_l + rho_g)/2 = rho_c (1 + (2/5) eps), and p_sat = p_c - (4 p_c/T_c)(T_c - T)."""
+    c = vdw.coexistence(TC * (1 - eps))
+    assert (c.rho_liquid - c.rho_gas) / (4 * RHOC * math.sqrt(eps)) == pytest.approx(1, abs=0.5 * eps)
+    assert ((c.rho_liquid + c.rho_gas) / (2 * RHOC) - 1) / eps == pytest.approx(0.4, abs=0.05 + 3 * eps)
+    assert (PC - c.p_sat) / (4 * PC * eps) == pytest.approx(1, abs=2 * eps)
+
+
+@pytest.mark.parametrize("T", [0.05, 0.1, 0.2])
+def test_coexistence_at_low_temperature(T):
+    """At low T the vapour is an ideal gas of tiny density and the liquid sits at the upper
+    root of p = 0, k T = a rho (1 - b rho)."""
+    rho_g, rho_l, p_sat = vdw.coexistence(T)
+    assert 0 < rho_g < 1e-6
+    assert p_sat == pytest.approx(rho_g * T, rel=2 * rho_g)  # p = rho k T (1 + O(rho))
+    rho_zero = (1 + math.sqrt(1 - 4 * 0.5 * T / 2.0)) / (2 * 0.5)
+    assert abs(rho_l - rho_zero) < 2 * p_sat / float(vdw.dp_drho(rho_zero, T)) + 1e-13
+    assert vdw.chemical_potential(rho_l, T) == pytest.approx(vdw.chemical_potential(rho_g, T), abs=1e-12)
+
+
+def test_coexistence_curve_and_errors():
+    Ts = np.linspace(0.2, 1.18, 30)
+    c = vdw.coexistence_curve(Ts)
+    assert c.rho_gas.shape == Ts.shape
+    assert np.all(np.diff(c.rho_liquid) < 0) and np.all(np.diff(c.rho_gas) > 0)
+    assert np.all(np.diff(c.p_sat) > 0)
+    np.testing.assert_allclose(c.rho_liquid[7], vdw.coexistence(Ts[7]).rho_liquid, rtol=1e-14)
+    s1, s2 = vdw.spinodal_curve(Ts)
+    assert np.all(c.rho_gas < s1) and np.all(s2 < c.rho_liquid)
+    for T in (TC, 1.3, 0.0):
+        with pytest.raises(ValueError):
+            vdw.coexistence(T)
+
+
+def test_laplace_and_rayleigh():
+    assert vdw.gamma_laplace(0.19, 0.0, 22.2) == pytest.approx(4.218)
+    for R, rho, g in [(22.2, 1.69, 4.2), (10.0, 1.0, 0.5)]:
+        tau = vdw.rayleigh_period(R, rho, g)
+        assert vdw.gamma_tau(tau, R, rho) == pytest.approx(g, rel=1e-14)
+        # omega^2 = 6 gamma / (rho R^3), the n = 2 mode of Rayleigh's n (n^2 - 1) gamma / (rho R^3)
+        assert (2 * np.pi / tau) ** 2 == pytest.approx(2 * (4 - 1) * g / (rho * R ** 3), rel=1e-14)
+    assert vdw.rayleigh_period(22.2, 1.69, 4.2 * 4) == pytest.approx(vdw.rayleigh_period(22.2, 1.69, 4.2) / 2)
+
+
+def test_equimolar_radius_of_a_step():
+    rho_l, rho_g, R0 = 1.7, 0.05, 20.0
+    r = (np.arange(600) + 0.5) * 0.1  # bin centres, the step half-way between two of them
+    rho = np.where(r < R0, rho_l, rho_g)
+    assert vdw.equimolar_radius(r, rho) == pytest.approx(R0, abs=1e-4)
+    # a profile that starts at r = 3: the flat core inside must still be counted
+    r3 = 3.0 + np.arange(0, 5000) * 0.01 + 0.005
+    assert vdw.equimolar_radius(r3, np.where(r3 < R0, rho_l, rho_g)) == pytest.approx(R0, abs=1e-4)
+    r0 = np.concatenate(([0.0], r))
+    assert vdw.equimolar_radius(r0, np.where(r0 < R0, rho_l, rho_g)) == pytest.approx(R0, abs=1e-4)
+    # explicit rho_l, rho_g: a noisy centre value does not matter
+    noisy = rho.copy()
+    noisy[0] = 1.9
+    assert vdw.equimolar_radius(r, noisy, rho_liquid=rho_l, rho_gas=rho_g) == pytest.approx(R0, abs=2e-4)
+    with pytest.raises(ValueError):
+        vdw.equimolar_radius(r[::-1], rho)
+
+
+def test_equimolar_radius_of_a_tanh_profile():
+    """rho_g + (rho_l - rho_g)/2 (1 - tanh((r - R0)/w)): in 2d the equimolar radius is not R0
+    but sqrt(R0^2 + pi^2 w^2 / 12) (Sommerfeld), the equimolar line of a curved interface lying
+    outside its midpoint."""
+    R0, rho_l, rho_g = 20.0, 1.69, 0.01
+    r = np.linspace(0, 60, 6001)
+    for w in (0.5, 2.0, 4.0):
+        rho = rho_g + 0.5 * (rho_l - rho_g) * (1 - np.tanh((r - R0) / w))
+        R = vdw.equimolar_radius(r, rho, rho_liquid=rho_l, rho_gas=rho_g)
+        assert R == pytest.approx(math.sqrt(R0 ** 2 + np.pi ** 2 * w ** 2 / 12), abs=2e-5)
+        assert R > R0
+
+
+def lucy(r, h):
+    q = np.clip(r / h, 0, 1)
+    return 5 / (np.pi * h * h) * (1 + 3 * q) * (1 - q) ** 3
+
+
+def test_equimolar_radius_of_a_kernel_smoothed_disk():
+    """A uniform disk of radius R0 smoothed with Lucy's 2d kernel (range H = 10, as the SPAM
+    density profile of Fig. 3): smoothing conserves mass and leaves the centre at rho_l, so
+    the equimolar radius is exactly R0."""
+    R0, H, rho_l, rho_g = 22.0, 10.0, 1.69, 0.02
+    s = np.linspace(0, H, 801)  # kernel radius
+    r = np.linspace(0, 45, 901)[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cosmax = (R0 ** 2 - r ** 2 - s ** 2) / (2 * r * s)
+    inside = np.where(r ** 2 + s ** 2 < R0 ** 2, 2 * np.pi, 0.0)  # r = 0 or s = 0
+    angle = np.where((r > 0) & (s > 0), 2 * np.arccos(np.clip(-cosmax, -1, 1)), inside)
+    frac = np.trapz(lucy(s, H) * s * angle, s, axis=1)
+    assert frac[0] == pytest.approx(1, abs=1e-5) and frac[-1] == 0
+    rho = rho_g + (rho_l - rho_g) * frac
+    assert vdw.equimolar_radius(r[:, 0], rho) == pytest.approx(R0, abs=1e-3)
+
+
+# --- LAMMPS readers ------------------------------------------------------------------------------
+
+LOG = """LAMMPS (4 Feb 2025)
+OMP_NUM_THREADS environment is not set. Defaulting to 1 thread. (src/src/comm.cpp:99)
+  using 1 OpenMP thread(s) per MPI task
+units           lj
+dimension       2
+atom_style      sph
+Created orthogonal box = (0 0 -0.5) to (50 50 0.5)
+  1 by 1 by 1 MPI processor grid
+Created 2500 atoms
+pair_style      spam/vdw h 5.0 H 10.0
+thermo_style    custom step time f_int[1] f_int[5]
+thermo          100
+run             200
+Neighbor list info ...
+  update: every = 1 steps, delay = 0 steps, check = yes
+  master list distance cutoff = 11
+Per MPI rank memory allocation (min/avg/max) = 6.805 | 6.805 | 6.805 Mbytes
+   Step          Time         f_int[1]       f_int[5]
+         0               0              0           0.54
+       100               5      16.770878     0.62952636
+WARNING: Communication cutoff adjusted to 11 (src/src/comm.cpp:739)
+       200              10      27.323412     0.55698095
+Loop time of 12.5 on 1 procs for 200 steps with 2500 atoms
+
+Performance: 81153.380 tau/day, 18.786 timesteps/s, 46.964 katom-step/s
+Total # of neighbors = 1207208
+Neighbor list builds = 34
+run             100 post no
+Per MPI rank memory allocation (min/avg/max) = 6.805 | 6.805 | 6.805 Mbytes
+   Step          Time         f_int[1]       f_int[5]
+       200              10      27.323412     0.55698095
+       300              15      -nan          1.2e+00
+Loop time of 6.25 on 1 procs for 100 steps with 2500 atoms
+
+run 100
+   Step          Time         f_int[1]       f_int[5]
+       300              15      29.501027     0.62257763
+       400              20      23.25
+"""
+
+
+def test_read_log_blocks_warnings_and_truncation(tmp_path):
+    blocks = lammpsio.read_log(LOG)
+    assert len(blocks) == 3
+    b0, b1, b2 = blocks
+    assert b0.columns == ["Step", "Time", "f_int[1]", "f_int[5]"]
+    np.testing.assert_array_equal(b0["Step"], [0, 100, 200])
+    np.testing.assert_allclose(b0["f_int[5]"], [0.54, 0.62952636, 0.55698095])
+    assert b0.warnings == ["WARNING: Communication cutoff adjusted to 11 (src/src/comm.cpp:739)"]
+    assert b0.loop_time == 12.5 and b1.loop_time == 6.25 and b2.loop_time is None
+    assert np.isnan(b1["f_int[1]"][1]) and b1["f_int[5]"][1] == 1.2
+    assert len(b2["Step"]) == 1  # a half-written last row is dropped
+    assert b0.data.shape == (3, 4)
+    path = tmp_path / "log.lammps.gz"
+    with gzip.open(path, "wt") as fh:
+        fh.write(LOG)
+    np.testing.assert_array_equal(lammpsio.read_log(path)[1].data, b1.data)
+
+
+def test_read_log_matches_the_repository_reference_log():
+    from conftest import REPO, thermo_table
+    log = sorted((REPO / "examples" / "drop").glob("log.*.drop.g++.1"))[0]
+    cols, data = thermo_table(log.read_text())[-1]
+    block = lammpsio.read_log(log)[-1]
+    assert block.columns == cols
+    np.testing.assert_array_equal(block.data, data)
+
+
+DUMP = """ITEM: TIMESTEP
+100
+ITEM: NUMBER OF ATOMS
+3
+ITEM: BOX BOUNDS pp pp pp
+0.0000000000000000e+00 5.0000000000000000e+01
+0.0000000000000000e+00 5.0000000000000000e+01
+-5.0000000000000000e-01 5.0000000000000000e-01
+ITEM: ATOMS id type x y c_spam[1] c_spam[2]
+3 1 30.5 20.0 1.61 0.91
+1 1 10.5 20.0 1.65 0.90
+2 1 20.5 21.0 0.12 0.93
+ITEM: TIMESTEP
+200
+ITEM: NUMBER OF ATOMS
+2
+ITEM: BOX BOUNDS xy xz yz ss ss pp
+-1.0 51.0 0.5
+0.0 50.0 0.0
+-0.5 0.5 0.0
+ITEM: ATOMS id type x y c_spam[1] c_spam[2]
+2 1 20.7 21.1 0.13 0.94
+1 1 10.6 20.1 1.66 0.91
+"""
+
+
+def test_read_dump_sorts_by_id(tmp_path):
+    (tmp_path / "dump.drop").write_text(DUMP)
+    snaps = lammpsio.read_dump(tmp_path / "dump.drop")
+    assert [s.timestep for s in snaps] == [100, 200]
+    s0, s1 = snaps
+    assert s0.natoms == 3 and s1.natoms == 2
+    np.testing.assert_array_equal(s0["id"], [1, 2, 3])
+    assert s0["id"].dtype.kind == "i"
+    np.testing.assert_allclose(s0["x"], [10.5, 20.5, 30.5])
+    np.testing.assert_allclose(s0["c_spam[1]"], [1.65, 0.12, 1.61])  # rows move with their id
+    np.testing.assert_allclose(s0.box, [[0, 50], [0, 50], [-0.5, 0.5]])
+    assert s0.boundary == "pp pp pp" and s1.boundary == "ss ss pp"
+    assert s1.box.shape == (3, 3) and s1.box[0, 2] == 0.5
+    np.testing.assert_allclose(s1["c_spam[2]"], [0.91, 0.94])
+    assert "y" in s1 and "vx" not in s1
+
+
+AVE_VECTOR = """# Time-averaged data for fix prof
+# TimeStep Number-of-rows
+# Row c_rad[1] c_rad[2]
+1000 3
+1 0.5 1.69
+2 1.5 1.68
+3 2.5 0.02
+2000 3
+1 0.5 1.70
+2 1.5 1.67
+3 2.5 0.03
+3000 3
+1 0.5 1.71
+"""
+
+AVE_CHUNK = """# Chunk-averaged data for fix ring and group all
+# Timestep Number-of-chunks Total-count
+# Chunk Coord1 Ncount density/mass
+500 2 2500
+  1 0.5 10 1.69
+  2 1.5 30 1.68
+"""
+
+AVE_SCALAR = """# Time-averaged data for fix ext
+# TimeStep v_xext v_yext
+0 40.1 55.2
+100 41.0 54.0
+200 42.5 52.1
+"""
+
+
+def test_read_ave_time():
+    blocks = lammpsio.read_ave_time(AVE_VECTOR)
+    assert blocks.columns == ["Row", "c_rad[1]", "c_rad[2]"]
+    assert [s for s, _ in blocks] == [1000, 2000]  # the unfinished third block is dropped
+    np.testing.assert_allclose(blocks[1][1], [[1, 0.5, 1.70], [2, 1.5, 1.67], [3, 2.5, 0.03]])
+    chunk = lammpsio.read_ave_time(AVE_CHUNK)
+    assert chunk.columns[-1] == "density/mass" and chunk[0][0] == 500
+    np.testing.assert_allclose(chunk[0][1][:, 3], [1.69, 1.68])
+    scalar = lammpsio.read_ave_time_scalar(AVE_SCALAR)
+    np.testing.assert_array_equal(scalar["TimeStep"], [0, 100, 200])
+    np.testing.assert_allclose(scalar["v_yext"], [55.2, 54.0, 52.1])
+
+
+# --- fits ----------------------------------------------------------------------------------------
+
+def test_damped_cosine_fit_recovers_parameters():
+    rng = np.random.default_rng(7)
+    t = np.arange(0, 700, 1.0)
+    true = dict(c=25.0, A=3.0, t_d=300.0, tau=168.0, phi=0.7)
+    x = fits.damped_cosine(t, **true) + rng.normal(0, 0.1, t.size)
+    f = fits.fit_damped_cosine(t, x)
+    for name in true:
+        assert abs(getattr(f, name) - true[name]) < 4 * f.err[name], name
+    assert f.tau == pytest.approx(168, rel=3e-3) and f.t_d == pytest.approx(300, rel=0.05)
+    assert f.rms == pytest.approx(0.1, rel=0.1)
+    np.testing.assert_allclose(f(t), fits.damped_cosine(t, **true), atol=0.05)
+    # strongly damped, negative amplitude (phase shifted by pi), less than 2 periods of data
+    x2 = fits.damped_cosine(t[:300], 1.0, -2.0, 150.0, 168.0, 0.0) + rng.normal(0, 0.02, 300)
+    f2 = fits.fit_damped_cosine(t[:300], x2)
+    assert f2.A > 0 and abs(abs(f2.phi) - np.pi) < 0.05
+    assert f2.tau == pytest.approx(168, rel=0.02) and f2.t_d == pytest.approx(150, rel=0.1)
+
+
+def test_damped_cosine_fit_flags_a_wrong_model():
+    """Two incommensurate modes are no single damped cosine: residuals far above the noise."""
+    rng = np.random.default_rng(3)
+    t = np.arange(0, 700, 1.0)
+    x = np.cos(2 * np.pi * t / 168) + 0.6 * np.cos(2 * np.pi * t / 61) + rng.normal(0, 0.02, t.size)
+    assert fits.fit_damped_cosine(t, x).rms > 10 * 0.02
+
+
+def test_period_of_x_and_y_extents_in_antiphase():
+    rng = np.random.default_rng(11)
+    t = np.arange(0, 600, 0.5)
+    env = 6 * np.exp(-t / 400)
+    x = 44 - env * np.cos(2 * np.pi * t / 168) + rng.normal(0, 0.3, t.size)
+    y = 44 + 1.1 * env * np.cos(2 * np.pi * t / 168) + rng.normal(0, 0.3, t.size)
+    p = fits.fit_period_xy(t, x, y)
+    assert p.fit_x.tau == pytest.approx(168, rel=5e-3) and p.fit_y.tau == pytest.approx(168, rel=5e-3)
+    assert p.tau == pytest.approx(0.5 * (p.fit_x.tau + p.fit_y.tau))
+    assert abs(p.tau - 168) < 4 * p.tau_err
+    assert p.antiphase and p.phase_difference == pytest.approx(np.pi, abs=0.05)
+
+
+def test_exponential_fit_recovers_tau_and_detects_non_exponential_decay():
+    rng = np.random.default_rng(5)
+    t = np.linspace(0, 900, 300)
+    L = 2.0 * np.exp(-t / 300) + rng.normal(0, 0.002, t.size)
+    f = fits.fit_exponential(t, L)
+    assert abs(f.tau - 300) < 4 * f.tau_err and f.tau == pytest.approx(300, rel=0.01)
+    assert f.tau_loglin == pytest.approx(300, rel=0.01) and f.L0 == pytest.approx(2, rel=0.01)
+    assert f.is_exponential() and abs(f.rate_drift) < 0.05
+    # a decay that slows down (algebraic) and one that speeds up (Gaussian)
+    slow = fits.fit_exponential(t, 2.0 / (1 + t / 150) ** 2)
+    fast = fits.fit_exponential(t, 2.0 * np.exp(-(t / 500) ** 2))
+    assert not slow.is_exponential() and slow.rate_drift < -0.5
+    assert not fast.is_exponential() and fast.rate_drift > 0.5
+
+
+def test_inverse_square_fit():
+    h = np.array([5.0, 7.5, 10.0, 12.5, 15.0])
+    exact = fits.fit_inverse_square(h, 107100 / h ** 2)
+    assert exact.c == pytest.approx(107100, rel=1e-12) and exact.exponent == pytest.approx(2, rel=1e-8)
+    rng = np.random.default_rng(2)
+    tau = 107100 / h ** 2 * (1 + rng.normal(0, 0.03, h.size))
+    f = fits.fit_inverse_square(h, tau, tau_err=0.03 * tau)
+    assert abs(f.c - 107100) < 4 * f.c_err and f.c == pytest.approx(107100, rel=0.05)
+    assert abs(f.exponent - 2) < 4 * f.exponent_err
+    np.testing.assert_allclose(f(h), f.c / h ** 2)
+    wrong = fits.fit_inverse_square(h, 2e4 / h * (1 + rng.normal(0, 0.01, h.size)))
+    assert wrong.exponent == pytest.approx(1, abs=0.1)
+    assert abs(wrong.exponent - 2) > 10 * wrong.exponent_err
+    assert np.max(np.abs(wrong.rel_residuals)) > 0.2
+
+
+# --- figures -------------------------------------------------------------------------------------
+
+def _check_png(path):
+    import matplotlib.image
+    path = Path(path)
+    assert path.exists() and path.stat().st_size > 5000
+    img = matplotlib.image.imread(path)
+    assert img.std() > 0.02  # not a blank canvas
+
+
+def test_all_figures(tmp_path):
+    from spam_analysis import figures
+    rng = np.random.default_rng(0)
+    th = rng.uniform(0, 2 * np.pi, 500)
+    rr = 20 * np.sqrt(rng.uniform(0, 1, 500))
+    x, y = 25 + rr * np.cos(th), 25 + rr * np.sin(th)
+    box = ((0, 50), (0, 50))
+    r = np.linspace(0, 35, 200)
+    rho = 0.1 + 0.8 * (1 - np.tanh((r - 20) / 3))
+    t = np.linspace(0, 600, 400)
+    xe = 44 - 5 * np.exp(-t / 400) * np.cos(2 * np.pi * t / 168)
+    ye = 44 + 5 * np.exp(-t / 400) * np.cos(2 * np.pi * t / 168)
+    px = fits.fit_period_xy(t, xe, ye)
+    curves = {n: (t, np.exp(-t / (300 + n / 10))) for n in (100, 400, 2500)}
+    h = np.array([5.0, 10.0, 15.0])
+    paths = [
+        figures.fig1_drop_snapshots(tmp_path / "f1.png", [(x, y, rr / 20)] * 4,
+                                    labels=["T = 0.2", "0.6", "0.87", "1.05"], box=box),
+        figures.fig2_temperature_profile(tmp_path / "f2.png", r, 0.91 + 0.01 * np.sin(r), T_mean=0.91),
+        figures.fig3_density_profile(tmp_path / "f3.png", r, rho, R_equimolar=20.0),
+        figures.fig4_pressure_profile(tmp_path / "f4.png", r, 0.1 - 0.05 * np.sin(r / 3), p_tie=0.0937),
+        figures.fig5_phase_diagram(tmp_path / "f5.png", [0.6, 0.8, 0.91], [1.63, 1.46, 1.34],
+                                   [0.02, 0.07, 0.13]),
+        figures.fig6_surface_tension(tmp_path / "f6.png", [0.54, 0.8, 1.0], [4.2, 2.5, 1.0],
+                                     paper=([0.54], [4.2]), Tc=TC),
+        figures.fig7_oscillation(tmp_path / "f7.png", t, xe, ye, px.fit_x, px.fit_y),
+        figures.fig8_snapshot_sequence(tmp_path / "f8.png", [(x, y * s) for s in (1, 0.8, 0.6)],
+                                       [0, 50, 100], box=box),
+        figures.fig9_decay_vs_N(tmp_path / "f9.png", curves,
+                                fits={n: fits.fit_exponential(*c) for n, c in curves.items()}),
+        figures.fig10_decay_vs_h(tmp_path / "f10.png", {hh: (t, np.exp(-t * hh ** 2 / 1e5)) for hh in h}),
+        figures.fig11_tau_vs_h(tmp_path / "f11.png", h, 1.07e5 / h ** 2, c=1.07e5,
+                               tau_err=0.05 * 1.07e5 / h ** 2, paper_c=1.071e5),
+    ]
+    assert [p.name for p in paths] == [f"f{i}.png" for i in range(1, 12)]
+    for p in paths:
+        _check_png(p)
+
+
+# --- paper table ---------------------------------------------------------------------------------
+
+def test_paper_values_are_consistent():
+    P = {k: v["value"] for k, v in report.PAPER.items()}
+    np.testing.assert_allclose([P["T_c"], P["rho_c"], P["p_c"]], vdw.critical_point(), rtol=1e-12)
+    assert P["sec4_dp"] * P["sec4_R"] == pytest.approx(P["sec4_gamma"], abs=0.05)  # Laplace
+    assert P["sec4_R_mass"] == pytest.approx(21.70, abs=0.01)
+    assert P["appendix_c"] == pytest.approx(P["fig11_c"], rel=0.05)
+    assert 900 * P["appendix_m_900"] == pytest.approx(2500, rel=1e-3)
+    # Eq. (19) with the printed tau, rho and R gives 4.31, not the printed 4.1 (noted in PAPER)
+    assert vdw.gamma_tau(168, 22.2, 1.69) == pytest.approx(4.31, abs=0.005)
+    assert vdw.gamma_tau(168, P["sec4_R_mass"], 1.69) == pytest.approx(4.03, abs=0.005)
+    assert "4.31" in report.PAPER["fig7_gamma_tau"]["note"]
+    assert all(set(v) == {"value", "where", "note"} for v in report.PAPER.values())
+
+
+def test_paper_table():
+    text = report.paper_table([
+        report.row("sec4_gamma", 4.41, "γ (T = 0.54)"),
+        ("τ (Fig. 7)", 168.0, None),
+        report.row("sec4_p_g", 0.001),
+        ("ρ_l", 1.69, float("nan")),
+        ("n", 2, 2),
+    ])
+    lines = text.strip().splitlines()
+    assert lines[0] == "| quantity | paper | this run | deviation | where |"
+    assert lines[1] == "|---|---|---|---|---|"
+    assert lines[2] == "| γ (T = 0.54) | 4.2 | 4.41 | +5.0 % | Sec. IV |"
+    assert lines[3] == "| τ (Fig. 7) | 168 | — | — |  |"
+    assert lines[4] == "| sec4_p_g | 0 | 0.001 | Δ = +0.001 | Sec. IV |"
+    assert lines[5] == "| ρ_l | 1.69 | — | — |  |"
+    assert lines[6] == "| n | 2 | 2 | +0.0 % |  |"
+    assert report.deviation(4.0, 3.0) == pytest.approx(-25.0)
+    plain = report.paper_table([("a", 1.0, 1.1)]).splitlines()
+    assert plain[0] == "| quantity | paper | this run | deviation |" and plain[2].endswith("+10.0 % |")
