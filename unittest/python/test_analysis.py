@@ -407,6 +407,7 @@ def test_exponential_fit_recovers_tau_and_detects_non_exponential_decay():
     slow = fits.fit_exponential(t, 2.0 / (1 + t / 150) ** 2)
     fast = fits.fit_exponential(t, 2.0 * np.exp(-(t / 500) ** 2))
     assert not slow.is_exponential() and slow.rate_drift < -0.5
+    assert f.max_rel_residual < 5 * 0.002 / 2.0 and slow.max_rel_residual > 0.05
     assert not fast.is_exponential() and fast.rate_drift > 0.5
 
 

@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""Break python/spam_analysis on purpose and check that unittest/python/test_analysis.py goes red.
+
+Each mutation edits one place of the package, runs the analysis tests (pure Python, a few
+seconds, no LAMMPS) and restores the file.  A mutation that leaves the tests green is reported
+as SURVIVED and the script exits 1.  Not part of tools/test.sh.
+
+    /usr/bin/python3 tools/mutate_analysis.py          # all mutations
+    /usr/bin/python3 tools/mutate_analysis.py maxwell  # the ones whose name contains "maxwell"
+"""
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+PKG = "python/spam_analysis/"
+VDW, IO, FITS, REPORT = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "report.py"
+TEST = "unittest/python/test_analysis.py"
+
+MUTATIONS = [
+    # name, file, original text, broken text
+    ("EOS: excluded area doubled", VDW, "return rho * (k * T / (1.0 - b * rho) - a * rho)",
+     "return rho * (k * T / (1.0 - 2 * b * rho) - a * rho)"),
+    ("EOS: cohesion halved", VDW, "return rho * (k * T / (1.0 - b * rho) - a * rho)",
+     "return rho * (k * T / (1.0 - b * rho) - 0.5 * a * rho)"),
+    ("free energy: sign of ln rho", VDW, "(np.log1p(-b * rho) - np.log(rho))", "(np.log1p(-b * rho) + np.log(rho))"),
+    ("free energy: thermal part dropped", VDW, "k * T * (1.0 - np.log(T)) - k * T", "- k * T"),
+    ("maxwell: mu with 2a rho", VDW, "+ k * T / (1.0 - b * rho) - a * rho", "+ k * T / (1.0 - b * rho) - 2 * a * rho"),
+    ("maxwell: mu without 1/(1 - b rho)", VDW, "+ k * T / (1.0 - b * rho) - a * rho", "+ k * T - a * rho"),
+    ("maxwell: loose outer tolerance", VDW, "xtol=1e-14, rtol=1e-15)\n    p = math.exp(ln_p)",
+     "xtol=1e-3, rtol=1e-15)\n    p = math.exp(ln_p)"),
+    ("maxwell: gas bracket too high", VDW, "math.log(p / (3.0 * k * T))", "math.log(2 * p / (k * T))"),
+    ("critical point: spinodal temperature a instead of 2a", VDW,
+     "return 2.0 * a * rho * (1.0 - b * rho) ** 2 / k", "return a * rho * (1.0 - b * rho) ** 2 / k"),
+    ("critical point: d2p/drho2 factor 2 dropped", VDW, "return 2.0 * b * k * T / (1.0 - b * np.asarray",
+     "return b * k * T / (1.0 - b * np.asarray"),
+    ("Laplace without R", VDW, "return (p_liquid - p_gas) * R", "return (p_liquid - p_gas) * R / 2"),
+    ("Rayleigh 6 -> 3 in both directions", VDW, "sqrt(R ** 3 * rho / (6.0 * gamma))",
+     "sqrt(R ** 3 * rho / (3.0 * gamma))"),
+    ("Rayleigh inverse 6 -> 3", VDW, "R ** 3 * rho / (6.0 * tau ** 2)", "R ** 3 * rho / (3.0 * tau ** 2)"),
+    ("equimolar: no r = 0 point", VDW, "    if r[0] > 0:\n        r = np.concatenate", "    if False:\n        r = np.concatenate"),
+    ("equimolar: factor 2 dropped", VDW, "np.sqrt(2.0 * integral / (rho_l - rho_g))", "np.sqrt(integral / (rho_l - rho_g))"),
+    ("log: warnings end the block", IO, 'if line.lstrip().startswith("WARNING"):', 'if False:'),
+    ("log: loop time from the wrong field", IO, "loop_time = float(tokens[3])", "loop_time = float(tokens[5])"),
+    ("dump: not sorted by id", IO, 'if "id" in names:', 'if False:'),
+    ("ave/time: rows off by one", IO, "rows = body[i + 1:i + 1 + nrows]", "rows = body[i:i + nrows]"),
+    ("fit: damping rate doubled in the model", FITS, "return c + A * np.exp(-rate * t) * np.cos(omega * t + phi)",
+     "return c + A * np.exp(-2 * rate * t) * np.cos(omega * t + phi)"),
+    ("fit: period error not converted from omega", FITS, '"tau": sig[3] * tau / omega', '"tau": sig[3]'),
+    ("fit xy: mean is the x period", FITS, "tau = 0.5 * (fx.tau + fy.tau)", "tau = fx.tau"),
+    ("exponential: drift sign", FITS, "drift = (rates[1] - rates[0]) / (-slope)", "drift = (rates[0] - rates[1]) / (-slope)"),
+    ("exponential: residual from the log-linear tau", FITS,
+     "resid = np.max(np.abs(L - L0 * np.exp(-t / tau))) / abs(L0)", "resid = 0.0"),
+    ("power law: 1/h instead of 1/h^2", FITS, "x = 1.0 / h ** 2", "x = 1.0 / h"),
+    ("report: deviation sign", REPORT, "return 100.0 * (float(run) - float(paper))", "return 100.0 * (float(paper) - float(run))"),
+    ("report: R = 21.7 recorded as the printed radius", REPORT, '"sec4_R": {"value": 22.2', '"sec4_R": {"value": 21.7'),
+    ("report: missing shown as 0", REPORT, '        return "—"\n    if isinstance(v, bool)', '        return "0"\n    if isinstance(v, bool)'),
+]
+
+
+def main(filters):
+    # no bytecode caches: a mutated file and its restored original can share size and mtime
+    env = dict(os.environ, SPAM_BUILD=os.environ.get("SPAM_BUILD", str(REPO / "build")),
+               PYTHONDONTWRITEBYTECODE="1")
+    shutil.rmtree(REPO / PKG / "__pycache__", ignore_errors=True)
+    survived = []
+    for name, rel, old, new in MUTATIONS:
+        if filters and not any(f in name for f in filters):
+            continue
+        path = REPO / rel
+        text = path.read_text()
+        if text.count(old) != 1:
+            print(f"STALE     {name}: original text found {text.count(old)} times in {rel}")
+            survived.append(name)
+            continue
+        try:
+            path.write_text(text.replace(old, new))
+            proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", TEST],
+                                  cwd=REPO, env=env, capture_output=True, text=True)
+        finally:
+            path.write_text(text)
+        failed = proc.returncode != 0
+        first = [ln.split()[1].split("::")[-1] for ln in proc.stdout.splitlines() if ln.startswith("FAILED")]
+        print(f"{'caught  ' if failed else 'SURVIVED'}  {name}" + (f"  ({first[0]})" if first else ""))
+        if not failed:
+            survived.append(name)
+    print(f"{len(survived)} survived" if survived else "all caught")
+    return 1 if survived else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
