@@ -17,7 +17,9 @@ PAPER = {
     "fig2_T": {"value": 0.91, "where": "Figs. 2-4", "note": "drop temperature of the radial profiles"},
     "fig6_rel_err": {"value": 0.15, "where": "Fig. 6", "note": "estimated uncertainty of gamma(T)"},
     "sec4_T": {"value": 0.54, "where": "Sec. IV", "note": "temperature of the drop that is deformed"},
-    "sec4_rho_l": {"value": 1.69, "where": "Sec. IV", "note": "liquid density of the T = 0.54 drop"},
+    "sec4_rho_l": {"value": 1.69, "where": "Sec. IV",
+                   "note": "liquid density of the T = 0.54 drop; Eq. (12) gives p(1.69, 0.54) = 0.176, "
+                           "and p = 0.19 at rho = 1.691 (vdW coexistence: 1.679)"},
     "sec4_R": {"value": 22.2, "where": "Sec. IV", "note": "equimolar radius as printed"},
     "sec4_R_mass": {"value": _R_MASS, "where": "Sec. IV (derived)",
                     "note": "sqrt(N m / (pi rho_l)) with N = 2500, m = 1, rho_l = 1.69, no vapour"},

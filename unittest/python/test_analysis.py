@@ -483,6 +483,10 @@ def test_paper_values_are_consistent():
     np.testing.assert_allclose([P["T_c"], P["rho_c"], P["p_c"]], vdw.critical_point(), rtol=1e-12)
     assert P["sec4_dp"] * P["sec4_R"] == pytest.approx(P["sec4_gamma"], abs=0.05)  # Laplace
     assert P["sec4_R_mass"] == pytest.approx(21.70, abs=0.01)
+    # the T = 0.54 drop centre: Eq. (12) at rho_l = 1.69 is close to the printed p_l = 0.19,
+    # and above coexistence (the Laplace excess compresses the liquid)
+    assert vdw.pressure(P["sec4_rho_l"], P["sec4_T"]) == pytest.approx(P["sec4_dp"], abs=0.02)
+    assert vdw.coexistence(P["sec4_T"]).rho_liquid < P["sec4_rho_l"]
     assert P["appendix_c"] == pytest.approx(P["fig11_c"], rel=0.05)
     assert 900 * P["appendix_m_900"] == pytest.approx(2500, rel=1e-3)
     # Eq. (19) with the printed tau, rho and R gives 4.31, not the printed 4.1 (noted in PAPER)
