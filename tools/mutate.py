@@ -21,7 +21,7 @@ PY = "unittest/python/"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
 COHESION_WORK = "        const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));"
-COHESION_WORK_2A = ("        const double fcoh = mi * mj * two_a * kernel_H.dw_over_r(r);\n"
+COHESION_WORK_2A = ("        const double fcoh = mi * mj * two_a * kH.dw_over_r(r);\n"
                     "        const double work = 0.5 * ((fx + fcoh * delx) * (v[i][0] - v[j][0])"
                     " + (fy + fcoh * dely) * (v[i][1] - v[j][1]));")
 SHORT_WORK = "      const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));\n      fxi"
@@ -44,8 +44,8 @@ MUTATIONS = [
     ("attraction (A4) twice as strong as its potential", PAIR, "const double s_h2 = sattr / (cut_h * cut_h);",
      "const double s_h2 = 2.0 * sattr / (cut_h * cut_h);", [PY + "test_cohesion.py"]),
     ("cohesive energy share with the h-range density", PAIR,
-     "const double coh = avdw * kernel_H.w(r) + s_half * kernel_H.omega(r);",
-     "const double coh = avdw * kernel_h.w(r) * (rsq < cut_hsq) + s_half * kernel_H.omega(r);",
+     "const double coh = a * wH + s_half * kH.omega(r);",
+     "const double coh = a * kh.w(r) * (rsq < cut_hsq) + s_half * kH.omega(r);",
      [PY + "test_cohesion.py"]),
     ("work term without the factor 1/2", PAIR, SHORT_WORK, SHORT_WORK.replace("0.5 * ", ""),
      [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),

@@ -153,11 +153,14 @@ void PairSPAMVdw::long_range_pass(bool with_forces)
   const int newton_pair = force->newton_pair;
   const double cut_hsq = cut_h * cut_h;
   const double cut_Hsq = cut_H * cut_H;
+  // local copies: the compiler cannot keep members in registers across the stores below
+  const SPAM::LucyKernel kh = kernel_h, kH = kernel_H;
+  const double a = avdw;
   const double s_half = 0.5 * sattr / (cut_h * cut_h);
   const double two_a = 2.0 * avdw;
   const double s_h2 = sattr / (cut_h * cut_h);
-  const double rho_self = kernel_h.w(0.0);
-  const double coh_self = avdw * kernel_H.w(0.0) + s_half * kernel_H.omega(0.0);
+  const double rho_self = kh.w(0.0);
+  const double coh_self = a * kH.w(0.0) + s_half * kH.omega(0.0);
 
   const int ntotal = newton_pair ? nall : nlocal;
   for (int i = 0; i < ntotal; i++) rho[i] = ecoh[i] = 0.0;
@@ -192,15 +195,16 @@ void PairSPAMVdw::long_range_pass(bool with_forces)
       const double mj = mass[type[j]];
       const bool j_sums = newton_pair || j < nlocal;
 
-      const double coh = avdw * kernel_H.w(r) + s_half * kernel_H.omega(r);
+      const double wH = kH.w(r);
+      const double coh = a * wH + s_half * kH.omega(r);
       cohi += mj * coh;
       if (j_sums) ecoh[j] -= mi * coh;
 
       if (rsq < cut_hsq) {
-        const double wh = kernel_h.w(r);
+        const double wh = kh.w(r);
         rhoi += mj * wh;
         if (j_sums) rho[j] += mi * wh;
-        const double dw = kernel_h.dw_over_r(r);
+        const double dw = kh.dw_over_r(r);
         short_j[npairs] = j;
         short_grad[2 * npairs] = dw * delx;
         short_grad[2 * npairs + 1] = dw * dely;
@@ -208,7 +212,7 @@ void PairSPAMVdw::long_range_pass(bool with_forces)
       }
 
       if (with_forces) {
-        const double fcentral = mi * mj * (two_a * kernel_H.dw_over_r(r) - s_h2 * kernel_H.w(r));
+        const double fcentral = mi * mj * (two_a * kH.dw_over_r(r) - s_h2 * wH);
         const double fx = fcentral * delx;
         const double fy = fcentral * dely;
         const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));
