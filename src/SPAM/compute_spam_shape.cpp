@@ -1,0 +1,128 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the SPAM package developers
+   Shape and rotation of a drop: centre, extents along x and y (Fig. 7 of
+   Nugent and Posch), aspect ratio (Fig. 8), angular momentum about the
+   centre and its decay (appendix)
+------------------------------------------------------------------------- */
+
+#include "compute_spam_shape.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "spam_center.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr int NVALUES = 9;    // xc yc extent_x extent_y aspect Lz I Lz/I count
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSPAMShape::ComputeSPAMShape(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), rhomin_flag(0), rhomin(0.0)
+{
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "rhomin") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute spam/shape rhomin", error);
+      rhomin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rhomin < 0.0)
+        error->all(FLERR, iarg + 1, "Compute spam/shape rhomin must be >= 0, got {}", rhomin);
+      rhomin_flag = 1;
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "Unknown compute spam/shape keyword: {}", arg[iarg]);
+    }
+  }
+
+  vector_flag = 1;
+  size_vector = NVALUES;
+  extvector = 0;
+  for (double &v : values) v = NaN;
+  vector = values;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSPAMShape::init()
+{
+  if (domain->dimension != 2) error->all(FLERR, "Compute spam/shape requires a 2d simulation");
+  if (rhomin_flag && !atom->rho_flag)
+    error->all(FLERR, "Compute spam/shape rhomin requires the atom attribute rho (atom_style sph)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSPAMShape::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  if (group->count(igroup) == 0)
+    error->all(FLERR, "Compute spam/shape group {} has no atoms", group->names[igroup]);
+  const double masstotal = group->mass(igroup);
+  double center[3], wrapped[3], vcm[3];
+  SPAM::group_center(lmp, igroup, masstotal, center, wrapped);
+  group->vcm(igroup, masstotal, vcm);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  // sums: Lz, I, number counted for the extents; bounds: -min dx, -min dy, max dx, max dy
+  double sums[3] = {0.0, 0.0, 0.0};
+  double bounds[4] = {-DBL_MAX, -DBL_MAX, -DBL_MAX, -DBL_MAX};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    double d[3];
+    SPAM::min_image_displacement(lmp, x[i], wrapped, d);
+    // velocities in the centre-of-mass frame: L is the spin, whatever the drop's drift
+    const double vx = v[i][0] - vcm[0], vy = v[i][1] - vcm[1];
+    sums[0] += m * (d[0] * vy - d[1] * vx);
+    sums[1] += m * (d[0] * d[0] + d[1] * d[1]);
+    if (rhomin_flag && !(atom->rho[i] >= rhomin)) continue;
+    sums[2] += 1.0;
+    bounds[0] = std::max(bounds[0], -d[0]);
+    bounds[1] = std::max(bounds[1], -d[1]);
+    bounds[2] = std::max(bounds[2], d[0]);
+    bounds[3] = std::max(bounds[3], d[1]);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, bounds, 4, MPI_DOUBLE, MPI_MAX, world);
+
+  const double count = sums[2];
+  const double extx = count > 0.0 ? bounds[2] + bounds[0] : NaN;
+  const double exty = count > 0.0 ? bounds[3] + bounds[1] : NaN;
+  const double shorter = std::min(extx, exty), longer = std::max(extx, exty);
+  values[0] = center[0];
+  values[1] = center[1];
+  values[2] = extx;
+  values[3] = exty;
+  values[4] = shorter > 0.0 ? longer / shorter : NaN;
+  values[5] = sums[0];
+  values[6] = sums[1];
+  values[7] = sums[1] > 0.0 ? sums[0] / sums[1] : NaN;
+  values[8] = count;
+}

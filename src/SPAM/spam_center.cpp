@@ -1,0 +1,93 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the SPAM package developers
+------------------------------------------------------------------------- */
+
+#include "spam_center.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "group.h"
+#include "lammps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr int MAXITER = 100;    // each step lowers a piecewise quadratic: it ends in a few
+
+// c remapped into the periodic box, so that x - c needs at most one image shift
+void wrap(const Domain *domain, const double *c, double *cw)
+{
+  const int periodic[2] = {domain->xperiodic, domain->yperiodic};
+  for (int k = 0; k < 2; k++) {
+    cw[k] = c[k];
+    if (periodic[k]) {
+      const double len = domain->prd[k];
+      cw[k] -= len * std::floor((c[k] - domain->boxlo[k]) / len);
+    }
+  }
+  cw[2] = c[2];
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+void SPAM::min_image_displacement(LAMMPS *lmp, const double *x, const double *wrapped, double *d)
+{
+  d[0] = x[0] - wrapped[0];
+  d[1] = x[1] - wrapped[1];
+  d[2] = 0.0;
+  lmp->domain->minimum_image(d[0], d[1], d[2]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void SPAM::group_center(LAMMPS *lmp, int igroup, double masstotal, double *c, double *wrapped)
+{
+  Domain *domain = lmp->domain;
+  Atom *atom = lmp->atom;
+  lmp->group->xcm(igroup, masstotal, c);
+  double cw[3];
+  wrap(domain, c, cw);
+
+  if ((domain->xperiodic || domain->yperiodic) && masstotal > 0.0) {
+    const int groupbit = lmp->group->bitmask[igroup];
+    const double tol = 1.0e-13 * std::max(domain->xprd, domain->yprd);
+    for (int iter = 0; iter < MAXITER; iter++) {
+      double local[2] = {0.0, 0.0}, shift[2];
+      for (int i = 0; i < atom->nlocal; i++) {
+        if (!(atom->mask[i] & groupbit)) continue;
+        const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+        double d[3];
+        min_image_displacement(lmp, atom->x[i], cw, d);
+        local[0] += m * d[0];
+        local[1] += m * d[1];
+      }
+      MPI_Allreduce(local, shift, 2, MPI_DOUBLE, MPI_SUM, lmp->world);
+      shift[0] /= masstotal;
+      shift[1] /= masstotal;
+      c[0] += shift[0];
+      c[1] += shift[1];
+      wrap(domain, c, cw);
+      if (std::fabs(shift[0]) <= tol && std::fabs(shift[1]) <= tol) break;
+    }
+  }
+  if (wrapped)
+    for (int k = 0; k < 3; k++) wrapped[k] = cw[k];
+}
