@@ -7,6 +7,7 @@ SURVIVED and the script exits 1.  Not part of tools/test.sh (it rebuilds several
 
     python3 tools/mutate.py            # all mutations
     python3 tools/mutate.py cohesion   # the ones whose name contains "cohesion"
+    python3 tools/mutate.py radial     # compute spam/radial (and the drop centre it shares)
 """
 import os
 import subprocess
@@ -17,6 +18,9 @@ REPO = Path(__file__).resolve().parents[1]
 PAIR = "src/SPAM/pair_spam_vdw.cpp"
 FIX = "src/SPAM/fix_spam_rk4.cpp"
 KERNEL = "src/SPAM/spam_kernel.h"
+RADIAL = "src/SPAM/compute_spam_radial.cpp"
+SHAPE = "src/SPAM/compute_spam_shape.cpp"
+CENTER = "src/SPAM/spam_center.cpp"
 PY = "unittest/python/"
 
 MUTATIONS = [
@@ -69,6 +73,30 @@ MUTATIONS = [
      "  temp_applied = 0 * (int) list[0];", [PY + "test_parallel.py::test_restart_mid_run_equals_uninterrupted_run"]),
     ("no negative-temperature check", PAIR, "(temperature[i] >= 0.0) &&", "(temperature[i] >= -1e300) &&",
      [PY + "test_errors.py"]),
+    ("radial: equimolar radius without the factor 2 of Eq. (17)", RADIAL,
+     "const double rsq = 2.0 * integral / (rho_l - rho_g);", "const double rsq = integral / (rho_l - rho_g);",
+     [PY + "test_radial.py"]),
+    ("radial: no minimum image between sample point and atom", RADIAL, "if (len[0] > 0.0) {", "if (false) {",
+     [PY + "test_radial.py"]),
+    ("radial: ring points outside the minimum-image cell kept", RADIAL,
+     "if (periodic[0] && fabs(sx) > domain->xprd_half) continue;", "", [PY + "test_radial.py"]),
+    ("radial: T(r) without the 1/rho_j of Eq. (1)", RADIAL, "wt.push_back(m * temperature[i] / atom->rho[i]);",
+     "wt.push_back(m * temperature[i]);", [PY + "test_radial.py"]),
+    ("radial: far field not area-weighted", RADIAL, "const double wk = profile[k][0] * nvalid[k] / npoints[k];",
+     "const double wk = nvalid[k];", [PY + "test_radial.py"]),
+    ("radial: interpolation with range H instead of h", RADIAL, 'pair->extract("h", dim)',
+     'pair->extract("H", dim)', [PY + "test_radial.py"]),
+    ("radial: profiles cached across runs at the same step", RADIAL, "  computed_step = -1;\n", "",
+     [PY + "test_radial.py::test_new_run_at_same_step_reevaluates"]),
+    ("shape: extents without the minimum image", SHAPE, "SPAM::min_image_displacement(lmp, x[i], wrapped, d);",
+     "d[0] = x[i][0] - wrapped[0], d[1] = x[i][1] - wrapped[1], d[2] = 0.0;", [PY + "test_shape.py"]),
+    ("shape: rhomin ignored", SHAPE, "if (rhomin_flag && !(atom->rho[i] >= rhomin)) continue;", "",
+     [PY + "test_shape.py"]),
+    ("shape: L_z with vx and vy swapped", SHAPE, "sums[0] += m * (d[0] * vy - d[1] * vx);",
+     "sums[0] += m * (d[0] * vx - d[1] * vy);", [PY + "test_shape.py"]),
+    ("shape and radial: centre is the unwrapped centre of mass, not refined", CENTER,
+     "for (int iter = 0; iter < MAXITER; iter++) {", "for (int iter = 0; iter < 0; iter++) {",
+     [PY + "test_shape.py"]),
 ]
 
 

@@ -1,0 +1,139 @@
+"""compute spam/shape: centre, extents, aspect ratio, angular momentum about the centre.
+
+Exact values on a 20 x 10 rectangle of the unit lattice: at rest, rotating rigidly with a drift,
+moved across the periodic boundaries, with a few vapour particles (rhomin), with runaway image
+flags; then input errors.  (1 and 4 ranks: test_radial.py::test_independent_of_rank_count.)
+"""
+import re
+
+import numpy as np
+import pytest
+
+from conftest import commands, gather, new_lammps, run_lmp, system
+
+RECT = system().replace("region          square block 10 29.9 10 29.9", "region          square block 10 29.9 10 19.9")
+START = "fix int all spam/rk4 temp 0.54\n"
+OMEGA, VX, VY = 0.0137, 0.21, -0.08
+
+
+def shape(lmp, cid="shape"):
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    return np.array(lmp.numpy.extract_compute(cid, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR))
+
+
+def rectangle(extra="", options=""):
+    lmp = new_lammps()
+    commands(lmp, RECT + START + extra + f"\ncompute shape all spam/shape {options}\nrun 0")
+    return lmp
+
+
+def inertia():
+    x, y = np.meshgrid(np.arange(10.0, 30.0), np.arange(10.0, 20.0))
+    return ((x - 19.5) ** 2 + (y - 14.5) ** 2).sum()
+
+
+def test_rectangle_at_rest():
+    lmp = rectangle()
+    xc, yc, ex, ey, aspect, lz, moment, omega, count = shape(lmp)
+    lmp.close()
+    assert (xc, yc) == (pytest.approx(19.5, abs=1e-12), pytest.approx(14.5, abs=1e-12))
+    assert (ex, ey) == (pytest.approx(19.0, abs=1e-12), pytest.approx(9.0, abs=1e-12))
+    assert aspect == pytest.approx(19.0 / 9.0, rel=1e-13)
+    assert moment == pytest.approx(inertia(), rel=1e-13)
+    assert lz == 0.0 and omega == 0.0 and count == 200
+
+
+ROTATE = f"""
+variable        vx atom -{OMEGA}*(y-14.5)+{VX}
+variable        vy atom {OMEGA}*(x-19.5)+{VY}
+velocity        all set v_vx v_vy NULL units box
+"""
+
+
+@pytest.mark.parametrize("move", [(0.0, 0.0), (25.0, 27.0), (-13.0, 31.5)])
+def test_rigid_rotation_across_boundaries(move):
+    """v = omega z x (r - c) + V: L_z / I = omega exactly, whatever the drift and the position."""
+    lmp = rectangle(ROTATE + f"displace_atoms all move {move[0]} {move[1]} 0 units box")
+    xc, yc, ex, ey, aspect, lz, moment, omega, count = shape(lmp)
+    lmp.close()
+    # the centre is continuous (unwrapped), not remapped into the box
+    assert xc == pytest.approx(19.5 + move[0], abs=1e-11) and yc == pytest.approx(14.5 + move[1], abs=1e-11)
+    assert (ex, ey) == (pytest.approx(19.0, abs=1e-11), pytest.approx(9.0, abs=1e-11))
+    assert moment == pytest.approx(inertia(), rel=1e-12)
+    assert omega == pytest.approx(OMEGA, rel=1e-12)
+    assert lz == pytest.approx(OMEGA * inertia(), rel=1e-12)
+
+
+VAPOUR = "create_atoms 1 single 35.2 36.1 0 units box\ncreate_atoms 1 single 3.3 31.7 0 units box\n"
+
+
+def test_rhomin_ignores_vapour():
+    lmp = rectangle(VAPOUR, "rhomin 0.5")
+    commands(lmp, "compute all all spam/shape\nrun 0")
+    dense, every = shape(lmp), shape(lmp, "all")
+    rho = gather(lmp, "rho", 1)[:, 0]
+    lmp.close()
+    assert np.sort(rho)[:2].max() < 0.2 < 0.5 < rho[:200].min()    # two isolated atoms
+    assert dense[8] == 200 and every[8] == 202
+    assert (dense[2], dense[3]) == (pytest.approx(19.0, abs=1e-12), pytest.approx(9.0, abs=1e-12))
+    assert every[2] > 25.0 and every[3] > 20.0
+    np.testing.assert_array_equal(dense[[0, 1, 5, 6, 7]], every[[0, 1, 5, 6, 7]])    # all atoms
+
+
+def test_centre_ignores_runaway_image_flags():
+    """Atoms that left and re-entered the box many times shift the unwrapped centre of mass;
+    the minimum-image centre stays on the drop."""
+    lmp = rectangle("set atom 1*5 image 3 -2 0\nset atom 150 image -7 1 0")
+    xc, yc, ex, ey = shape(lmp)[:4]
+    lmp.close()
+    assert xc == pytest.approx(19.5, abs=1e-11) and yc == pytest.approx(14.5, abs=1e-11)
+    assert (ex, ey) == (pytest.approx(19.0, abs=1e-11), pytest.approx(9.0, abs=1e-11))
+
+
+ATOMIC = """
+units           lj
+dimension       2
+atom_style      atomic
+boundary        p p p
+lattice         sq 1.0
+region          box block 0 40 0 40 -0.5 0.5 units box
+create_box      1 box
+region          square block 10 29.9 10 19.9 -0.5 0.5 units box
+create_atoms    1 region square
+mass            * 2.0
+pair_style      zero 3.0
+pair_coeff      * *
+"""
+
+
+def test_any_atom_style_without_rhomin():
+    lmp = new_lammps()
+    commands(lmp, ATOMIC + "compute shape all spam/shape\nrun 0")
+    values = shape(lmp)
+    lmp.close()
+    np.testing.assert_allclose(values[[0, 1, 2, 3, 6, 8]], [19.5, 14.5, 19.0, 9.0, 2 * inertia(), 200],
+                               rtol=1e-13)
+
+
+THERMO = "thermo_style custom step c_shape[1]\nrun 0\n"
+ERRORS = {
+    "unknown keyword": (RECT + "compute shape all spam/shape rho 0.5\n", r"Unknown compute spam/shape keyword: rho"),
+    "rhomin value missing": (RECT + "compute shape all spam/shape rhomin\n",
+                             r"Illegal compute spam/shape rhomin command: missing argument"),
+    "rhomin < 0": (RECT + "compute shape all spam/shape rhomin -0.1\n", r"rhomin must be >= 0, got -0.1"),
+    "rhomin not a number": (RECT + "compute shape all spam/shape rhomin x\n", r"Expected floating point.*'x'"),
+    "rhomin without rho": (ATOMIC + "compute shape all spam/shape rhomin 0.5\n" + THERMO,
+                           r"Compute spam/shape rhomin requires the atom attribute rho \(atom_style sph\)"),
+    "empty group": (RECT + START + "group none empty\ncompute shape none spam/shape\n" + THERMO,
+                    r"Compute spam/shape group none has no atoms"),
+}
+
+
+@pytest.mark.parametrize("name", ERRORS)
+def test_bad_input_gives_clear_error(tmp_path, name):
+    script, message = ERRORS[name]
+    proc = run_lmp(script, tmp_path, check=False)
+    assert proc.returncode != 0
+    errors = [line for line in proc.stdout.splitlines() if line.startswith("ERROR")]
+    assert errors, proc.stdout[-2000:]
+    assert re.search(message, errors[0]), errors[0]
