@@ -55,7 +55,10 @@ def test_rigid_rotation_across_boundaries(move):
     """v = omega z x (r - c) + V: L_z / I = omega exactly, whatever the drift and the position."""
     lmp = rectangle(ROTATE + f"displace_atoms all move {move[0]} {move[1]} 0 units box")
     xc, yc, ex, ey, aspect, lz, moment, omega, count = shape(lmp)
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    lz_fix = lmp.extract_fix("int", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, 3)    # from unwrapped x
     lmp.close()
+    assert lz == pytest.approx(lz_fix, rel=1e-12)
     # the centre is continuous (unwrapped), not remapped into the box
     assert xc == pytest.approx(19.5 + move[0], abs=1e-11) and yc == pytest.approx(14.5 + move[1], abs=1e-11)
     assert (ex, ey) == (pytest.approx(19.0, abs=1e-11), pytest.approx(9.0, abs=1e-11))
