@@ -179,9 +179,9 @@ void ComputeSPAMRadial::evaluate()
   SPAM::group_center(lmp, igroup, group->mass(igroup), center, wrapped);
   bin_atoms(wrapped, temperature);
 
-  // point k = 0 is the centre, points k = 1..nbins the rings at the bin centres; a ring point
-  // outside the minimum-image cell about the centre is nearer to another image of the
-  // centre, so it is no sample of distance r: it is skipped
+  // sums[0..2] at the centre, sums[3(k+1)..] over the points of ring k; a ring point outside
+  // the minimum-image cell about the centre is nearer to another image of the centre, so it
+  // is no sample of distance r: it is skipped
   sums.assign(3 * (nbins + 1), 0.0);
   std::vector<int> npoints(nbins), nvalid(nbins, 0);
   sample(0.0, 0.0, &sums[0]);
