@@ -61,6 +61,7 @@ void ComputeSPAMAtom::init()
 void ComputeSPAMAtom::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
+  init();    // the library interface may invoke the compute before init() or after a new pair_style
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(values);

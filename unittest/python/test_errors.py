@@ -99,3 +99,12 @@ def test_error_on_four_ranks_names_the_same_atom(tmp_path):
     proc = run_lmp(BASE + "set atom 17 sph/e -100.0\nrun 0\n", tmp_path, nprocs=4, check=False)
     assert proc.returncode != 0
     assert re.search(r"atom 17 is unphysical at step 0", proc.stdout)
+
+
+def test_compute_spam_atom_before_any_run_is_an_error_not_a_crash():
+    # the library interface can invoke a compute before init(): it must look up the pair itself
+    from conftest import commands, new_lammps
+    lmp = new_lammps()
+    commands(lmp, BASE + "compute spam all spam/atom\n")
+    with pytest.raises(Exception, match=r"Compute spam/atom needs a force evaluation"):
+        lmp.numpy.extract_compute("spam", 1, 2)
