@@ -45,7 +45,7 @@ constexpr int NFLUX = 5;        // P/rho^2 (xx, xy, yy), Q/rho^2 (x, y)
 
 PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
     Pair(lmp), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
-    ptensor(nullptr), qflux(nullptr), short_first(nullptr), short_j(nullptr), short_grad(nullptr)
+    ptensor(nullptr), qflux(nullptr), short_first(nullptr), short_num(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -55,7 +55,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   comm_reverse = NGRADIENT;
   comm_stage = COMM_DENSITY;
   nmax = 0;
-  max_short_first = max_short = 0;
+  short_pairs.resize(1);
 
   cut_h = cut_H = 0.0;
   eos = EOS_VDW;
@@ -74,8 +74,11 @@ PairSPAMVdw::~PairSPAMVdw()
   memory->destroy(ptensor);
   memory->destroy(qflux);
   memory->destroy(short_first);
-  memory->destroy(short_j);
-  memory->destroy(short_grad);
+  memory->destroy(short_num);
+  for (auto &pairs : short_pairs) {
+    memory->destroy(pairs.j);
+    memory->destroy(pairs.grad);
+  }
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -86,31 +89,37 @@ PairSPAMVdw::~PairSPAMVdw()
    one force evaluation, three passes over pairs i < j:
    1. long_range_pass over the half neighbor list (range H): densities,
       cohesive energies, the central H-range forces; it also collects the
-      pairs closer than h with their kernel gradient (the short-pair list)
-   2. gradient_pass over the short pairs: grad v, grad T, then P and Q
+      pairs closer than h with their kernel gradient (the short pairs)
+   2. gradient_pass over the short pairs: grad v, grad T; then P and Q
    3. short_range_force_pass over the short pairs: Eqs. (4) and (5)
    With newton on, sums onto ghosts are reverse-communicated after 1 and 2;
    what the next pass needs of the ghosts is forward-communicated.
+   pair_style spam/vdw/omp runs the same passes on threads.
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-
   grow_arrays();
-  long_range_pass(true);
+  Sums sums = atom_sums();
+  const int inum = list->inum;
+
+  clear_sums(sums, SUM_DENSITY, 0, nsummed());
+  long_range_pass(0, inum, true, sums);
   finish_densities();
   check_state();
   comm_stage = COMM_DENSITY;
   comm->forward_comm(this, NDENSITY);
 
-  gradient_pass();
+  clear_sums(sums, SUM_GRADIENT, 0, nsummed());
+  gradient_pass(0, inum, sums);
   sum_ghost_contributions(COMM_GRADIENT_SUM, NGRADIENT);
-  flux_from_gradients();
+  flux_from_gradients(0, inum);
   comm_stage = COMM_FLUX;
   comm->forward_comm(this, NFLUX);
 
-  short_range_force_pass();
+  short_range_force_pass(0, inum, sums);
+  tally_internal_energy();
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -122,12 +131,42 @@ void PairSPAMVdw::compute(int eflag, int vflag)
 void PairSPAMVdw::compute_densities()
 {
   grow_arrays();
-  long_range_pass(false);
+  Sums sums = atom_sums();
+  clear_sums(sums, SUM_DENSITY, 0, nsummed());
+  long_range_pass(0, list->inum, false, sums);
   finish_densities();
 }
 
 /* ----------------------------------------------------------------------
-   pass 1 over pairs i < j closer than H:
+   the arrays the serial passes sum into; how many atoms get sums (with
+   newton on, ghosts too); zeroing them for atoms first .. last-1
+------------------------------------------------------------------------- */
+
+PairSPAMVdw::Sums PairSPAMVdw::atom_sums()
+{
+  return Sums{atom->rho, ecoh, atom->desph, atom->f, gradient, 0};
+}
+
+int PairSPAMVdw::nsummed() const
+{
+  return force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
+}
+
+void PairSPAMVdw::clear_sums(Sums &sums, int which, int first, int last)
+{
+  for (int i = first; i < last; i++) {
+    if (which == SUM_DENSITY) {
+      sums.rho[i] = sums.ecoh[i] = 0.0;
+    } else if (which == SUM_GRADIENT) {
+      for (int c = 0; c < NGRADIENT; c++) sums.gradient[i][c] = 0.0;
+    } else {
+      sums.f[i][0] = sums.f[i][1] = sums.f[i][2] = sums.desph[i] = 0.0;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pass 1 over pairs i < j closer than H, for ilist[iifrom .. iito-1]:
    rho_i = sum_j m_j w_h(r_ij)   (self term included)
    ecoh_i = -sum_j m_j [a w_H(r_ij) + s/(2 h^2) omega_H(r_ij)], the share of
    atom i in the potential energy of the two central H-range forces, so that
@@ -139,22 +178,40 @@ void PairSPAMVdw::compute_densities()
    The pairs closer than h are stored with grad_i w_h for passes 2 and 3.
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::long_range_pass(bool with_forces)
+void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double *rho = atom->rho;
-  double *desph = atom->desph;
+  const int newton_pair = force->newton_pair;
+  if (!with_forces) {
+    if (newton_pair) long_range_pass<0, 0, 1>(iifrom, iito, sums);
+    else long_range_pass<0, 0, 0>(iifrom, iito, sums);
+  } else if (evflag) {
+    if (newton_pair) long_range_pass<1, 1, 1>(iifrom, iito, sums);
+    else long_range_pass<1, 1, 0>(iifrom, iito, sums);
+  } else {
+    if (newton_pair) long_range_pass<1, 0, 1>(iifrom, iito, sums);
+    else long_range_pass<1, 0, 0>(iifrom, iito, sums);
+  }
+}
+
+template <int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
+{
+  const double *const *x = atom->x;
+  const double *const *v = atom->v;
   const int *type = atom->type;
   const double *mass = atom->mass;
+  const int *ilist = list->ilist;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-  const double cut_hsq = cut_h * cut_h;
-  const double cut_Hsq = cut_H * cut_H;
+  double *rho = sums.rho;
+  double *ecoh_sum = sums.ecoh;
+  double *desph = sums.desph;
+  double **f = sums.f;
+  ShortPairs &pairs = short_pairs[sums.tid];
+
   // local copies: the compiler cannot keep members in registers across the stores below
   const SPAM::LucyKernel kh = kernel_h, kH = kernel_H;
+  const double cut_hsq = cut_h * cut_h;
+  const double cut_Hsq = cut_H * cut_H;
   const double a = avdw;
   const double s_half = 0.5 * sattr / (cut_h * cut_h);
   const double two_a = 2.0 * avdw;
@@ -162,60 +219,55 @@ void PairSPAMVdw::long_range_pass(bool with_forces)
   const double rho_self = kh.w(0.0);
   const double coh_self = a * kH.w(0.0) + s_half * kH.omega(0.0);
 
-  const int ntotal = newton_pair ? nall : nlocal;
-  for (int i = 0; i < ntotal; i++) rho[i] = ecoh[i] = 0.0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    rho[i] = mass[type[i]] * rho_self;
-    ecoh[i] = -mass[type[i]] * coh_self;
-  }
-
-  grow_short_pairs(list->inum);
   int npairs = 0;
-
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const double xtmp = x[i][0];
-    const double ytmp = x[i][1];
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0];
+    const double yi = x[i][1];
+    const double vxi = v[i][0];
+    const double vyi = v[i][1];
     const double mi = mass[type[i]];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
-    short_first[ii] = npairs;
-    if (npairs + jnum > max_short) grow_short_pairs(list->inum, npairs + jnum);
+    if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
+    int *short_j = pairs.j + npairs;
+    double *short_grad = pairs.grad + 2 * npairs;
+    int nshort = 0;
 
-    double rhoi = 0.0, cohi = 0.0, fxi = 0.0, fyi = 0.0, dei = 0.0;
+    double rhoi = mi * rho_self, cohi = mi * coh_self;
+    double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xtmp - x[j][0];
-      const double dely = ytmp - x[j][1];
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
       if (rsq >= cut_Hsq) continue;
       const double r = sqrt(rsq);
       const double mj = mass[type[j]];
-      const bool j_sums = newton_pair || j < nlocal;
+      const bool j_sums = NEWTON_PAIR || j < nlocal;
 
       const double wH = kH.w(r);
       const double coh = a * wH + s_half * kH.omega(r);
       cohi += mj * coh;
-      if (j_sums) ecoh[j] -= mi * coh;
+      if (j_sums) ecoh_sum[j] -= mi * coh;
 
       if (rsq < cut_hsq) {
         const double wh = kh.w(r);
         rhoi += mj * wh;
         if (j_sums) rho[j] += mi * wh;
         const double dw = kh.dw_over_r(r);
-        short_j[npairs] = j;
-        short_grad[2 * npairs] = dw * delx;
-        short_grad[2 * npairs + 1] = dw * dely;
-        npairs++;
+        short_j[nshort] = j;
+        short_grad[2 * nshort] = dw * delx;
+        short_grad[2 * nshort + 1] = dw * dely;
+        nshort++;
       }
 
-      if (with_forces) {
+      if (WITH_FORCES) {
         const double fcentral = mi * mj * (two_a * kH.dw_over_r(r) - s_h2 * wH);
         const double fx = fcentral * delx;
         const double fy = fcentral * dely;
-        const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));
+        const double work = 0.5 * (fx * (vxi - v[j][0]) + fy * (vyi - v[j][1]));
         fxi += fx;
         fyi += fy;
         dei -= work;
@@ -224,21 +276,21 @@ void PairSPAMVdw::long_range_pass(bool with_forces)
           f[j][1] -= fy;
           desph[j] -= work;
         }
-        if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+        if (EVFLAG) tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);
       }
     }
 
+    short_first[ii] = npairs;
+    short_num[ii] = nshort;
+    npairs += nshort;
     rho[i] += rhoi;
-    ecoh[i] -= cohi;
-    if (with_forces) {
+    ecoh_sum[i] -= cohi;
+    if (WITH_FORCES) {
       f[i][0] += fxi;
       f[i][1] += fyi;
       desph[i] += dei;
     }
   }
-  short_first[list->inum] = npairs;
-
-  sum_ghost_contributions(COMM_DENSITY_SUM, NDENSITY);
 }
 
 /* ----------------------------------------------------------------------
@@ -253,14 +305,41 @@ void PairSPAMVdw::sum_ghost_contributions(int stage, int nvalues)
 }
 
 /* ----------------------------------------------------------------------
-   T_i of owned atoms from u_i, rho_i and ecoh_i
+   after the long-range pass: ghost sums to their owners, then T_i of
+   owned atoms from u_i, rho_i and ecoh_i
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::finish_densities()
 {
+  sum_ghost_contributions(COMM_DENSITY_SUM, NDENSITY);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     temperature[i] = thermal_energy(i) / kboltz;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   tally the per-pair virial of a long- or short-range pair force
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy,
+                             double delx, double dely, int /*tid*/)
+{
+  ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   the internal energy sum m_i u_i is the energy this pair style reports
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::tally_internal_energy()
+{
+  if (!eflag_either) return;
+  const double *esph = atom->esph;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (eflag_global) eng_vdwl += esph[i];
+    if (eflag_atom) eatom[i] += esph[i];
   }
 }
 
@@ -306,41 +385,52 @@ void PairSPAMVdw::check_state()
    partner's mass
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::gradient_pass()
+void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
 {
-  double **v = atom->v;
+  if (force->newton_pair) gradient_pass<1>(iifrom, iito, sums);
+  else gradient_pass<0>(iifrom, iito, sums);
+}
+
+template <int NEWTON_PAIR>
+void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
+{
+  const double *const *v = atom->v;
   const double *rho = atom->rho;
   const int *type = atom->type;
   const double *mass = atom->mass;
+  const int *ilist = list->ilist;
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
+  double **grad = sums.gradient;
+  const ShortPairs &pairs = short_pairs[sums.tid];
 
-  const int ntotal = newton_pair ? nlocal + atom->nghost : nlocal;
-  for (int i = 0; i < ntotal; i++)
-    for (int k = 0; k < NGRADIENT; k++) gradient[i][k] = 0.0;
-
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
     const double mi = mass[type[i]];
+    const double vxi = v[i][0];
+    const double vyi = v[i][1];
+    const double ti = temperature[i];
+    const double rhoi = rho[i];
+    const int *short_j = pairs.j + short_first[ii];
+    const double *short_grad = pairs.grad + 2 * short_first[ii];
     double gi[NGRADIENT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
-    for (int k = short_first[ii]; k < short_first[ii + 1]; k++) {
+    for (int k = 0; k < short_num[ii]; k++) {
       const int j = short_j[k];
       const double gx = short_grad[2 * k];
       const double gy = short_grad[2 * k + 1];
-      const double dvx = v[j][0] - v[i][0];
-      const double dvy = v[j][1] - v[i][1];
-      const double dt = temperature[j] - temperature[i];
+      const double dvx = v[j][0] - vxi;
+      const double dvy = v[j][1] - vyi;
+      const double dt = temperature[j] - ti;
       const double g[NGRADIENT] = {dvx * gx, dvx * gy, dvy * gx, dvy * gy, dt * gx, dt * gy};
-      const double scale = 2.0 / (rho[i] + rho[j]);
+      const double scale = 2.0 / (rhoi + rho[j]);
       const double ci = mass[type[j]] * scale;
       for (int c = 0; c < NGRADIENT; c++) gi[c] += ci * g[c];
-      if (newton_pair || j < nlocal) {
+      if (NEWTON_PAIR || j < nlocal) {
         const double cj = mi * scale;
-        for (int c = 0; c < NGRADIENT; c++) gradient[j][c] += cj * g[c];
+        for (int c = 0; c < NGRADIENT; c++) grad[j][c] += cj * g[c];
       }
     }
-    for (int c = 0; c < NGRADIENT; c++) gradient[i][c] += gi[c];
+    for (int c = 0; c < NGRADIENT; c++) grad[i][c] += gi[c];
   }
 }
 
@@ -348,10 +438,10 @@ void PairSPAMVdw::gradient_pass()
    P_i/rho_i^2 from Eqs. (6)-(7) and Q_i/rho_i^2 from Eq. (9), owned atoms
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::flux_from_gradients()
+void PairSPAMVdw::flux_from_gradients(int iifrom, int iito)
 {
   const double *rho = atom->rho;
-  for (int ii = 0; ii < list->inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = list->ilist[ii];
     const double *gv = gradient[i];
     const double *gt = gradient[i] + 4;
@@ -376,26 +466,43 @@ void PairSPAMVdw::flux_from_gradients()
    is the heat j loses.
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::short_range_force_pass()
+void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  const double *esph = atom->esph;
-  double *desph = atom->desph;
+  const int newton_pair = force->newton_pair;
+  if (evflag) {
+    if (newton_pair) short_range_force_pass<1, 1>(iifrom, iito, sums);
+    else short_range_force_pass<1, 0>(iifrom, iito, sums);
+  } else {
+    if (newton_pair) short_range_force_pass<0, 1>(iifrom, iito, sums);
+    else short_range_force_pass<0, 0>(iifrom, iito, sums);
+  }
+}
+
+template <int EVFLAG, int NEWTON_PAIR>
+void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
+{
+  const double *const *x = atom->x;
+  const double *const *v = atom->v;
   const int *type = atom->type;
   const double *mass = atom->mass;
+  const int *ilist = list->ilist;
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
+  double **f = sums.f;
+  double *desph = sums.desph;
+  const ShortPairs &pairs = short_pairs[sums.tid];
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
     const double mi = mass[type[i]];
-    const double *pi = ptensor[i];
-    const double *qi = qflux[i];
+    const double vxi = v[i][0];
+    const double vyi = v[i][1];
+    const double pi[3] = {ptensor[i][0], ptensor[i][1], ptensor[i][2]};
+    const double qi[2] = {qflux[i][0], qflux[i][1]};
+    const int *short_j = pairs.j + short_first[ii];
+    const double *short_grad = pairs.grad + 2 * short_first[ii];
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
-    for (int k = short_first[ii]; k < short_first[ii + 1]; k++) {
+    for (int k = 0; k < short_num[ii]; k++) {
       const int j = short_j[k];
       const double gx = short_grad[2 * k];
       const double gy = short_grad[2 * k + 1];
@@ -405,29 +512,25 @@ void PairSPAMVdw::short_range_force_pass()
       const double fx = -mimj * ((pi[0] + pj[0]) * gx + (pi[1] + pj[1]) * gy);
       const double fy = -mimj * ((pi[1] + pj[1]) * gx + (pi[2] + pj[2]) * gy);
       const double heat = -mimj * ((qi[0] + qj[0]) * gx + (qi[1] + qj[1]) * gy);
-      const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));
+      const double work = 0.5 * (fx * (vxi - v[j][0]) + fy * (vyi - v[j][1]));
       fxi += fx;
       fyi += fy;
       dei += heat - work;
-      if (newton_pair || j < nlocal) {
+      if (NEWTON_PAIR || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         desph[j] -= heat + work;
       }
-      if (evflag) {
+      if (EVFLAG) {
         const double delx = x[i][0] - x[j][0];
         const double dely = x[i][1] - x[j][1];
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+        tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);
       }
     }
 
     f[i][0] += fxi;
     f[i][1] += fyi;
     desph[i] += dei;
-
-    // the internal energy sum m_i u_i is the energy this pair style reports
-    if (eflag_global) eng_vdwl += esph[i];
-    if (eflag_atom) eatom[i] += esph[i];
   }
 }
 
@@ -492,27 +595,24 @@ void PairSPAMVdw::grow_arrays()
   memory->grow(gradient, nmax, NGRADIENT, "pair:gradient");
   memory->grow(ptensor, nmax, 3, "pair:ptensor");
   memory->grow(qflux, nmax, 2, "pair:qflux");
+  memory->grow(short_first, nmax, "pair:short_first");
+  memory->grow(short_num, nmax, "pair:short_num");
 }
 
 /* ----------------------------------------------------------------------
-   room for the short pairs of ninum atoms: offsets, and at least npairs
-   pairs (grown by half again, so that growing is rare)
+   room for at least npairs short pairs (grown by half again, so that
+   growing is rare); may be called from several threads, each on its own
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::grow_short_pairs(int ninum, bigint npairs)
+void PairSPAMVdw::grow_short_pairs(ShortPairs &pairs, bigint npairs)
 {
-  if (ninum + 1 > max_short_first) {
-    max_short_first = ninum + 1;
-    memory->grow(short_first, max_short_first, "pair:short_first");
-  }
-  if (npairs > max_short) {
-    const bigint want = MAX(npairs, (bigint) (1.5 * max_short));
-    if (want > MAXSMALLINT / 2)
-      error->one(FLERR, "Pair spam/vdw: too many pairs closer than h on one rank ({})", want);
-    max_short = (int) want;
-    memory->grow(short_j, max_short, "pair:short_j");
-    memory->grow(short_grad, 2 * max_short, "pair:short_grad");
-  }
+  if (npairs <= pairs.max) return;
+  const bigint want = MAX(npairs, (bigint) (1.5 * pairs.max));
+  if (want > MAXSMALLINT / 2)
+    error->one(FLERR, "Pair spam/vdw: too many pairs closer than h on one rank ({})", want);
+  pairs.max = (int) want;
+  memory->grow(pairs.j, pairs.max, "pair:short_j");
+  memory->grow(pairs.grad, 2 * pairs.max, "pair:short_grad");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -781,7 +881,7 @@ void *PairSPAMVdw::extract_peratom(const char *str, int &ncol)
 double PairSPAMVdw::memory_usage()
 {
   double bytes = (double) nmax * (2 + NGRADIENT + NFLUX) * sizeof(double);
-  bytes += (double) max_short_first * sizeof(int);
-  bytes += (double) max_short * (sizeof(int) + 2 * sizeof(double));
+  bytes += (double) nmax * 2 * sizeof(int);
+  for (const auto &pairs : short_pairs) bytes += (double) pairs.max * (sizeof(int) + 2 * sizeof(double));
   return bytes;
 }

@@ -23,6 +23,8 @@ PairStyle(spam/vdw,PairSPAMVdw);
 #include "pair.h"
 #include "spam_kernel.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairSPAMVdw : public Pair {
@@ -75,24 +77,47 @@ class PairSPAMVdw : public Pair {
   double **qflux;             // (Qx, Qy)_i / rho_i^2, Eq. (9)
   int comm_stage;             // which fields the pack/unpack functions move
 
-  // pairs i < j closer than h, collected by the long-range pass: partners of
-  // ilist[ii] are short_j[short_first[ii] .. short_first[ii+1]-1], with
-  // grad_i w_h(r_ij) = (short_grad[2k], short_grad[2k+1])
-  int *short_first;
-  int *short_j;
-  double *short_grad;
-  int max_short_first, max_short;
+  // where a pass adds its per-atom sums: the atom arrays, or one thread's copies
+  struct Sums {
+    double *rho, *ecoh, *desph;
+    double **f;
+    double **gradient;
+    int tid;
+  };
+  enum { SUM_DENSITY, SUM_GRADIENT, SUM_FORCE };
 
-  void allocate();
-  void grow_arrays();
-  void grow_short_pairs(int ninum, bigint npairs = 0);
-  void long_range_pass(bool with_forces);
+  // pairs i < j closer than h with grad_i w_h(r_ij), collected by the long-range pass, one
+  // set per thread: partners of ilist[ii] are j[short_first[ii] + k], k < short_num[ii],
+  // with the gradient (grad[2 (short_first[ii] + k)], grad[2 (short_first[ii] + k) + 1])
+  struct ShortPairs {
+    int *j = nullptr;
+    double *grad = nullptr;
+    int max = 0;
+  };
+  std::vector<ShortPairs> short_pairs;
+  int *short_first, *short_num;
+
+  virtual void grow_arrays();
+  void grow_short_pairs(ShortPairs &pairs, bigint npairs);
+  Sums atom_sums();
+  int nsummed() const;
+  void clear_sums(Sums &sums, int which, int first, int last);
+  void long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums);
+  template <int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+  void long_range_pass(int iifrom, int iito, Sums &sums);
   void sum_ghost_contributions(int stage, int nvalues);
   void finish_densities();
   void check_state();
-  void gradient_pass();
-  void flux_from_gradients();
-  void short_range_force_pass();
+  void gradient_pass(int iifrom, int iito, Sums &sums);
+  template <int NEWTON_PAIR> void gradient_pass(int iifrom, int iito, Sums &sums);
+  void flux_from_gradients(int iifrom, int iito);
+  void short_range_force_pass(int iifrom, int iito, Sums &sums);
+  template <int EVFLAG, int NEWTON_PAIR>
+  void short_range_force_pass(int iifrom, int iito, Sums &sums);
+  virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy,
+                          double delx, double dely, int tid);
+  void tally_internal_energy();
+  void allocate();
   double thermal_energy(int i) const;
   double cold_energy(double rho) const;
   double short_range_pressure(double rho, double temp) const;
