@@ -230,6 +230,10 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
+    near.grow(jnum);
+    int *near_j = near.j.data();
+    double *near_delx = near.delx.data(), *near_dely = near.dely.data(), *near_r = near.r.data();
+    double *near_coh = near.coh.data(), *near_fcentral = near.fcentral.data();
     int *short_j = pairs.j + npairs;
     double *short_grad = pairs.grad + 2 * npairs;
     int nshort = 0;
@@ -237,22 +241,42 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     double rhoi = mi * rho_self, cohi = mi * coh_self;
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
+    // neighbours closer than H with their distance, then their H-range terms in a loop
+    // without branches or scattered stores (the compiler vectorises it), then the sums
+    int n = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
       const double rsq = delx * delx + dely * dely;
       if (rsq >= cut_Hsq) continue;
-      const double r = sqrt(rsq);
+      near_j[n] = j;
+      near_delx[n] = delx;
+      near_dely[n] = dely;
+      near_r[n] = sqrt(rsq);
+      n++;
+    }
+
+    for (int k = 0; k < n; k++) {
+      const double r = near_r[k];
+      const double wH = kH.w(r);
+      near_coh[k] = a * wH + s_half * kH.omega(r);
+      near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;
+    }
+
+    for (int k = 0; k < n; k++) {
+      const int j = near_j[k];
+      const double delx = near_delx[k];
+      const double dely = near_dely[k];
+      const double r = near_r[k];
       const double mj = mass[type[j]];
       const bool j_sums = NEWTON_PAIR || j < nlocal;
 
-      const double wH = kH.w(r);
-      const double coh = a * wH + s_half * kH.omega(r);
+      const double coh = near_coh[k];
       cohi += mj * coh;
       if (j_sums) ecoh_sum[j] -= mi * coh;
 
-      if (rsq < cut_hsq) {
+      if (r < cut_h) {
         const double wh = kh.w(r);
         rhoi += mj * wh;
         if (j_sums) rho[j] += mi * wh;
@@ -264,7 +288,7 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
       }
 
       if (WITH_FORCES) {
-        const double fcentral = mi * mj * (two_a * kH.dw_over_r(r) - s_h2 * wH);
+        const double fcentral = mi * mj * near_fcentral[k];
         const double fx = fcentral * delx;
         const double fy = fcentral * dely;
         const double work = 0.5 * (fx * (vxi - v[j][0]) + fy * (vyi - v[j][1]));

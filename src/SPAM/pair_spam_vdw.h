@@ -95,6 +95,18 @@ class PairSPAMVdw : public Pair {
     int max = 0;
   };
   std::vector<ShortPairs> short_pairs;
+
+  // scratch: the neighbours of one atom closer than H with their H-range terms
+  struct NearNeighbours {
+    std::vector<int> j;
+    std::vector<double> delx, dely, r, coh, fcentral;
+    void grow(int n)
+    {
+      if ((int) j.size() >= n) return;
+      j.resize(n);
+      for (auto *column : {&delx, &dely, &r, &coh, &fcentral}) column->resize(n);
+    }
+  } near;
   int *short_first, *short_num;
 
   virtual void grow_arrays();
