@@ -17,9 +17,10 @@ endif()
 file(STRINGS "${LAMMPS_TREE}/src/version.h" LAMMPS_VERSION_LINE REGEX "LAMMPS_VERSION")
 message(STATUS "SPAM: LAMMPS source tree ${LAMMPS_TREE} (${LAMMPS_VERSION_LINE})")
 
-# SPAM needs atom_style sph (SPH) and fix addtorque (EXTRA-FIX).
+# SPAM needs atom_style sph (SPH) and fix addtorque (EXTRA-FIX); OPENMP for spam/vdw/omp.
 set(PKG_SPH ON CACHE BOOL "" FORCE)
 set(PKG_EXTRA-FIX ON CACHE BOOL "" FORCE)
+set(PKG_OPENMP ON CACHE BOOL "" FORCE)
 set(BUILD_SHARED_LIBS ON CACHE BOOL "" FORCE)
 set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
 add_subdirectory("${LAMMPS_TREE}/cmake" lammps)
@@ -30,6 +31,12 @@ file(GLOB SPAM_SOURCES CONFIGURE_DEPENDS "${SPAM_DIR}/[^.]*.cpp")
 target_sources(lammps PRIVATE ${SPAM_SOURCES})
 target_include_directories(lammps PRIVATE "${SPAM_DIR}")
 RegisterStyles("${SPAM_DIR}")
+# OpenMP versions live in src/OPENMP, as upstream keeps them; LAMMPS's own function finds
+# the ones whose base style is registered
+RegisterStylesExt("${SPAM_ROOT}/src/OPENMP" omp SPAM_OMP_SOURCES)
+get_property(SPAM_OMP_SOURCES GLOBAL PROPERTY SPAM_OMP_SOURCES)
+target_sources(lammps PRIVATE ${SPAM_OMP_SOURCES})
+target_include_directories(lammps PRIVATE "${SPAM_ROOT}/src/OPENMP")
 GenerateStyleHeaders("${CMAKE_CURRENT_BINARY_DIR}/lammps/styles")
 
 # The LAMMPS Python module, usable in place: build/python/lammps with liblammps.so beside it.

@@ -18,6 +18,7 @@ REPO = Path(__file__).resolve().parents[1]
 PAIR = "src/SPAM/pair_spam_vdw.cpp"
 FIX = "src/SPAM/fix_spam_rk4.cpp"
 KERNEL = "src/SPAM/spam_kernel.h"
+OMP = "src/OPENMP/pair_spam_vdw_omp.cpp"
 RADIAL = "src/SPAM/compute_spam_radial.cpp"
 SHAPE = "src/SPAM/compute_spam_shape.cpp"
 CENTER = "src/SPAM/spam_center.cpp"
@@ -71,6 +72,14 @@ MUTATIONS = [
     ("long-range virial not tallied per pair", PAIR,
      "        if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);\n", "",
      [PY + "test_virial.py"]),
+    ("omp: thread copies of d(mu)/dt not added up", OMP, "    data_reduce_thr(atom->desph, nall, nthreads, 1, tid);\n",
+     "", [PY + "test_omp.py"]),
+    ("omp: thread copies of the cohesive energy not added up", OMP,
+     "    reduce_thread_copies(ecoh, ecoh_thr, nsum, nall, tid);\n", "", [PY + "test_omp.py"]),
+    ("omp: threads share one neighbour scratch", PAIR, "near_scratch[sums.tid];", "near_scratch[0];",
+     [PY + "test_omp.py"]),
+    ("omp: fix omp not cleared in the RK4 stages", FIX, "  for (auto &ifix : thread_fixes) ifix->pre_force(0);\n",
+     "", [PY + "test_omp.py"]),
     ("RK4 weights 1/6,2/6,2/6,1/6 -> 1/4 each", FIX, "stage(2.0 / 6.0, 0.5 * dt, maxdispsq);",
      "stage(1.0 / 6.0, 0.5 * dt, maxdispsq);", [PY + "test_conservation.py::test_total_energy_drift_scales_as_dt4"]),
     ("RK4 third stage at dt/2 instead of dt", FIX, "stage(2.0 / 6.0, dt, maxdispsq);",

@@ -45,10 +45,11 @@ const char *const STAGE_FIX_STYLES[] = {
     "lineforce",  "planeforce",    "setforce",    "viscous",     "wall/harmonic",
     "wall/lj93",  "wall/lj126",    "wall/lj1043", "wall/morse"};
 
-bool is_stage_fix(const Fix *fix)
+bool is_stage_fix(const Fix *fix, LAMMPS *lmp)
 {
-  for (const char *style : STAGE_FIX_STYLES)
-    if (strcmp(fix->style, style) == 0) return true;
+  const std::string style = utils::strip_style_suffix(fix->style, lmp);
+  for (const char *name : STAGE_FIX_STYLES)
+    if (style == name) return true;
   return false;
 }
 }    // namespace
@@ -135,14 +136,19 @@ void FixSPAMRK4::init()
   // other fixes: no second integrator; force-adding fixes must be ones that can act in
   // every stage; fixes acting once per step (end_of_step, post_integrate, ...) keep their meaning
   stage_fixes.clear();
+  thread_fixes.clear();
   for (auto &ifix : modify->get_fix_list()) {
     if (ifix == this) continue;
+    if (strcmp(ifix->style, "OMP") == 0) {    // package omp: clears per-thread sums
+      thread_fixes.push_back(ifix);
+      continue;
+    }
     if (ifix->time_integrate)
       error->all(FLERR, "Fix spam/rk4 cannot be combined with time integrator fix {} (style {})",
                  ifix->id, ifix->style);
     const int mask = ifix->setmask();
     if (!(mask & (PRE_FORCE | PRE_REVERSE | POST_FORCE))) continue;
-    if ((mask & (PRE_FORCE | PRE_REVERSE)) || !is_stage_fix(ifix))
+    if ((mask & (PRE_FORCE | PRE_REVERSE)) || !is_stage_fix(ifix, lmp))
       error->all(FLERR,
                  "Fix spam/rk4 cannot apply fix {} (style {}) in its RK4 stages; supported "
                  "force fixes are addforce, addtorque, aveforce, enforce2d, gravity, lineforce, "
@@ -287,6 +293,7 @@ void FixSPAMRK4::evaluate_forces()
 {
   comm->forward_comm();
   update->integrate->force_clear();
+  for (auto &ifix : thread_fixes) ifix->pre_force(0);
   force->pair->compute(0, 0);
   if (force->newton) comm->reverse_comm();
   for (auto &ifix : stage_fixes) ifix->post_force(0);

@@ -43,7 +43,8 @@ class FixSPAMRK4 : public Fix {
 
  private:
   class PairSPAMVdw *pair;
-  std::vector<Fix *> stage_fixes;    // post_force fixes that act in every RK4 stage
+  std::vector<Fix *> stage_fixes;     // post_force fixes that act in every RK4 stage
+  std::vector<Fix *> thread_fixes;    // fix omp (package omp): clears the thread copies
   double temp_init;                  // temp keyword: initial temperature, < 0 if not given
   int temp_applied;                  // 1 once temp_init has been set (saved in restarts)
   int thermostat;                    // 1 if the thermostat keyword was given

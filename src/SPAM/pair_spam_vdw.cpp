@@ -56,6 +56,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   comm_stage = COMM_DENSITY;
   nmax = 0;
   short_pairs.resize(1);
+  near_scratch.resize(1);
 
   cut_h = cut_H = 0.0;
   eos = EOS_VDW;
@@ -106,21 +107,37 @@ void PairSPAMVdw::compute(int eflag, int vflag)
 
   clear_sums(sums, SUM_DENSITY, 0, nsummed());
   long_range_pass(0, inum, true, sums);
-  finish_densities();
-  check_state();
-  comm_stage = COMM_DENSITY;
-  comm->forward_comm(this, NDENSITY);
+  share_densities();
 
   clear_sums(sums, SUM_GRADIENT, 0, nsummed());
   gradient_pass(0, inum, sums);
-  sum_ghost_contributions(COMM_GRADIENT_SUM, NGRADIENT);
-  flux_from_gradients(0, inum);
-  comm_stage = COMM_FLUX;
-  comm->forward_comm(this, NFLUX);
+  share_fluxes();
 
   short_range_force_pass(0, inum, sums);
   tally_internal_energy();
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   between the passes: after pass 1, the ghost sums go to their owners, T
+   and the state check follow, and rho, T go to the ghosts; after pass 2,
+   likewise the gradients, then P and Q of owned atoms go to the ghosts
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::share_densities()
+{
+  finish_densities();
+  check_state();
+  comm_stage = COMM_DENSITY;
+  comm->forward_comm(this, NDENSITY);
+}
+
+void PairSPAMVdw::share_fluxes()
+{
+  sum_ghost_contributions(COMM_GRADIENT_SUM, NGRADIENT);
+  flux_from_gradients();
+  comm_stage = COMM_FLUX;
+  comm->forward_comm(this, NFLUX);
 }
 
 /* ----------------------------------------------------------------------
@@ -207,6 +224,7 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
   double *desph = sums.desph;
   double **f = sums.f;
   ShortPairs &pairs = short_pairs[sums.tid];
+  NearNeighbours &near = near_scratch[sums.tid];
 
   // local copies: the compiler cannot keep members in registers across the stores below
   const SPAM::LucyKernel kh = kernel_h, kH = kernel_H;
@@ -462,10 +480,10 @@ void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
    P_i/rho_i^2 from Eqs. (6)-(7) and Q_i/rho_i^2 from Eq. (9), owned atoms
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::flux_from_gradients(int iifrom, int iito)
+void PairSPAMVdw::flux_from_gradients()
 {
   const double *rho = atom->rho;
-  for (int ii = iifrom; ii < iito; ii++) {
+  for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double *gv = gradient[i];
     const double *gt = gradient[i] + 4;

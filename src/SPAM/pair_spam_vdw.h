@@ -96,7 +96,7 @@ class PairSPAMVdw : public Pair {
   };
   std::vector<ShortPairs> short_pairs;
 
-  // scratch: the neighbours of one atom closer than H with their H-range terms
+  // scratch, one per thread: the neighbours of one atom closer than H with their H-range terms
   struct NearNeighbours {
     std::vector<int> j;
     std::vector<double> delx, dely, r, coh, fcentral;
@@ -106,7 +106,8 @@ class PairSPAMVdw : public Pair {
       j.resize(n);
       for (auto *column : {&delx, &dely, &r, &coh, &fcentral}) column->resize(n);
     }
-  } near;
+  };
+  std::vector<NearNeighbours> near_scratch;
   int *short_first, *short_num;
 
   virtual void grow_arrays();
@@ -122,7 +123,9 @@ class PairSPAMVdw : public Pair {
   void check_state();
   void gradient_pass(int iifrom, int iito, Sums &sums);
   template <int NEWTON_PAIR> void gradient_pass(int iifrom, int iito, Sums &sums);
-  void flux_from_gradients(int iifrom, int iito);
+  void flux_from_gradients();
+  void share_densities();
+  void share_fluxes();
   void short_range_force_pass(int iifrom, int iito, Sums &sums);
   template <int EVFLAG, int NEWTON_PAIR>
   void short_range_force_pass(int iifrom, int iito, Sums &sums);

@@ -1,0 +1,35 @@
+"""pair_style spam/vdw/omp (-sf omp) gives the serial style's results to round-off, on 1 and 2
+threads, with newton on and off, alone and on 2 MPI ranks; energy and virial included.
+
+Threads sum into their own copies of the per-atom arrays in another order than the serial
+loop, so 2 threads agree to round-off; 1 thread runs the serial loop itself."""
+import numpy as np
+import pytest
+
+from conftest import run_lmp, system, thermo_table
+from test_parallel import DUMP, DYNAMICS, TOL, final_state
+
+THERMO = "thermo_style custom step pe press pxy\nthermo_modify format float %.17g\nthermo 10\n"
+
+
+def evolve(tmp_path, nprocs=1, newton="on", threads=None):
+    script = system(newton=newton) + DYNAMICS + THERMO + "run 40\n" + DUMP.format(name="final.dump")
+    args = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
+    proc = run_lmp(script, tmp_path, nprocs=nprocs, args=args)
+    assert ("spam/vdw/omp" in proc.stdout) == bool(threads)
+    cols, rows = thermo_table((tmp_path / "log.lammps").read_text())[-1]
+    return final_state(tmp_path / "final.dump"), rows
+
+
+@pytest.fixture(scope="module", params=["on", "off"])
+def serial(request, tmp_path_factory):
+    return request.param, evolve(tmp_path_factory.mktemp("serial"), newton=request.param)
+
+
+@pytest.mark.parametrize("nprocs,threads", [(1, 1), (1, 2), (2, 2)])
+def test_omp_equals_serial(serial, tmp_path, nprocs, threads):
+    newton, (state_ref, thermo_ref) = serial
+    state, thermo = evolve(tmp_path, nprocs, newton, threads)
+    np.testing.assert_allclose(state, state_ref, **TOL)
+    assert np.abs(thermo_ref[:, 2]).min() > 1e-3    # the pressure is not trivially zero
+    np.testing.assert_allclose(thermo, thermo_ref, rtol=1e-10, atol=1e-12)
