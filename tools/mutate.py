@@ -80,6 +80,10 @@ MUTATIONS = [
      [PY + "test_omp.py"]),
     ("omp: fix omp not cleared in the RK4 stages", FIX, "  for (auto &ifix : thread_fixes) ifix->pre_force(0);\n",
      "", [PY + "test_omp.py"]),
+    ("speed only: a wasted second long-range pass", PAIR,
+     "  clear_sums(sums, SUM_DENSITY, 0, nsummed());\n  long_range_pass(0, inum, true, sums);\n",
+     "  long_range_pass(0, inum, false, sums);\n  clear_sums(sums, SUM_DENSITY, 0, nsummed());\n"
+     "  long_range_pass(0, inum, true, sums);\n", [PY + "test_budget.py"]),
     ("RK4 weights 1/6,2/6,2/6,1/6 -> 1/4 each", FIX, "stage(2.0 / 6.0, 0.5 * dt, maxdispsq);",
      "stage(1.0 / 6.0, 0.5 * dt, maxdispsq);", [PY + "test_conservation.py::test_total_energy_drift_scales_as_dt4"]),
     ("RK4 third stage at dt/2 instead of dt", FIX, "stage(2.0 / 6.0, dt, maxdispsq);",

@@ -1,0 +1,289 @@
+#!/usr/bin/env python3
+"""SPAM's benchmarks, one command, one Markdown report.  Not a test: nothing asserts on time.
+
+    PYTHONPATH=build/python python3 bench/run_all.py [--quick] [--only peer,rate,scaling,ranks,threads]
+
+Every figure is a ratio or a rate measured side by side in the same run, the median of several
+interleaved repetitions:
+
+  peer     one spam/vdw force evaluation and one spam/rk4 step / one step of LAMMPS's SPH package
+           (sph/rhosum + sph/taitwater + fix sph, cutoff 10 = H) on the same particles: N = 2500
+           in L = 50 at rho = 1, and a liquid variant at rho = 1.69
+  rate     neighbour pairs per second and core in each pass, from the pass shares of a perf
+           profile (callgrind's instruction shares if perf is missing) and the evaluation time
+  scaling  CPU time per particle and RK4 step and peak memory per particle, N = 2500 ... 10^6
+  ranks    1 and 2 MPI ranks at N = 40000 (strong scaling), results compared to round-off
+  threads  spam/vdw/omp on 1 and 2 OpenMP threads at N = 2500 and 40000, likewise compared
+"""
+import argparse
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))
+LMP = BUILD / "lmp"
+
+# a periodic square lattice at density rho in an L x L box, RK4-ready SPAM fluid; positions
+# perturbed and velocities random (both independent of the rank count) so that no sum is special
+SYSTEM = """
+units           lj
+dimension       2
+atom_style      sph
+atom_modify     map array
+boundary        p p p
+comm_modify     vel yes
+lattice         sq {rho}
+region          box block 0 {L} 0 {L} -0.5 0.5 units box
+create_box      1 box
+create_atoms    1 box
+mass            * 1.0
+variable        dx atom 0.1*sin(12.9898*x+78.233*y)
+variable        dy atom 0.1*cos(39.346*x+11.135*y)
+displace_atoms  all move v_dx v_dy 0 units box
+velocity        all create 0.5 4712 dist gaussian loop geom
+neighbor        1.0 bin
+timestep        0.05
+"""
+SPAM = """
+pair_style      spam/vdw h 5.0 H 10.0
+pair_coeff      * * eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0
+"""
+SPAM_FORCE = SPAM + "set group all sph/e 1.5\nfix int all nve\n"             # one evaluation per step
+SPAM_RK4 = SPAM + "fix int all spam/rk4 temp 1.5\n"                          # four per step
+PEER = """
+pair_style      hybrid/overlay sph/rhosum 1 sph/taitwater
+pair_coeff      * * sph/rhosum 10.0
+pair_coeff      * * sph/taitwater {rho} 10.0 1.0 10.0
+set             group all sph/rho {rho}
+fix             int all sph
+"""
+THERMO = "thermo_style custom step pe ke press\nthermo_modify format float %.15g norm no\n"
+
+
+def lammps_instance(script, args=()):
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", *args])
+    for line in script.strip().splitlines():
+        lmp.command(line)
+    lmp.command("run 0 post no")
+    return lmp
+
+
+def seconds_per_step(lmp, steps):
+    start = time.perf_counter()
+    lmp.command(f"run {steps} pre no post no")
+    return (time.perf_counter() - start) / steps
+
+
+def interleaved_medians(cases, reps):
+    """cases: name -> (lammps instance, steps per repetition); wall seconds per step, median."""
+    times = {name: [] for name in cases}
+    for _ in range(reps):
+        for name, (lmp, steps) in cases.items():
+            times[name].append(seconds_per_step(lmp, steps))
+    return {name: statistics.median(t) for name, t in times.items()}
+
+
+def table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def bench_peer(quick):
+    reps, steps = (3, 10) if quick else (9, 20)
+    rows = []
+    for label, rho in (("rho = 1", 1.0), ("liquid, rho = 1.69", 1.69)):
+        base = SYSTEM.format(rho=rho, L=50)
+        cases = {"force": (lammps_instance(base + SPAM_FORCE), steps),
+                 "rk4": (lammps_instance(base + SPAM_RK4), max(1, steps // 4)),
+                 "peer": (lammps_instance(base + PEER.format(rho=rho)), steps)}
+        natoms = cases["peer"][0].get_natoms()
+        med = interleaved_medians(cases, reps)
+        peer = med["peer"]
+        rows.append([f"{label} (N = {natoms})", f"{1e3 * med['force']:.2f}", f"**{med['force'] / peer:.2f}**",
+                     f"{1e3 * med['rk4']:.2f}", f"**{med['rk4'] / peer:.2f}**", f"{1e3 * peer:.2f}"])
+        for lmp, _ in cases.values():
+            lmp.close()
+    return table(["system", "spam/vdw force (ms)", "/ peer", "spam/rk4 step (ms)", "/ peer",
+                  "SPH peer step (ms)"], rows) + f"\n\nserial, wall time, median of {reps} interleaved repetitions"
+
+
+PASSES = ("long_range_pass", "gradient_pass", "short_range_force_pass")
+
+
+def pass_shares(script_path, workdir):
+    """Share of the pair style's time in each pass: perf sampling (time), else callgrind (Ir)."""
+    if shutil.which("perf"):
+        data = workdir / "perf.data"
+        subprocess.run(["perf", "record", "-q", "-o", str(data), str(LMP), "-in", str(script_path), "-log", "none",
+                        "-screen", "none"], check=True, capture_output=True)
+        report = subprocess.run(["perf", "report", "-i", str(data), "--no-children", "--stdio", "-g", "none"],
+                                capture_output=True, text=True).stdout
+        tool = "perf samples"
+    else:
+        out = workdir / "cg.out"
+        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", str(LMP), "-in",
+                        str(script_path), "-log", "none", "-screen", "none"], check=True, capture_output=True)
+        report = subprocess.run(["callgrind_annotate", str(out)], capture_output=True, text=True).stdout
+        tool = "callgrind instructions"
+    shares = dict.fromkeys(PASSES, 0.0)
+    for line in report.splitlines():
+        m = re.match(r"\s*([\d.,]+)\s*(?:\(\s*([\d.]+)%\))?.*PairSPAMVdw::(\w+)", line)
+        if not m or m.group(3) not in shares:
+            continue
+        value = float(m.group(2) if m.group(2) else m.group(1).rstrip("%").replace(",", ""))
+        shares[m.group(3)] += value
+    total = sum(shares.values())
+    return {k: v / total for k, v in shares.items()}, tool
+
+
+def pair_counts(lmp):
+    """Pairs i < j closer than H and closer than h in the current state."""
+    import numpy as np
+    x = lmp.numpy.extract_atom("x")[: lmp.extract_setting("nlocal"), :2].copy()
+    box = lmp.extract_box()
+    length = np.array(box[1][:2]) - np.array(box[0][:2])
+    counts = {"H": 0, "h": 0}
+    for i in range(len(x)):
+        d = x[i + 1:] - x[i]
+        d -= length * np.round(d / length)
+        rsq = (d ** 2).sum(axis=1)
+        counts["H"] += int((rsq < 100.0).sum())
+        counts["h"] += int((rsq < 25.0).sum())
+    return counts
+
+
+def bench_rate(quick):
+    from lammps import lammps  # noqa: F401  (the module must be importable)
+    base = SYSTEM.format(rho=1.0, L=50)
+    lmp = lammps_instance(base + SPAM_FORCE)
+    counts = pair_counts(lmp)
+    t_eval = interleaved_medians({"force": (lmp, 20)}, 3 if quick else 7)["force"]
+    lmp.close()
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        script = tmp / "in.profile"
+        script.write_text(base + SPAM_FORCE + f"run {20 if quick else 200}\n")
+        shares, tool = pass_shares(script, tmp)
+    pairs = {"long_range_pass": counts["H"], "gradient_pass": counts["h"], "short_range_force_pass": counts["h"]}
+    # flops per pair counted from the source (a sqrt counted as one); bytes: operands per pair
+    # (j's index, x, v, type, the scattered sums read and written; mostly L1/L2 hits)
+    flops = {"long_range_pass": 55, "gradient_pass": 40, "short_range_force_pass": 35}
+    bytes_ = {"long_range_pass": 100, "gradient_pass": 112, "short_range_force_pass": 124}
+    rows = []
+    for name in PASSES:
+        seconds = shares[name] * t_eval
+        rate = pairs[name] / seconds
+        rows.append([name, f"{pairs[name]}", f"{1e3 * seconds:.2f}", f"{rate / 1e6:.0f}",
+                     f"{flops[name] * rate / 1e9:.1f}", f"{bytes_[name] * rate / 1e9:.1f}"])
+    return table(["pass", "pairs", "ms", "Mpairs/s/core", "GFlop/s", "GB/s"], rows) + (
+        f"\n\nN = 2500, rho = 1, serial; pass shares from {tool}, evaluation {1e3 * t_eval:.2f} ms")
+
+
+def run_lmp(script, nprocs=1, args=(), workdir=None):
+    """Run build/lmp in a child process; returns (log text, peak RSS in kB of the child)."""
+    workdir = Path(workdir or tempfile.mkdtemp())
+    (workdir / "in.bench").write_text(script)
+    cmd = [str(LMP), "-in", "in.bench", "-log", "log.lammps", "-screen", "none", *args]
+    if nprocs > 1:
+        cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "-np", str(nprocs), *cmd]
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+    proc = subprocess.Popen(cmd, cwd=workdir, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        raise RuntimeError(f"lmp failed: {proc.stderr.read().decode()[-2000:]}")
+    return (workdir / "log.lammps").read_text(), usage.ru_maxrss
+
+
+def loop_seconds(log):
+    return [float(m) for m in re.findall(r"Loop time of ([\d.eE+-]+) on", log)]
+
+
+def last_thermo(log):
+    rows = [line.split() for line in log.splitlines() if re.match(r"^\s+\d+\s+-?\d", line)]
+    return [float(v) for v in rows[-1]]
+
+
+def rk4_script(n, steps):
+    """n x n particles at rho = 1, then steps RK4 steps after a run 0 (setup timed apart)"""
+    return SYSTEM.format(rho=1.0, L=n) + SPAM_RK4 + THERMO + f"thermo {max(1, steps)}\nrun 0\nrun {steps}\n"
+
+
+def bench_scaling(quick):
+    sizes = (50, 100, 200) if quick else (50, 100, 200, 400, 800, 1000)
+    rows = []
+    for n in sizes:
+        natoms = n * n
+        steps = max(3, min(20, 2_000_000 // natoms))
+        log, rss = run_lmp(rk4_script(n, steps))
+        seconds = loop_seconds(log)[-1] / steps
+        rows.append([f"{natoms:,}", steps, f"{1e3 * seconds:.1f}", f"{1e6 * seconds / natoms:.2f}",
+                     f"{rss / 1024:.0f}", f"{rss * 1024 / natoms:.0f}"])
+    return table(["N", "RK4 steps", "ms / step", "us / (particle step)", "peak RSS (MB)", "bytes / particle"],
+                 rows) + "\n\nserial, rho = 1 periodic square lattice; peak RSS of the whole lmp process"
+
+
+def bench_ranks(quick):
+    n = 100 if quick else 200
+    steps = 4 if quick else 10
+    script = rk4_script(n, steps)
+    times, states = {}, {}
+    for nprocs in (1, 2):
+        runs = [run_lmp(script, nprocs) for _ in range(1 if quick else 3)]
+        times[nprocs] = statistics.median(loop_seconds(log)[-1] / steps for log, _ in runs)
+        states[nprocs] = last_thermo(runs[0][0])
+    diff = max(abs(a - b) / max(abs(a), 1e-300) for a, b in zip(states[1][1:], states[2][1:]))
+    return table(["MPI ranks", "ms / RK4 step", "speed-up"],
+                 [[p, f"{1e3 * t:.1f}", f"**{times[1] / t:.2f}**"] for p, t in times.items()]) + (
+        f"\n\nN = {n * n:,}; largest relative difference of pe, ke, press after {steps} steps: {diff:.1e}")
+
+
+def bench_threads(quick):
+    rows = []
+    note = []
+    for n in ((50, 100) if quick else (50, 200)):
+        steps = 20 if n == 50 else 5
+        script = rk4_script(n, steps)
+        times, states = {}, {}
+        for threads in (0, 1, 2):
+            args = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
+            runs = [run_lmp(script, 1, args) for _ in range(1 if quick else 3)]
+            times[threads] = statistics.median(loop_seconds(log)[-1] / steps for log, _ in runs)
+            states[threads] = last_thermo(runs[0][0])
+        diff = max(abs(a - b) / max(abs(a), 1e-300) for a, b in zip(states[0][1:], states[2][1:]))
+        for threads, t in times.items():
+            label = "spam/vdw (serial)" if threads == 0 else f"spam/vdw/omp, {threads} thread{'s' * (threads > 1)}"
+            rows.append([f"{n * n:,}", label, f"{1e3 * t:.1f}", f"**{times[1] / t:.2f}**"])
+        note.append(f"N = {n * n:,}: 2 threads vs serial, largest relative difference {diff:.1e}")
+    return table(["N", "style", "ms / RK4 step", "speed-up over 1 thread"], rows) + "\n\n" + "; ".join(note)
+
+
+SECTIONS = {"peer": bench_peer, "rate": bench_rate, "scaling": bench_scaling, "ranks": bench_ranks,
+            "threads": bench_threads}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer repetitions and smaller systems")
+    parser.add_argument("--only", default=",".join(SECTIONS), help="comma-separated sections")
+    args = parser.parse_args()
+    if not LMP.exists():
+        sys.exit(f"{LMP} not found: run tools/setup.sh first")
+    cpu = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")), "?")
+    print(f"# SPAM benchmarks — {time.strftime('%d %b %Y')}, {os.cpu_count()} cores ({cpu})\n")
+    for name in args.only.split(","):
+        start = time.perf_counter()
+        print(f"## {name}\n\n{SECTIONS[name](args.quick)}\n\n({time.perf_counter() - start:.0f} s)\n", flush=True)
+
+
+if __name__ == "__main__":
+    main()
