@@ -14,6 +14,8 @@ interleaved repetitions:
   scaling  CPU time per particle and RK4 step and peak memory per particle, N = 2500 ... 10^6
   ranks    1 and 2 MPI ranks at N = 40000 (strong scaling), results compared to round-off
   threads  spam/vdw/omp on 1 and 2 OpenMP threads at N = 2500 and 40000, likewise compared
+  timestep the paper's Fig. 7 oscillation on 2 cores: time to solution, and the oscillation
+           period and energy drift for dt = 0.05 ... 0.3 from the same deformed drop
 """
 import argparse
 import os
@@ -267,8 +269,65 @@ def bench_threads(quick):
     return table(["N", "style", "ms / RK4 step", "speed-up over 1 thread"], rows) + "\n\n" + "; ".join(note)
 
 
+FREE_OSCILLATION = """
+read_restart    deformed.restart
+comm_modify     vel yes
+neighbor        1.0 bin
+timestep        {dt}
+fix             int all spam/rk4
+compute         shape all spam/shape rhomin 0.5
+thermo_style    custom step time f_int[3] c_shape[3] c_shape[4]
+thermo_modify   norm no format float %.12g
+thermo          {every}
+run             {steps}
+"""
+
+
+def bench_timestep(quick):
+    """Fig. 7 on 2 cores: prepare, deform (examples/oscillation), then the free oscillation for
+    t_free at several dt from the same deformed state; tau and the energy drift against dt."""
+    sys.path.insert(0, str(REPO / "python"))
+    from spam_analysis.fits import fit_period_xy
+    from spam_analysis.lammpsio import read_log
+
+    source = (REPO / "examples/oscillation/in.oscillation").read_text()
+    marker = "run             ${nosc}"
+    assert source.count(marker) == 1, "examples/oscillation/in.oscillation changed: update bench_timestep"
+    prepare = source.replace(marker, "write_restart   deformed.restart")
+    n, nprep, nrelax, nave, t_free = (625, 2000, 1000, 500, 300.0) if quick else (2500, 6000, 4000, 2000, 600.0)
+    threads = ["-sf", "omp", "-pk", "omp", "2"]
+    work = Path(tempfile.mkdtemp(prefix="spam-dt-"))
+    start = time.perf_counter()
+    run_lmp(prepare, 1, [*threads, "-var", "N", str(n), "-var", "nprep", str(nprep), "-var", "nrelax",
+                         str(nrelax), "-var", "nave", str(nave)], work)
+    t_prepare = time.perf_counter() - start
+    rows, results = [], {}
+    for dt in (0.05, 0.1, 0.15, 0.2, 0.3):
+        steps = int(round(t_free / dt))
+        every = max(1, int(round(1.0 / dt)))
+        start = time.perf_counter()
+        try:
+            log, _ = run_lmp(FREE_OSCILLATION.format(dt=dt, every=every, steps=steps), 1, threads, work)
+        except RuntimeError as err:
+            rows.append([dt, steps, "—", "—", "—", f"stopped: {str(err).strip().splitlines()[-1][:60]}"])
+            continue
+        wall = time.perf_counter() - start
+        block = read_log(log)[-1]
+        fit = fit_period_xy(block["Time"], block["c_shape[3]"], block["c_shape[4]"])
+        energy = block["f_int[3]"]
+        results[dt] = (fit.tau, (energy[-1] - energy[0]) / abs(energy[0]))
+        rows.append([dt, steps, f"{wall:.0f}", f"{fit.tau:.2f}", f"{results[dt][1]:.2e}", ""])
+    ref_tau, ref_drift = results.get(0.05, (float("nan"), float("nan")))
+    for row in rows:
+        if row[0] in results:
+            row[5] = f"tau {100 * (results[row[0]][0] / ref_tau - 1):+.2f} %"
+    return table(["dt", "RK4 steps", "wall (s)", "period tau", "energy drift", "vs dt = 0.05"], rows) + (
+        f"\n\nN = {n}, free oscillation for t = {t_free:g} after the Eq. (18) deformation; preparation "
+        f"({nprep} + {nrelax} steps at dt = 0.05) {t_prepare:.0f} s; 2 OpenMP threads (spam/vdw/omp)")
+
+
 SECTIONS = {"peer": bench_peer, "rate": bench_rate, "scaling": bench_scaling, "ranks": bench_ranks,
-            "threads": bench_threads}
+            "threads": bench_threads, "timestep": bench_timestep}
 
 
 def main():

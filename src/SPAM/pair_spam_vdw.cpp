@@ -156,7 +156,8 @@ void PairSPAMVdw::compute_densities()
 
 /* ----------------------------------------------------------------------
    the arrays the serial passes sum into; how many atoms get sums (with
-   newton on, ghosts too); zeroing them for atoms first .. last-1
+   newton on, ghosts too); zeroing the sums of pass 1 or 2 for atoms
+   first .. last-1 (forces and d(mu)/dt are cleared by LAMMPS or fix omp)
 ------------------------------------------------------------------------- */
 
 PairSPAMVdw::Sums PairSPAMVdw::atom_sums()
@@ -174,10 +175,8 @@ void PairSPAMVdw::clear_sums(Sums &sums, int which, int first, int last)
   for (int i = first; i < last; i++) {
     if (which == SUM_DENSITY) {
       sums.rho[i] = sums.ecoh[i] = 0.0;
-    } else if (which == SUM_GRADIENT) {
-      for (int c = 0; c < NGRADIENT; c++) sums.gradient[i][c] = 0.0;
     } else {
-      sums.f[i][0] = sums.f[i][1] = sums.f[i][2] = sums.desph[i] = 0.0;
+      for (int c = 0; c < NGRADIENT; c++) sums.gradient[i][c] = 0.0;
     }
   }
 }

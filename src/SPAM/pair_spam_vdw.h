@@ -84,7 +84,7 @@ class PairSPAMVdw : public Pair {
     double **gradient;
     int tid;
   };
-  enum { SUM_DENSITY, SUM_GRADIENT, SUM_FORCE };
+  enum { SUM_DENSITY, SUM_GRADIENT };
 
   // pairs i < j closer than h with grad_i w_h(r_ij), collected by the long-range pass, one
   // set per thread: partners of ilist[ii] are j[short_first[ii] + k], k < short_num[ii],
