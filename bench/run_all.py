@@ -69,27 +69,42 @@ fix             int all sph
 THERMO = "thermo_style custom step pe ke press\nthermo_modify format float %.15g norm no\n"
 
 
+LOGS = Path(tempfile.mkdtemp(prefix="spam-bench-"))
+
+
 def lammps_instance(script, args=()):
+    """A LAMMPS instance set up with script, logging to its own file (for the timer breakdown)."""
     from lammps import lammps
-    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", *args])
+    log = LOGS / f"log.{len(list(LOGS.iterdir()))}"
+    lmp = lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite", *args])
+    lmp.logfile = log
     for line in script.strip().splitlines():
         lmp.command(line)
     lmp.command("run 0 post no")
     return lmp
 
 
+def pair_seconds(log):
+    """Pair time (average over ranks) of the last run in a LAMMPS log's timing breakdown."""
+    rows = re.findall(r"^Pair\s*\|\s*[\d.eE+-]+\s*\|\s*([\d.eE+-]+)", log.read_text(), re.M)
+    return float(rows[-1])
+
+
 def seconds_per_step(lmp, steps):
+    """(wall seconds per step, seconds per step in the pair style's compute)"""
     start = time.perf_counter()
-    lmp.command(f"run {steps} pre no post no")
-    return (time.perf_counter() - start) / steps
+    lmp.command(f"run {steps} pre no post yes")
+    wall = (time.perf_counter() - start) / steps
+    return wall, pair_seconds(lmp.logfile) / steps
 
 
-def interleaved_medians(cases, reps):
-    """cases: name -> (lammps instance, steps per repetition); wall seconds per step, median."""
+def interleaved_medians(cases, reps, pair=False):
+    """cases: name -> (lammps instance, steps per repetition); wall seconds per step (or the
+    pair style's seconds per step with pair=True), median over interleaved repetitions."""
     times = {name: [] for name in cases}
     for _ in range(reps):
         for name, (lmp, steps) in cases.items():
-            times[name].append(seconds_per_step(lmp, steps))
+            times[name].append(seconds_per_step(lmp, steps)[1 if pair else 0])
     return {name: statistics.median(t) for name, t in times.items()}
 
 
@@ -108,14 +123,23 @@ def bench_peer(quick):
                  "rk4": (lammps_instance(base + SPAM_RK4), max(1, steps // 4)),
                  "peer": (lammps_instance(base + PEER.format(rho=rho)), steps)}
         natoms = cases["peer"][0].get_natoms()
-        med = interleaved_medians(cases, reps)
+        times = {name: [] for name in cases}
+        for _ in range(reps):
+            for name, (lmp, nsteps) in cases.items():
+                wall, pair = seconds_per_step(lmp, nsteps)
+                times[name].append(pair if name == "force" else wall)
+        med = {name: statistics.median(t) for name, t in times.items()}
         peer = med["peer"]
         rows.append([f"{label} (N = {natoms})", f"{1e3 * med['force']:.2f}", f"**{med['force'] / peer:.2f}**",
                      f"{1e3 * med['rk4']:.2f}", f"**{med['rk4'] / peer:.2f}**", f"{1e3 * peer:.2f}"])
         for lmp, _ in cases.values():
             lmp.close()
     return table(["system", "spam/vdw force (ms)", "/ peer", "spam/rk4 step (ms)", "/ peer",
-                  "SPH peer step (ms)"], rows) + f"\n\nserial, wall time, median of {reps} interleaved repetitions"
+                  "SPH peer step (ms)"], rows) + (
+        f"\n\nserial, median of {reps} interleaved repetitions.  force: the time in pair spam/vdw "
+        "(LAMMPS's Pair timer) of a fix nve step, i.e. one force evaluation without neighbour-list "
+        "builds; rk4 and peer: wall time of a whole step, neighbour-list builds included (the peer "
+        "builds a full and a half list, spam one half list)")
 
 
 PASSES = ("long_range_pass", "gradient_pass", "short_range_force_pass")
@@ -168,7 +192,7 @@ def bench_rate(quick):
     base = SYSTEM.format(rho=1.0, L=50)
     lmp = lammps_instance(base + SPAM_FORCE)
     counts = pair_counts(lmp)
-    t_eval = interleaved_medians({"force": (lmp, 20)}, 3 if quick else 7)["force"]
+    t_eval = interleaved_medians({"force": (lmp, 20)}, 3 if quick else 7, pair=True)["force"]
     lmp.close()
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)

@@ -39,6 +39,11 @@ namespace {
 enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM };
 constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
 constexpr int NFLUX = 5;        // P/rho^2 (xx, xy, yy), Q/rho^2 (x, y)
+
+// a row of atom->x, v or f: the passes index rows as flat arrays, one load less per access
+struct Vec3 {
+  double x, y, z;
+};
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -212,16 +217,17 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &
 template <int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
 {
-  const double *const *x = atom->x;
-  const double *const *v = atom->v;
+  // flat views (one load less per access) of arrays that do not overlap
+  const auto *_noalias const x = (Vec3 *) atom->x[0];
+  const auto *_noalias const v = (Vec3 *) atom->v[0];
+  auto *_noalias const f = (Vec3 *) sums.f[0];
+  double *_noalias const rho = sums.rho;
+  double *_noalias const ecoh_sum = sums.ecoh;
+  double *_noalias const desph = sums.desph;
   const int *type = atom->type;
   const double *mass = atom->mass;
   const int *ilist = list->ilist;
   const int nlocal = atom->nlocal;
-  double *rho = sums.rho;
-  double *ecoh_sum = sums.ecoh;
-  double *desph = sums.desph;
-  double **f = sums.f;
   ShortPairs &pairs = short_pairs[sums.tid];
   NearNeighbours &near = near_scratch[sums.tid];
 
@@ -239,10 +245,10 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
   int npairs = 0;
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i][0];
-    const double yi = x[i][1];
-    const double vxi = v[i][0];
-    const double vyi = v[i][1];
+    const double xi = x[i].x;
+    const double yi = x[i].y;
+    const double vxi = v[i].x;
+    const double vyi = v[i].y;
     const double mi = mass[type[i]];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
@@ -263,8 +269,8 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     int n = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
+      const double delx = xi - x[j].x;
+      const double dely = yi - x[j].y;
       const double rsq = delx * delx + dely * dely;
       if (rsq >= cut_Hsq) continue;
       near_j[n] = j;
@@ -308,13 +314,13 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
         const double fcentral = mi * mj * near_fcentral[k];
         const double fx = fcentral * delx;
         const double fy = fcentral * dely;
-        const double work = 0.5 * (fx * (vxi - v[j][0]) + fy * (vyi - v[j][1]));
+        const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));
         fxi += fx;
         fyi += fy;
         dei -= work;
         if (j_sums) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
+          f[j].x -= fx;
+          f[j].y -= fy;
           desph[j] -= work;
         }
         if (EVFLAG) tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);
@@ -327,8 +333,8 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     rho[i] += rhoi;
     ecoh_sum[i] -= cohi;
     if (WITH_FORCES) {
-      f[i][0] += fxi;
-      f[i][1] += fyi;
+      f[i].x += fxi;
+      f[i].y += fyi;
       desph[i] += dei;
     }
   }
@@ -435,7 +441,7 @@ void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
 template <int NEWTON_PAIR>
 void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
 {
-  const double *const *v = atom->v;
+  const auto *_noalias const v = (Vec3 *) atom->v[0];
   const double *rho = atom->rho;
   const int *type = atom->type;
   const double *mass = atom->mass;
@@ -447,8 +453,8 @@ void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const double mi = mass[type[i]];
-    const double vxi = v[i][0];
-    const double vyi = v[i][1];
+    const double vxi = v[i].x;
+    const double vyi = v[i].y;
     const double ti = temperature[i];
     const double rhoi = rho[i];
     const int *short_j = pairs.j + short_first[ii];
@@ -459,8 +465,8 @@ void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
       const int j = short_j[k];
       const double gx = short_grad[2 * k];
       const double gy = short_grad[2 * k + 1];
-      const double dvx = v[j][0] - vxi;
-      const double dvy = v[j][1] - vyi;
+      const double dvx = v[j].x - vxi;
+      const double dvy = v[j].y - vyi;
       const double dt = temperature[j] - ti;
       const double g[NGRADIENT] = {dvx * gx, dvx * gy, dvy * gx, dvy * gy, dt * gx, dt * gy};
       const double scale = 2.0 / (rhoi + rho[j]);
@@ -522,21 +528,21 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 template <int EVFLAG, int NEWTON_PAIR>
 void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 {
-  const double *const *x = atom->x;
-  const double *const *v = atom->v;
+  const auto *_noalias const x = (Vec3 *) atom->x[0];
+  const auto *_noalias const v = (Vec3 *) atom->v[0];
+  auto *_noalias const f = (Vec3 *) sums.f[0];
+  double *_noalias const desph = sums.desph;
   const int *type = atom->type;
   const double *mass = atom->mass;
   const int *ilist = list->ilist;
   const int nlocal = atom->nlocal;
-  double **f = sums.f;
-  double *desph = sums.desph;
   const ShortPairs &pairs = short_pairs[sums.tid];
 
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const double mi = mass[type[i]];
-    const double vxi = v[i][0];
-    const double vyi = v[i][1];
+    const double vxi = v[i].x;
+    const double vyi = v[i].y;
     const double pi[3] = {ptensor[i][0], ptensor[i][1], ptensor[i][2]};
     const double qi[2] = {qflux[i][0], qflux[i][1]};
     const int *short_j = pairs.j + short_first[ii];
@@ -553,24 +559,24 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
       const double fx = -mimj * ((pi[0] + pj[0]) * gx + (pi[1] + pj[1]) * gy);
       const double fy = -mimj * ((pi[1] + pj[1]) * gx + (pi[2] + pj[2]) * gy);
       const double heat = -mimj * ((qi[0] + qj[0]) * gx + (qi[1] + qj[1]) * gy);
-      const double work = 0.5 * (fx * (vxi - v[j][0]) + fy * (vyi - v[j][1]));
+      const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));
       fxi += fx;
       fyi += fy;
       dei += heat - work;
       if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
+        f[j].x -= fx;
+        f[j].y -= fy;
         desph[j] -= heat + work;
       }
       if (EVFLAG) {
-        const double delx = x[i][0] - x[j][0];
-        const double dely = x[i][1] - x[j][1];
+        const double delx = x[i].x - x[j].x;
+        const double dely = x[i].y - x[j].y;
         tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);
       }
     }
 
-    f[i][0] += fxi;
-    f[i][1] += fyi;
+    f[i].x += fxi;
+    f[i].y += fyi;
     desph[i] += dei;
   }
 }
