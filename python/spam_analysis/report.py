@@ -31,8 +31,18 @@ PAPER = {
     "fig7_gamma_tau": {"value": 4.1, "where": "Sec. IV, Eq. (19)",
                        "note": "Eq. (19) with tau = 168, rho = 1.69 gives 4.31 for R = 22.2, "
                                "4.03 for R = 21.7"},
+    "fig1_Hh": {"value": "fails", "where": "Sec. III",
+                "note": "with H = h the particles form an impenetrable interface and low temperatures "
+                        "give negative particle temperatures, terminating the run"},
+    "fig8_aspect": {"value": 5.0, "where": "Fig. 8", "note": "initial aspect ratio 'close to 5'"},
     "appendix_c": {"value": 1.1e5, "where": "Appendix", "note": "tau = c/h^2 for N = 900"},
     "fig11_c": {"value": 107100.0, "where": "Fig. 11 caption", "note": "the same fit, more digits"},
+    "appendix_exponent": {"value": 2.0, "where": "Appendix (derived)",
+                          "note": "tau = c/h^2: the exponent of h is 2"},
+    "appendix_tau_h15": {"value": 107100.0 / 15.0 ** 2, "where": "Fig. 11 (derived)",
+                         "note": "c/h^2 at h = 15 with c = 107100"},
+    "appendix_eta_ratio": {"value": 2.0, "where": "Appendix (derived)",
+                           "note": "tau strictly proportional to 1/eta: tau(eta/2)/tau(eta) = 2"},
     "appendix_m_900": {"value": 2.778, "where": "Appendix", "note": "particle mass for N = 900 (2500/900)"},
     "appendix_h_range": {"value": (5, 15), "where": "Appendix", "note": "smoothing lengths of Figs. 10, 11"},
 }
