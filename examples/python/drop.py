@@ -94,14 +94,15 @@ def main(argv=None):
     ap.add_argument("--out", default="drop.png", help="PNG file")
     args = ap.parse_args(argv)
 
-    from lammps import lammps
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, lammps
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     build(lmp, args.N, args.T)
     lmp.command(f"run {args.steps}")
     x, rho, T = per_atom(lmp)
-    ke, etot, tmean = (lmp.get_thermo(k) for k in ("f_int[1]", "f_int[3]", "f_int[5]"))
+    # fix spam/rk4's global vector: [KE, U, E, L_z, mean T] (0-based here)
+    ke, etot, tmean = (lmp.extract_fix("int", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, i) for i in (0, 2, 4))
     me = lmp.extract_setting("world_rank")
-    lmp.close()
+    lmp.finalize()          # closes LAMMPS and finalizes MPI (needed under mpirun)
 
     r = np.hypot(*(x - x.mean(axis=0)).T)
     core = r < 0.5 * r.max()

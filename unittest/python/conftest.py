@@ -99,6 +99,11 @@ def thermo_table(logtext):
     return blocks
 
 
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: minutes-long tests (part of the suite; "
+                                       "deselect with -m 'not slow')")
+
+
 @pytest.fixture(scope="session", autouse=True)
 def _lammps_available():
     if not LMP.exists():

@@ -1,0 +1,119 @@
+"""examples/{drops,oscillation,squeeze,rotation}: the quick variants against their reference
+logs log.12Dec26.<name>.g++.1 and .g++.4, and the physics the reference logs record.
+
+A fresh serial run with the first stage shortened (-var nprep 400 ..., the later stages cut to a
+few steps) must reproduce the first 400 steps of the serial reference log to its 8 printed
+digits (rtol 1e-6); a 4-rank run of the drops example likewise the 4-rank log.  L_z is
+round-off noise around zero before a spin-up, so it is compared with an absolute tolerance
+scaled by the largest |L_z| a log holds.  Over the full quick runs the two rank counts agree
+until chaos amplifies the round-off (the inviscid oscillation: a few per cent after 4000 steps),
+so only the first stage is compared between them.
+"""
+import shutil
+
+import numpy as np
+import pytest
+
+from conftest import REPO, run_lmp, thermo_table
+
+EXAMPLES = REPO / "examples"
+NAMES = ("drops", "oscillation", "squeeze", "rotation")
+
+# the first stage shortened to 400 steps, the rest to a few steps
+SHORT = {
+    "drops": dict(nprep=400, nrun=100, nave=100),
+    "oscillation": dict(nprep=400, nrelax=100, nave=100, nosc=10),
+    "squeeze": dict(nprep=400, nrelax=0, ratio0=1.2, nhold=0, nfree=0),
+    "rotation": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
+}
+NOISE = ("f_int[4]", "c_shape[6]", "c_shape[8]")   # L_z, L_z/I: zero up to round-off at first
+
+
+def reference(name, nprocs):
+    logs = sorted((EXAMPLES / name).glob(f"log.*.{name}.g++.{nprocs}"))
+    assert len(logs) == 1, logs
+    return thermo_table(logs[0].read_text())
+
+
+def fresh(name, tmp_path, nprocs, **v):
+    shutil.copy(EXAMPLES / name / f"in.{name}", tmp_path)
+    args = [a for k, x in v.items() for a in ("-var", k, str(x))]
+    run_lmp((EXAMPLES / name / f"in.{name}").read_text(), tmp_path, nprocs=nprocs, args=args)
+    return thermo_table((tmp_path / "log.lammps").read_text())
+
+
+def compare(cols, got, want, noise_scale):
+    want = want[: len(got)]
+    np.testing.assert_array_equal(got[:, 0], want[:, 0])
+    exact = [i for i, c in enumerate(cols) if i > 0 and c not in NOISE]
+    np.testing.assert_allclose(got[:, exact], want[:, exact], rtol=1e-6, atol=1e-12)
+    for i, c in enumerate(cols):
+        if c in NOISE:
+            np.testing.assert_allclose(got[:, i], want[:, i], rtol=0, atol=max(1e-6 * noise_scale, 1e-8))
+
+
+def lz_scale(blocks, cols):
+    return max([np.abs(b[:, cols.index(c)]).max() for _, b in blocks for c in NOISE if c in cols] + [0.0]) + 1e-30
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_first_stage_serial(name, tmp_path):
+    ref = reference(name, 1)
+    cols, want = ref[0]
+    got_cols, got = fresh(name, tmp_path, 1, **SHORT[name])[0]
+    assert got_cols == cols
+    assert len(got) == 3                                   # steps 0, 200, 400
+    compare(cols, got, want, lz_scale(ref, cols))
+
+
+def test_drops_first_stage_four_ranks(tmp_path):
+    ref = reference("drops", 4)
+    cols, want = ref[0]
+    _, got = fresh("drops", tmp_path, 4, **SHORT["drops"])[0]
+    compare(cols, got, want, lz_scale(ref, cols))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_reference_logs_agree_in_first_stage(name):
+    one, four = reference(name, 1), reference(name, 4)
+    assert len(one) == len(four)
+    cols, a = one[0]
+    assert four[0][0] == cols and four[0][1].shape == a.shape
+    compare(cols, four[0][1], a, lz_scale(one, cols))
+
+
+def column(block, name):
+    cols, data = block
+    return data[:, cols.index(name)]
+
+
+@pytest.mark.parametrize("name,blocks", [("drops", [1]), ("oscillation", [1, 2]), ("squeeze", [1, 3]),
+                                         ("rotation", [1, 3])])
+def test_microcanonical_stages_conserve_energy(name, blocks):
+    """Stages without thermostat, walls or torque conserve the total energy (RK4 error only).
+    The runs without viscosity (oscillation, stage 3) still conserve it."""
+    log = reference(name, 1)
+    for b in blocks:
+        e = column(log[b], "f_int[3]")
+        assert np.abs(e - e[0]).max() < 1e-6 * np.abs(e[0]), (name, b)
+
+
+def test_reference_drop_is_a_liquid_drop():
+    """The quick drop (T = 0.87) ends circular, at the liquid density of the vdW coexistence
+    curve within 3 % (the Laplace pressure compresses it by about 1 %)."""
+    import spam_analysis as sa
+    log = reference("drops", 1)
+    last = log[-1]
+    x, y = column(last, "c_shape[3]")[-1], column(last, "c_shape[4]")[-1]
+    assert abs(x / y - 1) < 0.05 and x < 80 - 5
+    T = column(last, "f_int[5]")[-1]
+    rho_l = column(last, "c_rad[1]")[-5:].mean()
+    assert rho_l == pytest.approx(sa.coexistence(T).rho_liquid, rel=0.03)
+    assert column(last, "c_rad[6]")[-5:].mean() > 0          # gamma > 0
+
+
+def test_reference_rotation_decays():
+    """After the spin-up, L_z about the centre of mass decays slowly and monotonically."""
+    L = column(reference("rotation", 1)[-1], "c_shape[6]")
+    assert L[0] > 0 and np.all(np.diff(L) < 0)
+    assert 0.7 < L[-1] / L[0] < 0.99
