@@ -59,9 +59,11 @@ def _steps(example, v):
     """Total steps of a job from its -var settings and the script defaults (quick values)."""
     d = {"drops": dict(nprep=2000, nrun=2000),
          "oscillation": dict(nprep=2000, nrelax=2000, nosc=4000),
-         "squeeze": dict(nprep=2000, nrelax=500, nfree=4000, nsq=3600),
+         "squeeze": dict(nprep=2000, nrelax=500, nfree=4000, nhold=400),
          "rotation": dict(nprep=800, nsettle=400, nspin=400, ndecay=2000)}[example]
     d.update({k: int(x) for k, x in v.items() if k in d})
+    if example == "squeeze":   # the pistons travel about 23 - 8.5 = 14.5 at speed vwall
+        d["nsq"] = int(14.5 / (float(v.get("vwall", 0.1)) * float(v.get("dt", 0.05))))
     return sum(d.values())
 
 
@@ -498,8 +500,8 @@ def estimate(job_list, out, nprocs, nsteps=200, log=print):
     only) and extrapolate to the job's total steps.  Returns a Markdown table."""
     short = {"drops": dict(nprep=nsteps, nrun=100, nave=100, ndump=nsteps),
              "oscillation": dict(nprep=nsteps, nrelax=100, nave=100, nosc=0),
-             "squeeze": dict(nprep=nsteps, nrelax=0, vwall=1000, nhold=0, nfree=0),
-             "rotation": dict(nprep=nsteps, nsettle=0, nspin=0, ndecay=0)}
+             "squeeze": dict(nprep=nsteps, nrelax=0, ratio0=1.2, nhold=0, nfree=0),
+             "rotation": dict(nprep=nsteps, nsettle=0, nspin=10, ndecay=10)}
     rows, total = [], 0.0
     for job in job_list:
         v = dict(short[job.example])

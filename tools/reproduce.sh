@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Every result of Nugent & Posch (2000) as figures and a "paper vs this run" table:
+#   bash tools/reproduce.sh quick [--out DIR] [--np N]      # minutes
+#   bash tools/reproduce.sh full  [--out DIR] [--np N]      # the paper's parameters: CPU hours
+#   bash tools/reproduce.sh full --estimate                 # time a few hundred steps per job
+# Builds build/lmp first if it is missing.  See doc/reproduce.md.
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${SPAM_BUILD:-$repo/build}
+[ -x "$build/lmp" ] || bash "$repo/tools/setup.sh" --no-example
+export SPAM_LMP=${SPAM_LMP:-$build/lmp}
+export PYTHONPATH=$repo/python:$build/python${PYTHONPATH:+:$PYTHONPATH}
+exec /usr/bin/python3 -m spam_analysis.reproduce "$@"
