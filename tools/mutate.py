@@ -25,12 +25,12 @@ CENTER = "src/SPAM/spam_center.cpp"
 PY = "unittest/python/"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
-COHESION_WORK = "        const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));"
+COHESION_WORK = "        const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));"
 COHESION_WORK_2A = ("        const double fcoh = mi * mj * two_a * kH.dw_over_r(r);\n"
-                    "        const double work = 0.5 * ((fx + fcoh * delx) * (v[i][0] - v[j][0])"
-                    " + (fy + fcoh * dely) * (v[i][1] - v[j][1]));")
-SHORT_WORK = "      const double work = 0.5 * (fx * (v[i][0] - v[j][0]) + fy * (v[i][1] - v[j][1]));\n      fxi"
-SHORT_REACTION = "      if (newton_pair || j < nlocal) {\n        f[j][0] -= fx;"
+                    "        const double work = 0.5 * ((fx + fcoh * delx) * (vxi - v[j].x)"
+                    " + (fy + fcoh * dely) * (vyi - v[j].y));")
+SHORT_WORK = "      const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));\n      fxi"
+SHORT_REACTION = "      if (NEWTON_PAIR || j < nlocal) {\n        f[j].x -= fx;"
 
 MUTATIONS = [
     # name, file, original text, broken text, tests that must fail
@@ -38,10 +38,10 @@ MUTATIONS = [
      "norm = 6.0 / (MathConst::MY_PI * h * h);", ["ctest"]),
     ("transposed velocity gradient", PAIR, "{dvx * gx, dvx * gy, dvy * gx, dvy * gy,",
      "{dvx * gx, dvy * gx, dvx * gy, dvy * gy,", [PY + "test_gradients.py"]),
-    ("temperature gradient sign", PAIR, "const double dt = temperature[j] - temperature[i];",
-     "const double dt = temperature[i] - temperature[j];", [PY + "test_gradients.py"]),
-    ("gradient sum of the partner j with the wrong sign", PAIR, "gradient[j][c] += cj * g[c];",
-     "gradient[j][c] -= cj * g[c];", [PY + "test_gradients.py"]),
+    ("temperature gradient sign", PAIR, "const double dt = temperature[j] - ti;",
+     "const double dt = ti - temperature[j];", [PY + "test_gradients.py"]),
+    ("gradient sum of the partner j with the wrong sign", PAIR, "grad[j][c] += cj * g[c];",
+     "grad[j][c] -= cj * g[c];", [PY + "test_gradients.py"]),
     ("cohesion energy term 2a as printed in Eq. (15)", PAIR, COHESION_WORK, COHESION_WORK_2A,
      [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
     ("cohesion energy term 2a, temperature test", PAIR, COHESION_WORK, COHESION_WORK_2A,
@@ -49,8 +49,8 @@ MUTATIONS = [
     ("attraction (A4) twice as strong as its potential", PAIR, "const double s_h2 = sattr / (cut_h * cut_h);",
      "const double s_h2 = 2.0 * sattr / (cut_h * cut_h);", [PY + "test_cohesion.py"]),
     ("cohesive energy share with the h-range density", PAIR,
-     "const double coh = a * wH + s_half * kH.omega(r);",
-     "const double coh = a * kh.w(r) * (rsq < cut_hsq) + s_half * kH.omega(r);",
+     "near_coh[k] = a * wH + s_half * kH.omega(r);",
+     "near_coh[k] = a * kh.w(r) * (r < cut_h) + s_half * kH.omega(r);",
      [PY + "test_cohesion.py"]),
     ("work term without the factor 1/2", PAIR, SHORT_WORK, SHORT_WORK.replace("0.5 * ", ""),
      [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
@@ -59,7 +59,7 @@ MUTATIONS = [
     ("shear viscosity doubled", PAIR, "const double sxx = eta * (gv[0] - gv[3]);",
      "const double sxx = eta * (gv[0] - gv[3]);\n    const double eta = 2.0 * this->eta;",
      [PY + "test_transport.py::test_shear_viscosity_rate"]),
-    ("short-range reaction forces not put on ghosts", PAIR, SHORT_REACTION, SHORT_REACTION.replace("newton_pair || ", ""),
+    ("short-range reaction forces not put on ghosts", PAIR, SHORT_REACTION, SHORT_REACTION.replace("NEWTON_PAIR || ", ""),
      [PY + "test_parallel.py::test_independent_of_ranks_and_newton"]),
     ("shear stress sign", PAIR, "const double sxy = eta * (gv[1] + gv[2]);",
      "const double sxy = eta * (gv[1] - gv[2]);", [PY + "test_conservation.py::test_angular_momentum_decays_with_shear_viscosity"]),
@@ -70,7 +70,7 @@ MUTATIONS = [
     ("virial f.r left out with newton on", PAIR, "  if (vflag_fdotr) virial_fdotr_compute();\n", "",
      [PY + "test_virial.py"]),
     ("long-range virial not tallied per pair", PAIR,
-     "        if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);\n", "",
+     "        if (EVFLAG) tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);\n", "",
      [PY + "test_virial.py"]),
     ("omp: thread copies of d(mu)/dt not added up", OMP, "    data_reduce_thr(atom->desph, nall, nthreads, 1, tid);\n",
      "", [PY + "test_omp.py"]),
