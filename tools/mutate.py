@@ -26,7 +26,7 @@ PY = "unittest/python/"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
 COHESION_WORK = "        const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));"
-COHESION_WORK_2A = ("        const double fcoh = mi * mj * two_a * kH.dw_over_r(r);\n"
+COHESION_WORK_2A = ("        const double fcoh = mi * mj * two_a * kH.dw_over_r(near_r[k]);\n"
                     "        const double work = 0.5 * ((fx + fcoh * delx) * (vxi - v[j].x)"
                     " + (fy + fcoh * dely) * (vyi - v[j].y));")
 SHORT_WORK = "      const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));\n      fxi"

@@ -253,7 +253,7 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
-    near.grow(jnum);
+    near.grow(jnum + 1);
     int *near_j = near.j.data();
     double *near_delx = near.delx.data(), *near_dely = near.dely.data(), *near_r = near.r.data();
     double *near_coh = near.coh.data(), *near_fcentral = near.fcentral.data();
@@ -264,34 +264,42 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     double rhoi = mi * rho_self, cohi = mi * coh_self;
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
-    // neighbours closer than H with their distance, then their H-range terms in a loop
-    // without branches or scattered stores (the compiler vectorises it), then the sums
-    int n = 0;
+    // the neighbours closer than h go to the front of the scratch arrays, those between h and H
+    // to the back, without branches (which range a neighbour is in is unpredictable); then
+    // their distances, their H-range terms in a loop the compiler vectorises, and the sums
+    int ninner = 0, nouter = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[j].x;
       const double dely = yi - x[j].y;
       const double rsq = delx * delx + dely * dely;
-      if (rsq >= cut_Hsq) continue;
-      near_j[n] = j;
-      near_delx[n] = delx;
-      near_dely[n] = dely;
-      near_r[n] = sqrt(rsq);
-      n++;
+      const int inner = rsq < cut_hsq;
+      const int k = inner ? ninner : jnum - nouter;    // slot jnum - nouter is free scratch
+      near_j[k] = j;
+      near_delx[k] = delx;
+      near_dely[k] = dely;
+      near_r[k] = rsq;
+      ninner += inner;
+      nouter += (rsq < cut_Hsq) & !inner;
     }
+    const int outer_first = jnum + 1 - nouter;
 
-    for (int k = 0; k < n; k++) {
-      const double r = near_r[k];
-      const double wH = kH.w(r);
-      near_coh[k] = a * wH + s_half * kH.omega(r);
-      near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;
-    }
+    auto terms = [&](int kfrom, int kto) {
+      for (int k = kfrom; k < kto; k++) near_r[k] = sqrt(near_r[k]);
+      for (int k = kfrom; k < kto; k++) {
+        const double r = near_r[k];
+        const double wH = kH.w(r);
+        near_coh[k] = a * wH + s_half * kH.omega(r);
+        near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;
+      }
+    };
+    terms(0, ninner);
+    terms(outer_first, jnum + 1);
 
-    for (int k = 0; k < n; k++) {
+    auto add_pair = [&](int k, bool inner) {
       const int j = near_j[k];
       const double delx = near_delx[k];
       const double dely = near_dely[k];
-      const double r = near_r[k];
       const double mj = mass[type[j]];
       const bool j_sums = NEWTON_PAIR || j < nlocal;
 
@@ -299,7 +307,8 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
       cohi += mj * coh;
       if (j_sums) ecoh_sum[j] -= mi * coh;
 
-      if (r < cut_h) {
+      if (inner) {
+        const double r = near_r[k];
         const double wh = kh.w(r);
         rhoi += mj * wh;
         if (j_sums) rho[j] += mi * wh;
@@ -325,7 +334,9 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
         }
         if (EVFLAG) tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);
       }
-    }
+    };
+    for (int k = 0; k < ninner; k++) add_pair(k, true);
+    for (int k = outer_first; k <= jnum; k++) add_pair(k, false);
 
     short_first[ii] = npairs;
     short_num[ii] = nshort;
