@@ -280,7 +280,7 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
       near_dely[k] = dely;
       near_r[k] = rsq;
       ninner += inner;
-      nouter += (rsq < cut_Hsq) & !inner;
+      nouter += !(rsq >= cut_Hsq) & !inner;    // NaN counts, so that it reaches check_state()
     }
     const int outer_first = jnum + 1 - nouter;
 
