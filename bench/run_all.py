@@ -53,8 +53,9 @@ velocity        all create 0.5 4712 dist gaussian loop geom
 neighbor        1.0 bin
 timestep        0.05
 """
-SPAM = """
-pair_style      spam/vdw h 5.0 H 10.0
+H_SHORT, H_LONG = 5.0, 10.0     # h and H of the benchmark fluid
+SPAM = f"""
+pair_style      spam/vdw h {H_SHORT} H {H_LONG}
 pair_coeff      * * eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0
 """
 SPAM_FORCE = SPAM + "set group all sph/e 1.5\nfix int all nve\n"             # one evaluation per step
@@ -182,8 +183,8 @@ def pair_counts(lmp):
         d = x[i + 1:] - x[i]
         d -= length * np.round(d / length)
         rsq = (d ** 2).sum(axis=1)
-        counts["H"] += int((rsq < 100.0).sum())
-        counts["h"] += int((rsq < 25.0).sum())
+        counts["H"] += int((rsq < H_LONG ** 2).sum())
+        counts["h"] += int((rsq < H_SHORT ** 2).sum())
     return counts
 
 

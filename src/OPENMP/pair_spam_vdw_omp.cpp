@@ -24,6 +24,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "error.h"
 #include "fix_omp.h"
 #include "force.h"
 #include "memory.h"
@@ -32,6 +33,8 @@
 #include "thr_data.h"
 
 #include "omp_compat.h"
+
+#include <exception>
 
 using namespace LAMMPS_NS;
 
@@ -65,6 +68,7 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
   const int nthreads = comm->nthreads;
   const int inum = list->inum;
   const int nsum = nsummed();
+  thread_error.clear();
   if ((int) short_pairs.size() < nthreads) short_pairs.resize(nthreads);
   if ((int) near_scratch.size() < nthreads) near_scratch.resize(nthreads);
 
@@ -80,11 +84,19 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
     Sums sums = thread_sums(thr, tid, nall);
     clear_sums(sums, SUM_DENSITY, 0, nsum);
-    long_range_pass(ifrom, ito, true, sums);
+    try {    // growing the short-pair buffers may fail; no exception may leave the region
+      long_range_pass(ifrom, ito, true, sums);
+    } catch (std::exception &e) {
+#if defined(_OPENMP)
+#pragma omp critical
+#endif
+      if (thread_error.empty()) thread_error = e.what();
+    }
     reduce_thread_copies(atom->rho, rho_thr, nsum, nall, tid);
     reduce_thread_copies(ecoh, ecoh_thr, nsum, nall, tid);
     thr->timer(Timer::PAIR);
   }
+  if (!thread_error.empty()) error->one(FLERR, "Pair spam/vdw/omp: {}", thread_error);
   share_densities();
 
   // pass 2: gradients
@@ -95,6 +107,7 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, inum, nthreads);
     ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
     Sums sums = thread_sums(thr, tid, nall);
     clear_sums(sums, SUM_GRADIENT, 0, nsum);
     gradient_pass(ifrom, ito, sums);
@@ -111,6 +124,7 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, inum, nthreads);
     ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
     Sums sums = thread_sums(thr, tid, nall);
     short_range_force_pass(ifrom, ito, sums);
     thr->timer(Timer::PAIR);
@@ -161,6 +175,8 @@ void PairSPAMVdwOMP::grow_arrays()
   nmax_thr = nmax;
   nthreads_thr = comm->nthreads;
   const bigint ncopies = (bigint) comm->nthreads * nmax;
+  if (ncopies * NGRADIENT > MAXSMALLINT)
+    error->one(FLERR, "Pair spam/vdw/omp: too many atoms x threads on one rank ({})", ncopies);
   memory->destroy(rho_thr);
   memory->destroy(ecoh_thr);
   memory->destroy(gradient_thr);

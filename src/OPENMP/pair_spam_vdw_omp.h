@@ -28,6 +28,8 @@ PairStyle(spam/vdw/omp,PairSPAMVdwOMP);
 #include "pair_spam_vdw.h"
 #include "thr_omp.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class PairSPAMVdwOMP : public PairSPAMVdw, public ThrOMP {
@@ -43,6 +45,7 @@ class PairSPAMVdwOMP : public PairSPAMVdw, public ThrOMP {
   double *rho_thr;       // per-thread copies of the sums, thread t at offset t * nall
   double *ecoh_thr;
   double **gradient_thr;
+  std::string thread_error;    // what a thread caught in the long-range pass
 
   void grow_arrays() override;
   Sums thread_sums(ThrData *thr, int tid, int nall);

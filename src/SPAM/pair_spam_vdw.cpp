@@ -92,7 +92,7 @@ PairSPAMVdw::~PairSPAMVdw()
 }
 
 /* ----------------------------------------------------------------------
-   one force evaluation, three passes over pairs i < j:
+   one force evaluation, three passes over each pair once (half neighbor list):
    1. long_range_pass over the half neighbor list (range H): densities,
       cohesive energies, the central H-range forces; it also collects the
       pairs closer than h with their kernel gradient (the short pairs)
@@ -187,7 +187,7 @@ void PairSPAMVdw::clear_sums(Sums &sums, int which, int first, int last)
 }
 
 /* ----------------------------------------------------------------------
-   pass 1 over pairs i < j closer than H, for ilist[iifrom .. iito-1]:
+   pass 1 over the pairs closer than H, each once, for ilist[iifrom .. iito-1]:
    rho_i = sum_j m_j w_h(r_ij)   (self term included)
    ecoh_i = -sum_j m_j [a w_H(r_ij) + s/(2 h^2) omega_H(r_ij)], the share of
    atom i in the potential energy of the two central H-range forces, so that
@@ -941,5 +941,7 @@ double PairSPAMVdw::memory_usage()
   double bytes = (double) nmax * (2 + NGRADIENT + NFLUX) * sizeof(double);
   bytes += (double) nmax * 2 * sizeof(int);
   for (const auto &pairs : short_pairs) bytes += (double) pairs.max * (sizeof(int) + 2 * sizeof(double));
+  for (const auto &near : near_scratch)
+    bytes += (double) near.j.size() * (sizeof(int) + 5 * sizeof(double));
   return bytes;
 }

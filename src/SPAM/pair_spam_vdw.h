@@ -86,7 +86,7 @@ class PairSPAMVdw : public Pair {
   };
   enum { SUM_DENSITY, SUM_GRADIENT };
 
-  // pairs i < j closer than h with grad_i w_h(r_ij), collected by the long-range pass, one
+  // the pairs closer than h (each once) with grad_i w_h(r_ij), collected by the long-range pass, one
   // set per thread: partners of ilist[ii] are j[short_first[ii] + k], k < short_num[ii],
   // with the gradient (grad[2 (short_first[ii] + k)], grad[2 (short_first[ii] + k) + 1])
   struct ShortPairs {

@@ -1,15 +1,24 @@
 """pair_style spam/vdw/omp (-sf omp) gives the serial style's results to round-off, on 1 and 2
-threads, with newton on and off, alone and on 2 MPI ranks; energy and virial included.
+threads, with newton on and off, alone and on 2 MPI ranks; global and per-atom energy and virial
+included.
 
-Threads sum into their own copies of the per-atom arrays in another order than the serial
-loop, so 2 threads agree to round-off; 1 thread runs the serial loop itself."""
+Threads sum into their own copies of the per-atom arrays, which are added up after each pass,
+so 2 threads agree with the serial style to round-off (on 1 thread the sums are the same but
+nothing is reduced)."""
 import numpy as np
 import pytest
 
 from conftest import run_lmp, system, thermo_table
 from test_parallel import DUMP, DYNAMICS, TOL, final_state
 
-THERMO = "thermo_style custom step pe press pxy\nthermo_modify format float %.17g\nthermo 10\n"
+THERMO = """
+compute         pea all pe/atom
+compute         sa all stress/atom NULL virial
+compute         sums all reduce sum c_pea c_sa[1] c_sa[2] c_sa[4]
+thermo_style    custom step pe press pxy c_sums[1] c_sums[2] c_sums[3] c_sums[4]
+thermo_modify   format float %.17g
+thermo          10
+"""
 
 
 def evolve(tmp_path, nprocs=1, newton="on", threads=None):
@@ -32,4 +41,5 @@ def test_omp_equals_serial(serial, tmp_path, nprocs, threads):
     state, thermo = evolve(tmp_path, nprocs, newton, threads)
     np.testing.assert_allclose(state, state_ref, **TOL)
     assert np.abs(thermo_ref[:, 2]).min() > 1e-3    # the pressure is not trivially zero
+    assert np.abs(thermo_ref[:, 5]).min() > 1e-3    # nor the per-atom virial
     np.testing.assert_allclose(thermo, thermo_ref, rtol=1e-10, atol=1e-12)
