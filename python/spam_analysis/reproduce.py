@@ -68,7 +68,27 @@ def _steps(example, v):
 
 
 QUICK_T = (0.6, 0.75, 0.87, 0.91, 1.05)
-FULL_T = (0.2, 0.6, 0.7, 0.75, 0.8, 0.87, 0.91, 0.95, 1.0, 1.05)
+FULL_T = (0.6, 0.7, 0.75, 0.8, 0.87, 0.91, 0.95, 1.0, 1.05)
+
+# Full mode: the stage lengths as physical times, and the RK4 time step of each group (the
+# paper's 0.05 unless a larger one was shown to keep the results; doc/reproduce.md, "Time step").
+FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.1, "rotation": 0.1}
+FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
+              "oscillation": dict(nprep=500, nrelax=500, nave=250, nosc=1000),
+              "squeeze": dict(nprep=500, nrelax=500, nfree=800, nhold=20, nsnap=20),
+              "rotation": dict(nprep=100, nsettle=100, nspin=50, nevery=2.5)}
+
+
+def full_vars(example, dt=None, **times):
+    """-var settings of a full-mode job: N, dt and the stage lengths of FULL_TIMES (updated by
+    times) converted to steps of dt."""
+    dt = FULL_DT[example] if dt is None else dt
+    t = dict(FULL_TIMES[example], **times)
+    v = {k: int(round(x / dt)) for k, x in t.items()}
+    v["dt"] = dt
+    if example != "rotation":
+        v["N"] = 2500
+    return v
 
 
 def jobs(mode):
@@ -81,22 +101,23 @@ def jobs(mode):
         J.append(Job(tag, example, v, expect_error, _steps(example, v), what))
 
     # drops: T scan in a box where the drop cannot reach its periodic images
-    dv = dict(N=2500, nprep=10000, nrun=20000, nave=10000, ndump=5000) if full else {}
+    dv = full_vars("drops") if full else {}
     for T in (FULL_T if full else QUICK_T):
         add(f"drops_T{T:g}", "drops", f"drop at T = {T:g}, L = 80", T=T, **dv)
-    if not full:  # the paper's T = 0.2: stops in the quick variant (see doc/reproduce.md)
-        add("drops_T0.2", "drops", "drop at T = 0.2, L = 80", True, T=0.2, ndump=100)
+    # the paper's T = 0.2: stops with a negative particle temperature (doc/reproduce.md)
+    add("drops_T0.2", "drops", "drop at T = 0.2, L = 80", True, T=0.2,
+        **(dict(dv, ndump=int(10 / float(dv["dt"]))) if full else dict(ndump=100)))
     # the paper's periodic box L = 50: the drop bridges to its images
     add("drops_L50_T0.54", "drops", "drop at T = 0.54 in the paper's box L = 50", L=50, T=0.54, **dv)
     # H = h: microcanonical from the square at T = 0.3 (stops), and prepared at T = 0.54
     add("drops_Hh_T0.3", "drops", "H = h, microcanonical from T = 0.3", not full, H=5, T=0.3,
-        nprep=0, **{k: x for k, x in dv.items() if k != "nprep"})
+        **dict(dv, nprep=0))
     add("drops_Hh_T0.54", "drops", "H = h at T = 0.54", H=5, T=0.54, **dv)
     # Sec. IV
     add("oscillation", "oscillation", "Eq. (18) deformation at T = 0.54, free oscillation",
-        **(dict(N=2500, nprep=10000, nrelax=10000, nave=5000, nosc=20000) if full else {}))
+        **(full_vars("oscillation") if full else {}))
     add("squeeze", "squeeze", "squeeze to aspect ratio ~5, release",
-        **(dict(N=2500, nprep=10000, nrelax=10000, vwall=0.02, nfree=16000) if full else {}))
+        **(dict(full_vars("squeeze"), vwall=0.02) if full else {}))
     # appendix
     if full:
         Ns, hs, N_h, etas = (100, 400, 900, 1600, 2500), (5, 7.5, 10, 12.5, 15), 900, (2.5, 10)
@@ -104,8 +125,7 @@ def jobs(mode):
         Ns, hs, N_h, etas = (100, 400), (10, 12.5, 15), 400, (2.5,)
 
     def decay(h, eta=5.0):  # about one decay time tau = 1.6e5/h^2 (this code) in full mode
-        return dict(ndecay=int(round(1.6e5 / h ** 2 * 5.0 / eta / 0.05, -2)), nprep=2000,
-                    nsettle=2000, nspin=1000) if full else {}
+        return full_vars("rotation", ndecay=round(1.6e5 / h ** 2 * 5.0 / eta, -1)) if full else {}
     done = set()
     for N in Ns:
         add(f"rotation_N{N}_h15", "rotation", f"rotation N = {N}, h = 15", N=N, h=15, **decay(15))
@@ -259,7 +279,7 @@ def analyse_oscillation(res):
 
 
 def analyse_squeeze(res):
-    d = {"status": res.status, "error": res.error}
+    d = {"status": res.status, "error": res.error, "dt": float(res.job.vars.get("dt", 0.05))}
     if not res.ok:
         return d
     blocks = read_log(res.dir / "log.lammps")
@@ -295,6 +315,8 @@ def analyse_rotation(res):
     fit = fit_exponential(t[keep], L[keep])
     d.update(t=t, L=L, fit=fit, tau=fit.tau, tau_err=fit.tau_err,
              exp_residual=fit.max_rel_residual, rate_drift=fit.rate_drift, L0=fit.L0)
+    if "v_tau_now" in blk:   # the momentary decay time -L/(dL/dt), averaged as a rate
+        d["tau_now"] = float(1.0 / np.mean(1.0 / blk["v_tau_now"][keep]))
     return d
 
 
@@ -341,7 +363,7 @@ def _fig_all(out, drops, osc, squeeze, rot, n_h, log=print):
     if squeeze.get("snapshots"):
         sn = squeeze["snapshots"]
         pick = np.unique(np.linspace(0, len(sn) - 1, min(8, len(sn))).round().astype(int))
-        dt = 0.05
+        dt = squeeze["dt"]
         figs["fig8"] = figures.fig8_snapshot_sequence(out / "fig8.png",
                                                       [sn[i][:3] for i in pick],
                                                       [round(sn[i][3] * dt, 1) for i in pick])
@@ -377,7 +399,7 @@ def summarise(drops, osc, squeeze, rot, n_h):
                                                  "antiphase", "cycles", "error")}
     S["squeeze"] = {x: squeeze.get(x) for x in ("aspect_release", "x_release", "y_release",
                                                  "t_round", "aspect_min_after", "error")}
-    S["rotation"] = {d["tag"]: {x: d.get(x) for x in ("N", "h", "eta", "tau", "tau_err",
+    S["rotation"] = {d["tag"]: {x: d.get(x) for x in ("N", "h", "eta", "tau", "tau_err", "tau_now",
                                                       "exp_residual", "rate_drift", "L0", "error")}
                      for d in rot}
     h_scan = sorted((d for d in rot if "tau" in d and d["N"] == n_h and d["eta"] == 5), key=lambda d: d["h"])

@@ -117,3 +117,13 @@ def test_reference_rotation_decays():
     L = column(reference("rotation", 1)[-1], "c_shape[6]")
     assert L[0] > 0 and np.all(np.diff(L) < 0)
     assert 0.7 < L[-1] / L[0] < 0.99
+
+
+def test_reference_rotation_momentary_decay_time():
+    """The momentary decay time -L/(dL/dt) that in.rotation prints (torque of the forces about
+    the centre of mass) equals the one from the printed L_z(t) by central differences, to the
+    differencing error (L is printed every 2.5 time units, tau_now varies on times of ~20)."""
+    block = reference("rotation", 1)[-1]
+    t, L, tau_now = (column(block, c) for c in ("Time", "c_shape[6]", "v_tau_now"))
+    dLdt = (L[2:] - L[:-2]) / (t[2:] - t[:-2])
+    np.testing.assert_allclose(-L[1:-1] / dLdt, tau_now[1:-1], rtol=0.01)
