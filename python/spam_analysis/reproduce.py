@@ -104,9 +104,12 @@ def jobs(mode):
     dv = full_vars("drops") if full else {}
     for T in (FULL_T if full else QUICK_T):
         add(f"drops_T{T:g}", "drops", f"drop at T = {T:g}, L = 80", T=T, **dv)
-    # the paper's T = 0.2: stops with a negative particle temperature (doc/reproduce.md)
+    # the paper's T = 0.2: stops with a negative particle temperature; with the caloric EOS
+    # u = kT - a rho^h (caloric local) it runs (doc/reproduce.md, "The drop at T = 0.2")
     add("drops_T0.2", "drops", "drop at T = 0.2, L = 80", True, T=0.2,
         **(dict(dv, ndump=int(10 / float(dv["dt"]))) if full else dict(ndump=100)))
+    add("drops_T0.2_local", "drops", "drop at T = 0.2, L = 80, caloric local", T=0.2,
+        caloric="local", **dv)
     # the paper's periodic box L = 50: the drop bridges to its images
     add("drops_L50_T0.54", "drops", "drop at T = 0.54 in the paper's box L = 50", L=50, T=0.54, **dv)
     # H = h: microcanonical from the square at T = 0.3 (stops), and prepared at T = 0.54
@@ -214,7 +217,7 @@ def analyse_drop(res):
     and its classification (drop / bridged to its periodic images / stopped)."""
     d = {"tag": res.job.tag, "T_set": float(res.job.vars.get("T", 0.87)),
          "L": float(res.job.vars.get("L", 80)), "H": float(res.job.vars.get("H", 10)),
-         "status": res.status, "error": res.error}
+         "caloric": res.job.vars.get("caloric", "pair"), "status": res.status, "error": res.error}
     snaps = read_dump(res.dir / "drops.dump") if (res.dir / "drops.dump").exists() else []
     if snaps:
         s = snaps[-1]
@@ -329,11 +332,12 @@ def _fig_all(out, drops, osc, squeeze, rot, n_h, log=print):
     want = [0.2, 0.6, 0.87, 1.05]
     panels, labels = [], []
     for T in want:
-        dd = next((d for d in drops if d["T_set"] == T and d["H"] == 10 and d["L"] != 50), None)
+        cand = [d for d in drops if d["T_set"] == T and d["H"] == 10 and d["L"] != 50]
+        dd = min(cand, key=lambda d: d["state"] == "stopped", default=None)
         if dd and "snapshot" in dd:
             x, y, rho, step = dd["snapshot"]
             panels.append((x, y, rho))
-            lab = f"T = {T:g}: {dd['state']}"
+            lab = f"T = {T:g}: {dd['state']}" + (" (caloric local)" if dd["caloric"] == "local" else "")
             if dd["state"] == "stopped":
                 lab += f" (step {step})"
             labels.append(lab)
@@ -345,7 +349,8 @@ def _fig_all(out, drops, osc, squeeze, rot, n_h, log=print):
         figs["fig2"] = figures.fig2_temperature_profile(out / "fig2.png", p["r"], p["T"], d91["T_mean"])
         figs["fig3"] = figures.fig3_density_profile(out / "fig3.png", p["r"], p["rho"], d91["R"])
         figs["fig4"] = figures.fig4_pressure_profile(out / "fig4.png", p["r"], p["p"], d91.get("p_sat"))
-    good = [d for d in drops if d["state"] == "circular drop" and "rho_l" in d and d["H"] == 10]
+    good = [d for d in drops if d["state"] == "circular drop" and "rho_l" in d and d["H"] == 10
+            and d["caloric"] == "pair"]
     if osc.get("rho_l") is not None:
         good_osc = {"T": osc["T"], "rho_l": osc["rho_l"], "rho_g": osc["rho_g"], "gamma": osc["gamma"]}
     else:
@@ -391,7 +396,7 @@ def summarise(drops, osc, squeeze, rot, n_h):
     S = {}
     for d in drops:
         k = d["tag"]
-        S[k] = {x: d.get(x) for x in ("T_set", "T", "rho_l", "rho_g", "R", "p_l", "p_g", "gamma",
+        S[k] = {x: d.get(x) for x in ("T_set", "caloric", "T", "rho_l", "rho_g", "R", "p_l", "p_g", "gamma",
                                       "maxwell_rho_l", "maxwell_rho_g", "p_sat", "state", "error",
                                       "extent", "aspect", "roundness")}
     S["oscillation"] = {x: osc.get(x) for x in ("T", "rho_l", "rho_g", "R", "p_l", "p_g", "gamma",
@@ -418,7 +423,8 @@ def table_rows(drops, osc, squeeze, rot, S, n_h):
     R = []
     for d in sorted((d for d in drops if d["H"] == 10 and d["L"] != 50), key=lambda d: d["T_set"]):
         if d["T_set"] in PAPER["fig1_T"]["value"]:
-            R.append((f"Fig. 1: drop at T = {d['T_set']:g}", "stable circular drop", d["state"], "Fig. 1"))
+            local = " (caloric local)" if d["caloric"] == "local" else ""
+            R.append((f"Fig. 1: drop at T = {d['T_set']:g}{local}", "stable circular drop", d["state"], "Fig. 1"))
     for d in drops:
         if d["L"] == 50 and d["H"] == 10:
             R.append((f"Fig. 1 set-up: periodic L = 50, T = {d['T_set']:g}", "stable circular drop",
@@ -431,11 +437,13 @@ def table_rows(drops, osc, squeeze, rot, S, n_h):
                       PAPER["fig1_Hh"]["value"], run, "Sec. III"))
     for d in sorted(drops, key=lambda d: d["T_set"]):
         if d["H"] == 10 and d["L"] != 50 and "rho_l" in d and "maxwell_rho_l" in d:
-            R.append((f"Fig. 5: ρ_l at T = {d['T']:.3f} (vdW coexistence)", d["maxwell_rho_l"], d["rho_l"], "Fig. 5"))
-            R.append((f"Fig. 5: ρ_g at T = {d['T']:.3f} (vdW coexistence)", d["maxwell_rho_g"], d["rho_g"], "Fig. 5"))
+            local = ", caloric local" if d["caloric"] == "local" else ""
+            R.append((f"Fig. 5: ρ_l at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_l"], d["rho_l"], "Fig. 5"))
+            R.append((f"Fig. 5: ρ_g at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_g"], d["rho_g"], "Fig. 5"))
     for d in sorted(drops, key=lambda d: d["T_set"]):
         if d["H"] == 10 and d["L"] != 50 and "gamma" in d and d["state"] == "circular drop":
-            R.append((f"Fig. 6: γ at T = {d['T']:.3f}", None, d["gamma"], "Fig. 6"))
+            local = " (caloric local)" if d["caloric"] == "local" else ""
+            R.append((f"Fig. 6: γ at T = {d['T']:.3f}{local}", None, d["gamma"], "Fig. 6"))
     if "rho_l" in osc:
         R += [row("sec4_T", osc["T"], "Sec. IV: drop-centre T"),
               row("sec4_rho_l", osc["rho_l"], "Sec. IV: ρ_l"),

@@ -68,6 +68,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   avdw = bvdw = aquad = sattr = 0.0;
   kboltz = 1.0;
   eta = eta_v = kappa = 0.0;
+  caloric = CALORIC_PAIR;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -599,7 +600,18 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 double PairSPAMVdw::thermal_energy(int i) const
 {
   const double ui = atom->esph[i] / atom->mass[atom->type[i]];
-  return ui - cold_energy(atom->rho[i]) - ecoh[i];
+  return ui - cold_energy(atom->rho[i]) - potential_energy(i);
+}
+
+/* ----------------------------------------------------------------------
+   the part of u_i due to the cohesion: atom i's share of the H-range pair
+   energy (caloric pair), or -a rho_i with the range-h density (caloric
+   local, Eq. 13 as printed)
+------------------------------------------------------------------------- */
+
+double PairSPAMVdw::potential_energy(int i) const
+{
+  return (caloric == CALORIC_PAIR) ? ecoh[i] : -avdw * atom->rho[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -629,7 +641,7 @@ double PairSPAMVdw::short_range_pressure(double rho, double temp) const
 
 double PairSPAMVdw::internal_energy(int i, double temp) const
 {
-  return kboltz * temp + cold_energy(atom->rho[i]) + ecoh[i];
+  return kboltz * temp + cold_energy(atom->rho[i]) + potential_energy(i);
 }
 
 /* ----------------------------------------------------------------------
@@ -720,6 +732,7 @@ void PairSPAMVdw::settings(int narg, char **arg)
 /* ----------------------------------------------------------------------
    pair_coeff * * eos vdw a <a> b <b> | eos quadratic A <A>
               [s <s>] [kB <k>] [eta <eta>] [eta_v <eta_v>] [kappa <kappa>]
+              [caloric pair|local]
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::coeff(int narg, char **arg)
@@ -728,6 +741,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
   if (!allocated) allocate();
 
   int neos = -1;
+  int ncaloric = CALORIC_PAIR;
   double values[8] = {0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
   bool given[8] = {false, false, false, false, false, false, false, false};
   static const char *const names[8] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "kappa"};
@@ -742,6 +756,16 @@ void PairSPAMVdw::coeff(int narg, char **arg)
         neos = EOS_QUADRATIC;
       else
         error->all(FLERR, iarg + 1, "Unknown pair_coeff spam/vdw eos {}: use vdw or quadratic",
+                   arg[iarg + 1]);
+      continue;
+    }
+    if (strcmp(arg[iarg], "caloric") == 0) {
+      if (strcmp(arg[iarg + 1], "pair") == 0)
+        ncaloric = CALORIC_PAIR;
+      else if (strcmp(arg[iarg + 1], "local") == 0)
+        ncaloric = CALORIC_LOCAL;
+      else
+        error->all(FLERR, iarg + 1, "Unknown pair_coeff spam/vdw caloric {}: use pair or local",
                    arg[iarg + 1]);
       continue;
     }
@@ -766,6 +790,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
   }
 
   eos = neos;
+  caloric = ncaloric;
   avdw = values[0];
   bvdw = values[1];
   aquad = values[2];
@@ -809,18 +834,18 @@ double PairSPAMVdw::init_one(int i, int j)
 
 void PairSPAMVdw::write_restart(FILE *fp)
 {
-  double values[11] = {cut_h, cut_H, (double) eos, avdw, bvdw, aquad,
-                       sattr, kboltz, eta, eta_v, kappa};
-  fwrite(values, sizeof(double), 11, fp);
+  double values[12] = {cut_h, cut_H, (double) eos, avdw, bvdw, aquad,
+                       sattr, kboltz, eta, eta_v, kappa, (double) caloric};
+  fwrite(values, sizeof(double), 12, fp);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairSPAMVdw::read_restart(FILE *fp)
 {
-  double values[11];
-  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 11, fp, nullptr, error);
-  MPI_Bcast(values, 11, MPI_DOUBLE, 0, world);
+  double values[12];
+  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 12, fp, nullptr, error);
+  MPI_Bcast(values, 12, MPI_DOUBLE, 0, world);
   cut_h = values[0];
   cut_H = values[1];
   eos = (int) values[2];
@@ -832,6 +857,7 @@ void PairSPAMVdw::read_restart(FILE *fp)
   eta = values[8];
   eta_v = values[9];
   kappa = values[10];
+  caloric = (int) values[11];
   kernel_h.set_range(cut_h);
   kernel_H.set_range(cut_H);
 

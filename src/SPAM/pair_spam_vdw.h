@@ -30,6 +30,7 @@ namespace LAMMPS_NS {
 class PairSPAMVdw : public Pair {
  public:
   enum { EOS_VDW, EOS_QUADRATIC };
+  enum { CALORIC_PAIR, CALORIC_LOCAL };
 
   PairSPAMVdw(class LAMMPS *);
   ~PairSPAMVdw() override;
@@ -63,6 +64,7 @@ class PairSPAMVdw : public Pair {
   double cut_h, cut_H;        // short range h of all SPAM terms, long range H of the cohesion
   SPAM::LucyKernel kernel_h, kernel_H;
   int eos;                    // EOS_VDW or EOS_QUADRATIC
+  int caloric;                // CALORIC_PAIR or CALORIC_LOCAL: which cohesive energy u holds
   double avdw, bvdw;          // vdW a and b (per unit mass), Eq. (12)
   double aquad;               // A of p = rho^2 - A, Eq. (A3)
   double sattr;               // s of the extra central attraction, Eq. (A4)
@@ -134,6 +136,7 @@ class PairSPAMVdw : public Pair {
   void tally_internal_energy();
   void allocate();
   double thermal_energy(int i) const;
+  double potential_energy(int i) const;
   double cold_energy(double rho) const;
   double short_range_pressure(double rho, double temp) const;
 };

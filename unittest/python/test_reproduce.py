@@ -18,6 +18,8 @@ checks of the results.  The tolerances come from physics, not from the numbers o
 - H = h: the microcanonical run from T = 0.3 stops with a negative particle temperature, and at
   T = 0.54 there is no surface tension (gamma below a tenth of the H = 2h value).
 - the paper's periodic box L = 50 at T = 0.54: the drop bridges to its images.
+- T = 0.2: with caloric pair the drop stops with a negative particle temperature; with
+  caloric local it is a circular drop at the coexistence density (within 3 %, as above).
 """
 import json
 import os
@@ -115,3 +117,13 @@ def test_h_equal_H_fails_and_periodic_images(quick):
     assert "unphysical" in S["drops_Hh_T0.3"]["error"] and "T = -" in S["drops_Hh_T0.3"]["error"]
     assert S["drops_Hh_T0.54"]["gamma"] < 0.1 * S["oscillation"]["gamma"]
     assert S["drops_L50_T0.54"]["state"].startswith("bridged")
+
+
+def test_cold_drop_stops_with_caloric_pair_and_runs_with_caloric_local(quick):
+    import spam_analysis as sa
+    _, S, _ = quick
+    assert "unphysical" in S["drops_T0.2"]["error"] and "T = -" in S["drops_T0.2"]["error"]
+    d = S["drops_T0.2_local"]
+    assert not d["error"] and d["state"] == "circular drop" and d["caloric"] == "local"
+    assert d["T"] == pytest.approx(0.2, abs=0.01)
+    assert d["rho_l"] == pytest.approx(sa.coexistence(d["T"]).rho_liquid, rel=0.03)
