@@ -11,7 +11,7 @@ timings) and DIR/results.json (every number of the table, for tests).
 
 quick: the paper's set-ups with a quarter of the particles (mass rescaled so that the drops
 are the same continuum) and short runs: a few minutes on one core.  full: the paper's
-parameters (N = 2500 etc.); days of CPU time (doc/reproduce.md has the estimate).
+parameters (N = 2500 etc.) with Delta t = 0.1; CPU hours (doc/reproduce.md has the estimate).
 
 Environment: SPAM_LMP (path of lmp, default build/lmp of this repository).
 """
@@ -70,8 +70,8 @@ def _steps(example, v):
 QUICK_T = (0.6, 0.75, 0.87, 0.91, 1.05)
 FULL_T = (0.6, 0.7, 0.75, 0.8, 0.87, 0.91, 0.95, 1.0, 1.05)
 
-# Full mode: the stage lengths as physical times, and the RK4 time step of each group (the
-# paper's 0.05 unless a larger one was shown to keep the results; doc/reproduce.md, "Time step").
+# Full mode: the stage lengths as physical times, and the RK4 time step of each group: 0.1,
+# twice the paper's (what that does to the results: doc/reproduce.md, "The time step of full mode").
 FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.1, "rotation": 0.1}
 FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
               "oscillation": dict(nprep=500, nrelax=500, nave=250, nosc=1000),
