@@ -746,27 +746,25 @@ void PairSPAMVdw::coeff(int narg, char **arg)
   bool given[8] = {false, false, false, false, false, false, false, false};
   static const char *const names[8] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "kappa"};
 
+  // the value of a two-word keyword (eos, caloric): 0 for the first word, 1 for the second,
+  // as the enums EOS_* and CALORIC_* count
+  auto choice = [&](int iarg, const char *first, const char *second) {
+    if (strcmp(arg[iarg + 1], first) == 0) return 0;
+    if (strcmp(arg[iarg + 1], second) != 0)
+      error->all(FLERR, iarg + 1, "Unknown pair_coeff spam/vdw {} {}: use {} or {}", arg[iarg],
+                 arg[iarg + 1], first, second);
+    return 1;
+  };
+
   for (int iarg = 2; iarg < narg; iarg += 2) {
     if (iarg + 2 > narg)
       utils::missing_cmd_args(FLERR, fmt::format("pair_coeff spam/vdw {}", arg[iarg]), error);
     if (strcmp(arg[iarg], "eos") == 0) {
-      if (strcmp(arg[iarg + 1], "vdw") == 0)
-        neos = EOS_VDW;
-      else if (strcmp(arg[iarg + 1], "quadratic") == 0)
-        neos = EOS_QUADRATIC;
-      else
-        error->all(FLERR, iarg + 1, "Unknown pair_coeff spam/vdw eos {}: use vdw or quadratic",
-                   arg[iarg + 1]);
+      neos = choice(iarg, "vdw", "quadratic");
       continue;
     }
     if (strcmp(arg[iarg], "caloric") == 0) {
-      if (strcmp(arg[iarg + 1], "pair") == 0)
-        ncaloric = CALORIC_PAIR;
-      else if (strcmp(arg[iarg + 1], "local") == 0)
-        ncaloric = CALORIC_LOCAL;
-      else
-        error->all(FLERR, iarg + 1, "Unknown pair_coeff spam/vdw caloric {}: use pair or local",
-                   arg[iarg + 1]);
+      ncaloric = choice(iarg, "pair", "local");
       continue;
     }
     int k = 0;

@@ -29,7 +29,7 @@ namespace LAMMPS_NS {
 
 class PairSPAMVdw : public Pair {
  public:
-  enum { EOS_VDW, EOS_QUADRATIC };
+  enum { EOS_VDW, EOS_QUADRATIC };        // in the order coeff() parses them
   enum { CALORIC_PAIR, CALORIC_LOCAL };
 
   PairSPAMVdw(class LAMMPS *);

@@ -1,5 +1,5 @@
 """`python3 -m spam_analysis.reproduce quick`: every figure and the paper table from the quick
-variants of the examples (16 LAMMPS runs, about 2.5 minutes on one core), with physical
+variants of the examples (17 LAMMPS runs, about 2.5 minutes on one core), with physical
 checks of the results.  The tolerances come from physics, not from the numbers of one run:
 
 - drop-centre density vs the vdW coexistence (Maxwell) density at the drop-centre
