@@ -29,7 +29,7 @@ COHESION_WORK = "        const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (
 COHESION_WORK_2A = ("        const double fcoh = mi * mj * two_a * kH.dw_over_r(near_r[k]);\n"
                     "        const double work = 0.5 * ((fx + fcoh * delx) * (vxi - v[j].x)"
                     " + (fy + fcoh * dely) * (vyi - v[j].y));")
-SHORT_WORK = "      const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));\n      fxi"
+SHORT_WORK = "        work_i = work_j = 0.5 * (fx * dvx + fy * dvy);"
 SHORT_REACTION = "      if (NEWTON_PAIR || j < nlocal) {\n        f[j].x -= fx;"
 
 MUTATIONS = [
@@ -60,6 +60,15 @@ MUTATIONS = [
      [PY + "test_caloric.py"]),
     ("work term without the factor 1/2", PAIR, SHORT_WORK, SHORT_WORK.replace("0.5 * ", ""),
      [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
+    ("work own with the neighbour's pressure", PAIR,
+     "work_i = -mimj * ((pi[0] * gx + pi[1] * gy) * dvx + (pi[1] * gx + pi[2] * gy) * dvy);",
+     "work_i = -mimj * ((pj[0] * gx + pj[1] * gy) * dvx + (pj[1] * gx + pj[2] * gy) * dvy);",
+     [PY + "test_work.py"]),
+    ("work own: the pair's work not all taken", PAIR, "work_j = fx * dvx + fy * dvy - work_i;",
+     "work_j = work_i;", [PY + "test_work.py"]),
+    ("work keyword ignored", PAIR, "  work = nwork;\n", "", [PY + "test_work.py"]),
+    ("work not read from restart files", PAIR, "  work = (int) values[12];\n", "",
+     [PY + "test_parallel.py::test_restart_keeps_the_caloric_and_work_choices"]),
     ("heat flux sign", PAIR, "heat = -mimj * ((qi[0] + qj[0]) * gx", "heat = mimj * ((qi[0] + qj[0]) * gx",
      [PY + "test_transport.py::test_heat_conduction_rate"]),
     ("shear viscosity doubled", PAIR, "const double sxx = eta * (gv[0] - gv[3]);",

@@ -71,8 +71,10 @@ QUICK_T = (0.6, 0.75, 0.87, 0.91, 1.05)
 FULL_T = (0.6, 0.7, 0.75, 0.8, 0.87, 0.91, 0.95, 1.0, 1.05)
 
 # Full mode: the stage lengths as physical times, and the RK4 time step of each group: 0.1,
-# twice the paper's (what that does to the results: doc/reproduce.md, "The time step of full mode").
-FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.1, "rotation": 0.1}
+# twice the paper's, and for the rotation h/25, the same Courant number at every h (what that
+# does to the results: doc/reproduce.md, "The time step of full mode").
+FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.1}
+ROTATION_DT_PER_H = 1.0 / 25.0
 FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
               "oscillation": dict(nprep=500, nrelax=500, nave=250, nosc=1000),
               "squeeze": dict(nprep=500, nrelax=500, nfree=800, nhold=20, nsnap=20),
@@ -104,12 +106,12 @@ def jobs(mode):
     dv = full_vars("drops") if full else {}
     for T in (FULL_T if full else QUICK_T):
         add(f"drops_T{T:g}", "drops", f"drop at T = {T:g}, L = 80", T=T, **dv)
-    # the paper's T = 0.2: stops with a negative particle temperature; with the caloric EOS
-    # u = kT - a rho^h (caloric local) it runs (doc/reproduce.md, "The drop at T = 0.2")
+    # the paper's T = 0.2: with the work of Eq. (5) shared half and half it stops with a negative
+    # particle temperature; with each particle's own share of it (work own) it runs
+    # (doc/reproduce.md, "The drop at T = 0.2")
     add("drops_T0.2", "drops", "drop at T = 0.2, L = 80", True, T=0.2,
         **(dict(dv, ndump=int(10 / float(dv["dt"]))) if full else dict(ndump=100)))
-    add("drops_T0.2_local", "drops", "drop at T = 0.2, L = 80, caloric local", T=0.2,
-        caloric="local", **dv)
+    add("drops_T0.2_own", "drops", "drop at T = 0.2, L = 80, work own", T=0.2, work="own", **dv)
     # the paper's periodic box L = 50: the drop bridges to its images
     add("drops_L50_T0.54", "drops", "drop at T = 0.54 in the paper's box L = 50", L=50, T=0.54, **dv)
     # H = h: microcanonical from the square at T = 0.3 (stops), and prepared at T = 0.54
@@ -128,7 +130,8 @@ def jobs(mode):
         Ns, hs, N_h, etas = (100, 400), (10, 12.5, 15), 400, (2.5,)
 
     def decay(h, eta=5.0):  # about one decay time tau = 1.6e5/h^2 (this code) in full mode
-        return full_vars("rotation", ndecay=round(1.6e5 / h ** 2 * 5.0 / eta, -1)) if full else {}
+        return full_vars("rotation", dt=h * ROTATION_DT_PER_H,
+                         ndecay=round(1.6e5 / h ** 2 * 5.0 / eta, -1)) if full else {}
     done = set()
     for N in Ns:
         add(f"rotation_N{N}_h15", "rotation", f"rotation N = {N}, h = 15", N=N, h=15, **decay(15))
@@ -212,12 +215,18 @@ def _nan(x):
     return float("nan") if x is None else float(x)
 
 
+def variant(v):
+    """The pair_coeff choices of a drops job that differ from the defaults, e.g. "work own"."""
+    return ", ".join(f"{k} {v[k]}" for k, default in (("caloric", "pair"), ("work", "symmetric"))
+                     if v.get(k, default) != default)
+
+
 def analyse_drop(res):
     """Numbers of one drops run: averages of drops.laplace, the profile, the last snapshot
     and its classification (drop / bridged to its periodic images / stopped)."""
     d = {"tag": res.job.tag, "T_set": float(res.job.vars.get("T", 0.87)),
          "L": float(res.job.vars.get("L", 80)), "H": float(res.job.vars.get("H", 10)),
-         "caloric": res.job.vars.get("caloric", "pair"), "status": res.status, "error": res.error}
+         "variant": variant(res.job.vars), "status": res.status, "error": res.error}
     snaps = read_dump(res.dir / "drops.dump") if (res.dir / "drops.dump").exists() else []
     if snaps:
         s = snaps[-1]
@@ -337,7 +346,7 @@ def _fig_all(out, drops, osc, squeeze, rot, n_h, log=print):
         if dd and "snapshot" in dd:
             x, y, rho, step = dd["snapshot"]
             panels.append((x, y, rho))
-            lab = f"T = {T:g}: {dd['state']}" + (" (caloric local)" if dd["caloric"] == "local" else "")
+            lab = f"T = {T:g}: {dd['state']}" + (f" ({dd['variant']})" if dd["variant"] else "")
             if dd["state"] == "stopped":
                 lab += f" (step {step})"
             labels.append(lab)
@@ -350,7 +359,7 @@ def _fig_all(out, drops, osc, squeeze, rot, n_h, log=print):
         figs["fig3"] = figures.fig3_density_profile(out / "fig3.png", p["r"], p["rho"], d91["R"])
         figs["fig4"] = figures.fig4_pressure_profile(out / "fig4.png", p["r"], p["p"], d91.get("p_sat"))
     good = [d for d in drops if d["state"] == "circular drop" and "rho_l" in d and d["H"] == 10
-            and d["caloric"] == "pair"]
+            and not d["variant"]]
     if osc.get("rho_l") is not None:
         good_osc = {"T": osc["T"], "rho_l": osc["rho_l"], "rho_g": osc["rho_g"], "gamma": osc["gamma"]}
     else:
@@ -396,7 +405,7 @@ def summarise(drops, osc, squeeze, rot, n_h):
     S = {}
     for d in drops:
         k = d["tag"]
-        S[k] = {x: d.get(x) for x in ("T_set", "caloric", "T", "rho_l", "rho_g", "R", "p_l", "p_g", "gamma",
+        S[k] = {x: d.get(x) for x in ("T_set", "variant", "T", "rho_l", "rho_g", "R", "p_l", "p_g", "gamma",
                                       "maxwell_rho_l", "maxwell_rho_g", "p_sat", "state", "error",
                                       "extent", "aspect", "roundness")}
     S["oscillation"] = {x: osc.get(x) for x in ("T", "rho_l", "rho_g", "R", "p_l", "p_g", "gamma",
@@ -423,7 +432,7 @@ def table_rows(drops, osc, squeeze, rot, S, n_h):
     R = []
     for d in sorted((d for d in drops if d["H"] == 10 and d["L"] != 50), key=lambda d: d["T_set"]):
         if d["T_set"] in PAPER["fig1_T"]["value"]:
-            local = " (caloric local)" if d["caloric"] == "local" else ""
+            local = f" ({d['variant']})" if d["variant"] else ""
             R.append((f"Fig. 1: drop at T = {d['T_set']:g}{local}", "stable circular drop", d["state"], "Fig. 1"))
     for d in drops:
         if d["L"] == 50 and d["H"] == 10:
@@ -437,12 +446,12 @@ def table_rows(drops, osc, squeeze, rot, S, n_h):
                       PAPER["fig1_Hh"]["value"], run, "Sec. III"))
     for d in sorted(drops, key=lambda d: d["T_set"]):
         if d["H"] == 10 and d["L"] != 50 and "rho_l" in d and "maxwell_rho_l" in d:
-            local = ", caloric local" if d["caloric"] == "local" else ""
+            local = f", {d['variant']}" if d["variant"] else ""
             R.append((f"Fig. 5: ρ_l at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_l"], d["rho_l"], "Fig. 5"))
             R.append((f"Fig. 5: ρ_g at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_g"], d["rho_g"], "Fig. 5"))
     for d in sorted(drops, key=lambda d: d["T_set"]):
         if d["H"] == 10 and d["L"] != 50 and "gamma" in d and d["state"] == "circular drop":
-            local = " (caloric local)" if d["caloric"] == "local" else ""
+            local = f" ({d['variant']})" if d["variant"] else ""
             R.append((f"Fig. 6: γ at T = {d['T']:.3f}{local}", None, d["gamma"], "Fig. 6"))
     if "rho_l" in osc:
         R += [row("sec4_T", osc["T"], "Sec. IV: drop-centre T"),

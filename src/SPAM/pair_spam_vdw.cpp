@@ -69,6 +69,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   kboltz = 1.0;
   eta = eta_v = kappa = 0.0;
   caloric = CALORIC_PAIR;
+  work = WORK_SYMMETRIC;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -528,16 +529,27 @@ void PairSPAMVdw::flux_from_gradients()
 void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 {
   const int newton_pair = force->newton_pair;
+  const bool own = work == WORK_OWN;
   if (evflag) {
-    if (newton_pair) short_range_force_pass<1, 1>(iifrom, iito, sums);
-    else short_range_force_pass<1, 0>(iifrom, iito, sums);
+    if (newton_pair) {
+      if (own) short_range_force_pass<1, 1, 1>(iifrom, iito, sums);
+      else short_range_force_pass<1, 1, 0>(iifrom, iito, sums);
+    } else {
+      if (own) short_range_force_pass<1, 0, 1>(iifrom, iito, sums);
+      else short_range_force_pass<1, 0, 0>(iifrom, iito, sums);
+    }
   } else {
-    if (newton_pair) short_range_force_pass<0, 1>(iifrom, iito, sums);
-    else short_range_force_pass<0, 0>(iifrom, iito, sums);
+    if (newton_pair) {
+      if (own) short_range_force_pass<0, 1, 1>(iifrom, iito, sums);
+      else short_range_force_pass<0, 1, 0>(iifrom, iito, sums);
+    } else {
+      if (own) short_range_force_pass<0, 0, 1>(iifrom, iito, sums);
+      else short_range_force_pass<0, 0, 0>(iifrom, iito, sums);
+    }
   }
 }
 
-template <int EVFLAG, int NEWTON_PAIR>
+template <int EVFLAG, int NEWTON_PAIR, int WORK_OWN_PRESSURE>
 void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 {
   const auto *_noalias const x = (Vec3 *) atom->x[0];
@@ -571,14 +583,24 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
       const double fx = -mimj * ((pi[0] + pj[0]) * gx + (pi[1] + pj[1]) * gy);
       const double fy = -mimj * ((pi[1] + pj[1]) * gx + (pi[2] + pj[2]) * gy);
       const double heat = -mimj * ((qi[0] + qj[0]) * gx + (qi[1] + qj[1]) * gy);
-      const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));
+      const double dvx = vxi - v[j].x;
+      const double dvy = vyi - v[j].y;
+      // the work f.v_ij the pair takes from the internal energy: half each (Eq. 5), or each
+      // particle the part of its own P/rho^2 (work own)
+      double work_i, work_j;
+      if (WORK_OWN_PRESSURE) {
+        work_i = -mimj * ((pi[0] * gx + pi[1] * gy) * dvx + (pi[1] * gx + pi[2] * gy) * dvy);
+        work_j = fx * dvx + fy * dvy - work_i;
+      } else {
+        work_i = work_j = 0.5 * (fx * dvx + fy * dvy);
+      }
       fxi += fx;
       fyi += fy;
-      dei += heat - work;
+      dei += heat - work_i;
       if (NEWTON_PAIR || j < nlocal) {
         f[j].x -= fx;
         f[j].y -= fy;
-        desph[j] -= heat + work;
+        desph[j] -= heat + work_j;
       }
       if (EVFLAG) {
         const double delx = x[i].x - x[j].x;
@@ -742,12 +764,13 @@ void PairSPAMVdw::coeff(int narg, char **arg)
 
   int neos = -1;
   int ncaloric = CALORIC_PAIR;
+  int nwork = WORK_SYMMETRIC;
   double values[8] = {0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
   bool given[8] = {false, false, false, false, false, false, false, false};
   static const char *const names[8] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "kappa"};
 
-  // the value of a two-word keyword (eos, caloric): 0 for the first word, 1 for the second,
-  // as the enums EOS_* and CALORIC_* count
+  // the value of a two-word keyword (eos, caloric, work): 0 for the first word, 1 for the
+  // second, as the enums EOS_*, CALORIC_* and WORK_* count
   auto choice = [&](int iarg, const char *first, const char *second) {
     if (strcmp(arg[iarg + 1], first) == 0) return 0;
     if (strcmp(arg[iarg + 1], second) != 0)
@@ -765,6 +788,10 @@ void PairSPAMVdw::coeff(int narg, char **arg)
     }
     if (strcmp(arg[iarg], "caloric") == 0) {
       ncaloric = choice(iarg, "pair", "local");
+      continue;
+    }
+    if (strcmp(arg[iarg], "work") == 0) {
+      nwork = choice(iarg, "symmetric", "own");
       continue;
     }
     int k = 0;
@@ -789,6 +816,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
 
   eos = neos;
   caloric = ncaloric;
+  work = nwork;
   avdw = values[0];
   bvdw = values[1];
   aquad = values[2];
@@ -832,18 +860,18 @@ double PairSPAMVdw::init_one(int i, int j)
 
 void PairSPAMVdw::write_restart(FILE *fp)
 {
-  double values[12] = {cut_h, cut_H, (double) eos, avdw, bvdw, aquad,
-                       sattr, kboltz, eta, eta_v, kappa, (double) caloric};
-  fwrite(values, sizeof(double), 12, fp);
+  double values[13] = {cut_h, cut_H, (double) eos, avdw, bvdw, aquad, sattr,
+                       kboltz, eta, eta_v, kappa, (double) caloric, (double) work};
+  fwrite(values, sizeof(double), 13, fp);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairSPAMVdw::read_restart(FILE *fp)
 {
-  double values[12];
-  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 12, fp, nullptr, error);
-  MPI_Bcast(values, 12, MPI_DOUBLE, 0, world);
+  double values[13];
+  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 13, fp, nullptr, error);
+  MPI_Bcast(values, 13, MPI_DOUBLE, 0, world);
   cut_h = values[0];
   cut_H = values[1];
   eos = (int) values[2];
@@ -856,6 +884,7 @@ void PairSPAMVdw::read_restart(FILE *fp)
   eta_v = values[9];
   kappa = values[10];
   caloric = (int) values[11];
+  work = (int) values[12];
   kernel_h.set_range(cut_h);
   kernel_H.set_range(cut_H);
 

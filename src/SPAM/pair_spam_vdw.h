@@ -31,6 +31,7 @@ class PairSPAMVdw : public Pair {
  public:
   enum { EOS_VDW, EOS_QUADRATIC };        // in the order coeff() parses them
   enum { CALORIC_PAIR, CALORIC_LOCAL };
+  enum { WORK_SYMMETRIC, WORK_OWN };
 
   PairSPAMVdw(class LAMMPS *);
   ~PairSPAMVdw() override;
@@ -65,6 +66,7 @@ class PairSPAMVdw : public Pair {
   SPAM::LucyKernel kernel_h, kernel_H;
   int eos;                    // EOS_VDW or EOS_QUADRATIC
   int caloric;                // CALORIC_PAIR or CALORIC_LOCAL: which cohesive energy u holds
+  int work;                   // WORK_SYMMETRIC or WORK_OWN: how a pair shares P:grad v
   double avdw, bvdw;          // vdW a and b (per unit mass), Eq. (12)
   double aquad;               // A of p = rho^2 - A, Eq. (A3)
   double sattr;               // s of the extra central attraction, Eq. (A4)
@@ -129,7 +131,7 @@ class PairSPAMVdw : public Pair {
   void share_densities();
   void share_fluxes();
   void short_range_force_pass(int iifrom, int iito, Sums &sums);
-  template <int EVFLAG, int NEWTON_PAIR>
+  template <int EVFLAG, int NEWTON_PAIR, int WORK_OWN_PRESSURE>
   void short_range_force_pass(int iifrom, int iito, Sums &sums);
   virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy,
                           double delx, double dely, int tid);

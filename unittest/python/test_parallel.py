@@ -7,7 +7,7 @@ counts sum neighbours in a different order, so they agree to round-off, not bit 
 import numpy as np
 import pytest
 
-from conftest import run_lmp, system
+from conftest import VDW, run_lmp, system
 
 DYNAMICS = """
 fix             int all spam/rk4 temp 0.54
@@ -22,8 +22,8 @@ def final_state(path):
     return np.loadtxt(path, skiprows=9)
 
 
-def evolve(tmp_path, nprocs=1, newton="on", boundary="p p p"):
-    script = system(boundary=boundary, newton=newton) + DYNAMICS + "run 40\n" + DUMP.format(name="final.dump")
+def evolve(tmp_path, nprocs=1, newton="on", boundary="p p p", coeff=VDW):
+    script = system(boundary=boundary, newton=newton, coeff=coeff) + DYNAMICS + "run 40\n" + DUMP.format(name="final.dump")
     run_lmp(script, tmp_path, nprocs=nprocs)
     return final_state(tmp_path / "final.dump")
 
@@ -64,3 +64,15 @@ def test_restart_mid_run_equals_uninterrupted_run(reference, tmp_path, nprocs):
               "fix int all spam/rk4 temp 0.54\ncompute e all property/atom esph\nrun 20\n" + DUMP.format(name="final.dump"))
     run_lmp(second, tmp_path, nprocs=nprocs)
     np.testing.assert_allclose(final_state(tmp_path / "final.dump"), reference, **TOL)
+
+
+def test_restart_keeps_the_caloric_and_work_choices(reference, tmp_path):
+    coeff = VDW + " caloric local work own"
+    (tmp_path / "whole").mkdir()
+    whole = evolve(tmp_path / "whole", coeff=coeff)
+    assert np.abs(whole[:, 1:] - reference[:, 1:]).max() > 1e3 * TOL["atol"]   # they matter
+    run_lmp(system(coeff=coeff) + DYNAMICS + "run 20\nwrite_restart half.restart\n", tmp_path)
+    second = ("read_restart half.restart\ncomm_modify vel yes\nneighbor 1.0 bin\n"
+              "fix int all spam/rk4\ncompute e all property/atom esph\nrun 20\n" + DUMP.format(name="final.dump"))
+    run_lmp(second, tmp_path)
+    np.testing.assert_allclose(final_state(tmp_path / "final.dump"), whole, **TOL)

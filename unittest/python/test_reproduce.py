@@ -18,8 +18,9 @@ checks of the results.  The tolerances come from physics, not from the numbers o
 - H = h: the microcanonical run from T = 0.3 stops with a negative particle temperature, and at
   T = 0.54 there is no surface tension (gamma below a tenth of the H = 2h value).
 - the paper's periodic box L = 50 at T = 0.54: the drop bridges to its images.
-- T = 0.2: with caloric pair the drop stops with a negative particle temperature; with
-  caloric local it is a circular drop at the coexistence density (within 3 %, as above).
+- T = 0.2: with the work of Eq. (5) shared half and half the drop stops with a negative
+  particle temperature; with work own it is a circular drop at the coexistence density
+  (within 3 %, as above).
 """
 import json
 import os
@@ -119,11 +120,11 @@ def test_h_equal_H_fails_and_periodic_images(quick):
     assert S["drops_L50_T0.54"]["state"].startswith("bridged")
 
 
-def test_cold_drop_stops_with_caloric_pair_and_runs_with_caloric_local(quick):
+def test_cold_drop_stops_with_symmetric_work_and_runs_with_work_own(quick):
     import spam_analysis as sa
     _, S, _ = quick
     assert "unphysical" in S["drops_T0.2"]["error"] and "T = -" in S["drops_T0.2"]["error"]
-    d = S["drops_T0.2_local"]
-    assert not d["error"] and d["state"] == "circular drop" and d["caloric"] == "local"
+    d = S["drops_T0.2_own"]
+    assert not d["error"] and d["state"] == "circular drop" and d["variant"] == "work own"
     assert d["T"] == pytest.approx(0.2, abs=0.01)
     assert d["rho_l"] == pytest.approx(sa.coexistence(d["T"]).rho_liquid, rel=0.03)
