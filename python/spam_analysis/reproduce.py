@@ -71,10 +71,15 @@ QUICK_T = (0.6, 0.75, 0.87, 0.91, 1.05)
 FULL_T = (0.6, 0.7, 0.75, 0.8, 0.87, 0.91, 0.95, 1.0, 1.05)
 
 # Full mode: the stage lengths as physical times, and the RK4 time step of each group: 0.1,
-# twice the paper's, and for the rotation h/25, the same Courant number at every h (what that
-# does to the results: doc/reproduce.md, "The time step of full mode").
+# twice the paper's, and for the rotation about h/25, the same Courant number at every h (what
+# that does to the results: doc/reproduce.md, "The time step of full mode").
 FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.1}
-ROTATION_DT_PER_H = 1.0 / 25.0
+
+
+def rotation_dt(h):
+    """The largest 2.5/k (k whole) not above h/25: every rotation stage length is a multiple of
+    the output interval 2.5, so each is a whole number of steps (rounding them moved tau by 1 %)."""
+    return 2.5 / math.ceil(2.5 / (h / 25.0) - 1e-9)
 FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
               "oscillation": dict(nprep=500, nrelax=500, nave=250, nosc=1000),
               "squeeze": dict(nprep=500, nrelax=500, nfree=800, nhold=20, nsnap=20),
@@ -130,7 +135,7 @@ def jobs(mode):
         Ns, hs, N_h, etas = (100, 400), (10, 12.5, 15), 400, (2.5,)
 
     def decay(h, eta=5.0):  # about one decay time tau = 1.6e5/h^2 (this code) in full mode
-        return full_vars("rotation", dt=h * ROTATION_DT_PER_H,
+        return full_vars("rotation", dt=rotation_dt(h),
                          ndecay=round(1.6e5 / h ** 2 * 5.0 / eta, -1)) if full else {}
     done = set()
     for N in Ns:
