@@ -71,9 +71,9 @@ QUICK_T = (0.6, 0.75, 0.87, 0.91, 1.05)
 FULL_T = (0.6, 0.7, 0.75, 0.8, 0.87, 0.91, 0.95, 1.0, 1.05)
 
 # Full mode: the stage lengths as physical times, and the RK4 time step of each group: 0.1,
-# twice the paper's, and for the rotation about h/25, the same Courant number at every h (what
-# that does to the results: doc/reproduce.md, "The time step of full mode").
-FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.1}
+# twice the paper's; 0.2 for the squeeze; for the rotation about h/25, the same Courant number
+# at every h (what that does to the results: doc/reproduce.md, "The time step of full mode").
+FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.2}
 
 
 def rotation_dt(h):
@@ -82,7 +82,7 @@ def rotation_dt(h):
     return 2.5 / math.ceil(2.5 / (h / 25.0) - 1e-9)
 FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
               "oscillation": dict(nprep=500, nrelax=500, nave=250, nosc=1000),
-              "squeeze": dict(nprep=500, nrelax=500, nfree=800, nhold=20, nsnap=20),
+              "squeeze": dict(nprep=500, nrelax=500, nfree=800, nhold=20, nsnap=20, nthermo=2),
               "rotation": dict(nprep=100, nsettle=100, nspin=50, nevery=2.5)}
 
 
@@ -307,8 +307,14 @@ def analyse_squeeze(res):
     # long axis: +aspect when x is longer, -aspect when y is longer; its first return
     signed = np.where(free["c_shape[3]"] >= free["c_shape[4]"], ar, -ar)
     d["t"], d["signed_aspect"] = t, signed
-    flips = np.nonzero(np.diff(np.sign(signed - 0.0)) != 0)[0]
-    d["t_round"] = float(t[flips[0]]) if len(flips) else float("nan")   # first time circular
+    # first time circular: where x - y first changes sign, interpolated between the samples
+    gap = free["c_shape[3]"] - free["c_shape[4]"]
+    flips = np.nonzero(np.diff(np.sign(gap)) != 0)[0]
+    if len(flips):
+        k = flips[0]
+        d["t_round"] = float(t[k] - gap[k] * (t[k + 1] - t[k]) / (gap[k + 1] - gap[k]))
+    else:
+        d["t_round"] = float("nan")
     d["aspect_min_after"] = float(np.min(signed))                        # most elongated along y
     d["snapshots"] = [(s["x"], s["y"], s["c_spam[1]"], s.timestep)
                       for s in read_dump(res.dir / "squeeze.dump")]

@@ -8,7 +8,7 @@ nothing is reduced)."""
 import numpy as np
 import pytest
 
-from conftest import run_lmp, system, thermo_table
+from conftest import VDW, run_lmp, system, thermo_table
 from test_parallel import DUMP, DYNAMICS, TOL, final_state
 
 THERMO = """
@@ -21,8 +21,8 @@ thermo          10
 """
 
 
-def evolve(tmp_path, nprocs=1, newton="on", threads=None):
-    script = system(newton=newton) + DYNAMICS + THERMO + "run 40\n" + DUMP.format(name="final.dump")
+def evolve(tmp_path, nprocs=1, newton="on", threads=None, coeff=VDW):
+    script = system(newton=newton, coeff=coeff) + DYNAMICS + THERMO + "run 40\n" + DUMP.format(name="final.dump")
     args = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
     proc = run_lmp(script, tmp_path, nprocs=nprocs, args=args)
     assert ("spam/vdw/omp" in proc.stdout) == bool(threads)
@@ -42,4 +42,14 @@ def test_omp_equals_serial(serial, tmp_path, nprocs, threads):
     np.testing.assert_allclose(state, state_ref, **TOL)
     assert np.abs(thermo_ref[:, 2]).min() > 1e-3    # the pressure is not trivially zero
     assert np.abs(thermo_ref[:, 5]).min() > 1e-3    # nor the per-atom virial
+    np.testing.assert_allclose(thermo, thermo_ref, rtol=1e-10, atol=1e-12)
+
+
+def test_omp_equals_serial_with_work_own_and_caloric_local(tmp_path):
+    coeff = VDW + " work own caloric local"
+    (tmp_path / "serial").mkdir()
+    (tmp_path / "omp").mkdir()
+    state_ref, thermo_ref = evolve(tmp_path / "serial", coeff=coeff)
+    state, thermo = evolve(tmp_path / "omp", threads=2, coeff=coeff)
+    np.testing.assert_allclose(state, state_ref, **TOL)
     np.testing.assert_allclose(thermo, thermo_ref, rtol=1e-10, atol=1e-12)
