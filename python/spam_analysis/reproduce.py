@@ -71,15 +71,18 @@ QUICK_T = (0.6, 0.75, 0.87, 0.91, 1.05)
 FULL_T = (0.6, 0.7, 0.75, 0.8, 0.87, 0.91, 0.95, 1.0, 1.05)
 
 # Full mode: the stage lengths as physical times, and the RK4 time step of each group: 0.1,
-# twice the paper's; 0.2 for the squeeze; for the rotation about h/25, the same Courant number
-# at every h (what that does to the results: doc/reproduce.md, "The time step of full mode").
-FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.2}
+# twice the paper's; 0.2 for the squeeze; 0.5 for the rotation at h = 15 (what that does to the
+# results: doc/reproduce.md, "The time step of full mode").
+FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.2, "rotation": 0.1}
 
 
 def rotation_dt(h):
-    """The largest 2.5/k (k whole) not above h/25: every rotation stage length is a multiple of
-    the output interval 2.5, so each is a whole number of steps (rounding them moved tau by 1 %)."""
-    return 2.5 / math.ceil(2.5 / (h / 25.0) - 1e-9)
+    """0.5 at h = 15, where whole runs give the tau of dt = 0.1 within 0.6 % for every N and eta
+    (most to 4 digits); at smaller h, where the drop's preparation is chaotic and any change of
+    dt gives another history (tau within a few %), the 0.1 of the other groups."""
+    return 0.5 if h >= 15 else FULL_DT["rotation"]
+
+
 FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
               "oscillation": dict(nprep=500, nrelax=500, nave=250, nosc=1000),
               "squeeze": dict(nprep=500, nrelax=500, nfree=800, nhold=20, nsnap=20, nthermo=2),
