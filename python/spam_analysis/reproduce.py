@@ -524,8 +524,9 @@ def analyse(results, out, mode, log=print):
 
 def write_report(out, mode, nprocs, results, S, rows, figs, wall):
     lines = [f"# Nugent & Posch (2000) reproduced: {mode} mode", "",
-             f"{time.strftime('%Y-%m-%d %H:%M')}, {len(results)} LAMMPS runs on {nprocs} MPI rank(s), "
-             f"{wall:.0f} s wall time in total.  "
+             f"{time.strftime('%Y-%m-%d %H:%M')}, "
+             + (f"{len(results)} LAMMPS runs on {nprocs} MPI rank(s), {wall:.0f} s wall time in total.  "
+                if wall is not None else f"{len(results)} earlier LAMMPS runs re-analysed (--analyse-only).  ")
              + ("Quick mode: the paper's set-ups with N = 625 (drops) and N = 400 (rotation) "
                 "particles of rescaled mass, and short runs; see doc/reproduce.md for why its "
                 "numbers differ from the paper's." if mode == "quick" else "Full mode: the paper's parameters."),
@@ -619,7 +620,7 @@ def main(argv=None):
             results.append(Result(job, rundir, 1 if err else 0, float("nan"), err, sum(loops)))
         else:
             results.append(run_job(job, rundir, args.nprocs))
-    wall = time.time() - t0
+    wall = None if args.analyse_only else time.time() - t0
     S, rows, figs = analyse(results, out, args.mode)
     text = write_report(out, args.mode, args.nprocs, results, S, rows, figs, wall)
     print(text)
