@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every result of Nugent & Posch (2000) as figures and a "paper vs this run" table:
 #   bash tools/reproduce.sh quick [--out DIR] [--np N]      # minutes
-#   bash tools/reproduce.sh full  [--out DIR] [--np N]      # the paper's parameters: CPU hours
+#   bash tools/reproduce.sh full  [--out DIR] [--np N]      # the paper's parameters: 47 min, --np 2
 #   bash tools/reproduce.sh full --estimate                 # time a few hundred steps per job
 # Builds build/lmp first if it is missing.  See doc/reproduce.md.
 set -euo pipefail

@@ -11,7 +11,8 @@ timings) and DIR/results.json (every number of the table, for tests).
 
 quick: the paper's set-ups with a quarter of the particles (mass rescaled so that the drops
 are the same continuum) and short runs: a few minutes on one core.  full: the paper's
-parameters (N = 2500 etc.) with Delta t = 0.1; CPU hours (doc/reproduce.md has the estimate).
+parameters (N = 2500 etc.) with Delta t = 0.1 (the squeeze 0.2, the rotation at h = 15 0.5):
+47 min with --np 2 on 2 cores (doc/reproduce.md).
 
 Environment: SPAM_LMP (path of lmp, default build/lmp of this repository).
 """

@@ -69,7 +69,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   kboltz = 1.0;
   eta = eta_v = kappa = 0.0;
   caloric = CALORIC_PAIR;
-  work = WORK_SYMMETRIC;
+  work_split = WORK_SYMMETRIC;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -522,14 +522,15 @@ void PairSPAMVdw::flux_from_gradients()
 
 /* ----------------------------------------------------------------------
    pass 3 over the short pairs: pressure-tensor force Eq. (4) and heat flux
-   Eq. (5); the work term as in pass 1.  f_ji = -f_ij and the heat i gets
-   is the heat j loses.
+   Eq. (5); the pair's work f_ij.v_ij split half and half as in pass 1, or
+   (work own) by each particle's own P/rho^2.  f_ji = -f_ij and the heat i
+   gets is the heat j loses.
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 {
   const int newton_pair = force->newton_pair;
-  const bool own = work == WORK_OWN;
+  const bool own = work_split == WORK_OWN;
   if (evflag) {
     if (newton_pair) {
       if (own) short_range_force_pass<1, 1, 1>(iifrom, iito, sums);
@@ -754,7 +755,7 @@ void PairSPAMVdw::settings(int narg, char **arg)
 /* ----------------------------------------------------------------------
    pair_coeff * * eos vdw a <a> b <b> | eos quadratic A <A>
               [s <s>] [kB <k>] [eta <eta>] [eta_v <eta_v>] [kappa <kappa>]
-              [caloric pair|local]
+              [caloric pair|local] [work symmetric|own]
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::coeff(int narg, char **arg)
@@ -816,7 +817,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
 
   eos = neos;
   caloric = ncaloric;
-  work = nwork;
+  work_split = nwork;
   avdw = values[0];
   bvdw = values[1];
   aquad = values[2];
@@ -861,7 +862,7 @@ double PairSPAMVdw::init_one(int i, int j)
 void PairSPAMVdw::write_restart(FILE *fp)
 {
   double values[13] = {cut_h, cut_H, (double) eos, avdw, bvdw, aquad, sattr,
-                       kboltz, eta, eta_v, kappa, (double) caloric, (double) work};
+                       kboltz, eta, eta_v, kappa, (double) caloric, (double) work_split};
   fwrite(values, sizeof(double), 13, fp);
 }
 
@@ -884,7 +885,7 @@ void PairSPAMVdw::read_restart(FILE *fp)
   eta_v = values[9];
   kappa = values[10];
   caloric = (int) values[11];
-  work = (int) values[12];
+  work_split = (int) values[12];
   kernel_h.set_range(cut_h);
   kernel_H.set_range(cut_H);
 

@@ -66,7 +66,7 @@ class PairSPAMVdw : public Pair {
   SPAM::LucyKernel kernel_h, kernel_H;
   int eos;                    // EOS_VDW or EOS_QUADRATIC
   int caloric;                // CALORIC_PAIR or CALORIC_LOCAL: which cohesive energy u holds
-  int work;                   // WORK_SYMMETRIC or WORK_OWN: how a pair shares P:grad v
+  int work_split;             // WORK_SYMMETRIC or WORK_OWN: how a pair shares P:grad v
   double avdw, bvdw;          // vdW a and b (per unit mass), Eq. (12)
   double aquad;               // A of p = rho^2 - A, Eq. (A3)
   double sattr;               // s of the extra central attraction, Eq. (A4)

@@ -40,6 +40,18 @@ def test_independent_of_ranks_and_newton(reference, tmp_path, nprocs, newton):
     np.testing.assert_allclose(state, reference, **TOL)
 
 
+@pytest.fixture(scope="module")
+def reference_own(tmp_path_factory):
+    return evolve(tmp_path_factory.mktemp("serial_own"), coeff=VDW + " work own")
+
+
+@pytest.mark.parametrize("nprocs,newton", [(1, "off"), (2, "on"), (2, "off")])
+def test_work_own_independent_of_ranks_and_newton(reference, reference_own, tmp_path, nprocs, newton):
+    state = evolve(tmp_path, nprocs, newton, coeff=VDW + " work own")
+    np.testing.assert_allclose(state, reference_own, **TOL)
+    assert np.abs(reference_own[:, 1:] - reference[:, 1:]).max() > 1e3 * TOL["atol"]   # own acts
+
+
 def test_the_run_really_moves(reference, tmp_path):
     start = system() + DYNAMICS + "run 0\n" + DUMP.format(name="start.dump")
     run_lmp(start, tmp_path)

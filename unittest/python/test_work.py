@@ -4,7 +4,7 @@ work symmetric (default, Eq. 5): each particle of a pair takes half of f_ij . v_
 internal energy.  work own: each takes the part of its own P_i/rho_i^2, so that
 du_i/dt = (P_i/rho_i^2) : sum_j m_j v_ij grad_i w_ij, which for an isotropic P is exactly
 (p_i/rho_i^2) d rho_i/dt.  Without viscosity and conduction every particle then follows its
-own adiabat: with caloric pair and eos vdw, k dT = p^h d(1/rho)... gives
+own adiabat: with caloric pair and eos vdw, k dT = -p^h d(1/rho) = p^h d rho / rho^2 gives
 T_i (1/rho_i - b) = const per particle, so no particle can cool below T = 0 by compression.
 Both forms conserve the total energy.
 """
