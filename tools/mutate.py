@@ -65,7 +65,7 @@ MUTATIONS = [
      "work_i = -mimj * ((pj[0] * gx + pj[1] * gy) * dvx + (pj[1] * gx + pj[2] * gy) * dvy);",
      [PY + "test_work.py"]),
     ("work own: the pair's work not all taken", PAIR, "work_j = fx * dvx + fy * dvy - work_i;",
-     "work_j = work_i;", [PY + "test_work.py"]),
+     "work_j = work_i;", [PY + "test_work.py", PY + "test_conservation.py"]),
     ("work keyword ignored", PAIR, "  work_split = nwork;\n", "", [PY + "test_work.py"]),
     ("work not read from restart files", PAIR, "  work_split = (int) values[12];\n", "",
      [PY + "test_parallel.py::test_restart_keeps_the_caloric_and_work_choices"]),

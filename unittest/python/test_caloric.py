@@ -3,14 +3,12 @@
 caloric pair (default): k T_i = u_i - e_i with e_i = -a rho^H_i, atom i's share of the
 H-range pair energy.  caloric local: k T_i = u_i + a rho^h_i (Eq. 13 with the density of
 Eq. 3).  The same u therefore gives temperatures that differ by a (rho^h_i - rho^H_i) / k,
-computed here independently from the positions; the equations of motion are the same, so the
-total energy is conserved with either.
+computed here independently from the positions.  Energy conservation with caloric local:
+test_conservation.py; the bad value: test_errors.py.
 """
 import numpy as np
-import pytest
 
 from conftest import VDW, commands, gather, new_lammps, system
-from test_conservation import max_drift, run_drop
 
 A, KB, h, H = 2.0, 1.0, 3.0, 6.0
 
@@ -43,19 +41,3 @@ def test_local_temperature_differs_by_the_density_difference():
     np.testing.assert_allclose(T_local - T_pair, A * (rho_h - rho_H) / KB, rtol=1e-9, atol=1e-12)
     # the difference is real: surface atoms see less of the H range than of the h range
     assert np.ptp(T_local - T_pair) > 0.1
-
-
-def test_total_energy_conserved_with_caloric_local():
-    data = run_drop(0.05, coeff=VDW + " caloric local", kick=0.2)
-    drift = max_drift(data, 2) / abs(data[0, 2])
-    assert drift < 2e-7                        # as with caloric pair (test_conservation)
-    assert np.ptp(data[:, 0]) > 1e4 * max_drift(data, 2)
-
-
-@pytest.mark.parametrize("value", ["lokal", "H"])
-def test_unknown_caloric_value_is_an_error(value):
-    lmp = new_lammps()
-    commands(lmp, system())
-    with pytest.raises(Exception, match=f"Unknown pair_coeff spam/vdw caloric {value}: use pair or local"):
-        lmp.command(f"pair_coeff * * {VDW} caloric {value}")
-    lmp.close()

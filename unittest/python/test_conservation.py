@@ -77,6 +77,13 @@ def test_energy_moves_between_kinetic_and_internal(energy_runs):
     assert np.ptp(energy_runs[0.05][:, 0]) > 1e4 * max_drift(energy_runs[0.05], 2)
 
 
+@pytest.mark.parametrize("choice", ["caloric local", "work own"])
+def test_total_energy_conserved_with_the_other_pair_coeff_choices(choice):
+    data = run_drop(0.05, coeff=f"{VDW} {choice}", kick=0.2)
+    assert max_drift(data, 2) / abs(data[0, 2]) < 2e-7      # as with the defaults (above)
+    assert np.ptp(data[:, 0]) > 1e4 * max_drift(data, 2)
+
+
 INVISCID = "eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.1 kappa 5.0"
 
 

@@ -6,13 +6,11 @@ du_i/dt = (P_i/rho_i^2) : sum_j m_j v_ij grad_i w_ij, which for an isotropic P i
 (p_i/rho_i^2) d rho_i/dt.  Without viscosity and conduction every particle then follows its
 own adiabat: with caloric pair and eos vdw, k dT = -p^h d(1/rho) = p^h d rho / rho^2 gives
 T_i (1/rho_i - b) = const per particle, so no particle can cool below T = 0 by compression.
-Both forms conserve the total energy.
+Both forms conserve the total energy (test_conservation.py); the bad value: test_errors.py.
 """
 import numpy as np
-import pytest
 
 from conftest import commands, gather, new_lammps, system
-from test_conservation import max_drift, run_drop
 
 B = 0.5
 ADIABATIC = "eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.0 kappa 0.0"
@@ -51,20 +49,3 @@ def test_work_own_keeps_every_particle_on_its_adiabat():
 def test_work_symmetric_does_not():
     # Eq. (5) weighs each particle's pressure with its neighbours': measured 0.78
     assert adiabat_change("symmetric") > 1e-2
-
-
-def test_total_energy_conserved_with_work_own():
-    data = run_drop(0.05, coeff="eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0 work own",
-                    kick=0.2)
-    drift = max_drift(data, 2) / abs(data[0, 2])
-    assert drift < 2e-7                        # as with work symmetric (test_conservation)
-    assert np.ptp(data[:, 0]) > 1e4 * max_drift(data, 2)
-
-
-@pytest.mark.parametrize("value", ["half", "Own"])
-def test_unknown_work_value_is_an_error(value):
-    lmp = new_lammps()
-    commands(lmp, system())
-    with pytest.raises(Exception, match=f"Unknown pair_coeff spam/vdw work {value}: use symmetric or own"):
-        lmp.command(f"pair_coeff * * {ADIABATIC} work {value}")
-    lmp.close()
