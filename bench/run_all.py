@@ -16,6 +16,10 @@ interleaved repetitions:
   threads  spam/vdw/omp on 1 and 2 OpenMP threads at N = 2500 and 40000, likewise compared
   timestep the paper's Fig. 7 oscillation on 2 cores: time to solution, and the oscillation
            period and energy drift for dt = 0.05 ... 0.3 from the same deformed drop
+  peer3d   as peer, in 3d: N = 8000 on a periodic simple cubic lattice (spacing 2, m = 12,
+           rho = 1.5: 65 neighbours within h = 5, 524 within H = 10 = the peer's cutoff)
+  ranks3d  1 and 2 MPI ranks on the 3d lattice at N = 103823 (47^3)
+  scaling3d CPU time and peak memory per particle in 3d, N = 8000 ... 10^6
 """
 import argparse
 import os
@@ -351,8 +355,94 @@ def bench_timestep(quick):
         f"({nprep} + {nrelax} steps at dt = 0.05) {t_prepare:.0f} s; 2 OpenMP threads (spam/vdw/omp)")
 
 
+# the 3d benchmark fluid: n^3 particles of mass 12 on a simple cubic lattice of spacing 2
+SYSTEM3D = """
+units           lj
+dimension       3
+atom_style      sph
+atom_modify     map array
+boundary        p p p
+comm_modify     vel yes
+lattice         sc 0.125
+region          box block 0 {L} 0 {L} 0 {L} units box
+create_box      1 box
+create_atoms    1 box
+mass            * 12.0
+variable        dx atom 0.2*sin(12.9898*x+78.233*y+37.719*z)
+variable        dy atom 0.2*cos(39.346*x+11.135*y+83.155*z)
+variable        dz atom 0.2*sin(73.156*x+52.235*y+9.151*z)
+displace_atoms  all move v_dx v_dy v_dz units box
+velocity        all create 0.5 4712 dist gaussian loop geom
+neighbor        1.0 bin
+neigh_modify    one 4000 page 400000
+timestep        0.05
+"""
+
+
+def system3d(n):
+    return SYSTEM3D.format(L=2 * n)
+
+
+def bench_peer3d(quick):
+    reps, steps = (3, 2) if quick else (7, 4)
+    rho = 1.5
+    base = system3d(20)
+    cases = {"force": (lammps_instance(base + SPAM_FORCE), steps),
+             "rk4": (lammps_instance(base + SPAM_RK4), 1),
+             "peer": (lammps_instance(base + PEER.format(rho=rho)), steps)}
+    natoms = cases["peer"][0].get_natoms()
+    times = {name: [] for name in cases}
+    for _ in range(reps):
+        for name, (lmp, nsteps) in cases.items():
+            wall, pair = seconds_per_step(lmp, nsteps)
+            times[name].append(pair if name == "force" else wall)
+    med = {name: statistics.median(t) for name, t in times.items()}
+    for lmp, _ in cases.values():
+        lmp.close()
+    peer = med["peer"]
+    row = [f"3d, rho = {rho} (N = {natoms})", f"{1e3 * med['force']:.1f}", f"**{med['force'] / peer:.2f}**",
+           f"{1e3 * med['rk4']:.1f}", f"**{med['rk4'] / peer:.2f}**", f"{1e3 * peer:.1f}"]
+    return table(["system", "spam/vdw force (ms)", "/ peer", "spam/rk4 step (ms)", "/ peer",
+                  "SPH peer step (ms)"], [row]) + (
+        f"\n\nserial, median of {reps} interleaved repetitions, as in the 2d peer section")
+
+
+def rk4_script3d(n, steps):
+    return system3d(n) + SPAM_RK4 + THERMO + f"thermo {max(1, steps)}\nrun 0\nrun {steps}\n"
+
+
+def bench_ranks3d(quick):
+    n = 30 if quick else 47
+    steps = 2 if quick else 3
+    script = rk4_script3d(n, steps)
+    times, states = {}, {}
+    for nprocs in (1, 2):
+        runs = [run_lmp(script, nprocs) for _ in range(1 if quick else 2)]
+        times[nprocs] = statistics.median(loop_seconds(log)[-1] / steps for log, _ in runs)
+        states[nprocs] = last_thermo(runs[0][0])
+    diff = max(abs(a - b) / max(abs(a), 1e-300) for a, b in zip(states[1][1:], states[2][1:]))
+    return table(["MPI ranks", "ms / RK4 step", "speed-up"],
+                 [[p, f"{1e3 * t:.0f}", f"**{times[1] / t:.2f}**"] for p, t in times.items()]) + (
+        f"\n\n3d, N = {n ** 3:,}; largest relative difference of pe, ke, press after {steps} steps: {diff:.1e}")
+
+
+def bench_scaling3d(quick):
+    sizes = (20, 30) if quick else (20, 47, 100)
+    rows = []
+    for n in sizes:
+        natoms = n ** 3
+        steps = 2 if n < 100 else 1
+        log, rss = run_lmp(rk4_script3d(n, steps))
+        seconds = loop_seconds(log)[-1] / steps
+        rows.append([f"{natoms:,}", steps, f"{seconds:.2f}", f"{1e6 * seconds / natoms:.1f}",
+                     f"{rss / 1024:.0f}", f"{rss * 1024 / natoms:.0f}"])
+    return table(["N", "RK4 steps", "s / step", "us / (particle step)", "peak RSS (MB)", "bytes / particle"],
+                 rows) + "\n\nserial, the 3d lattice above; peak RSS of the whole lmp process"
+
+
 SECTIONS = {"peer": bench_peer, "rate": bench_rate, "scaling": bench_scaling, "ranks": bench_ranks,
-            "threads": bench_threads, "timestep": bench_timestep}
+            "threads": bench_threads, "timestep": bench_timestep, "peer3d": bench_peer3d,
+            "ranks3d": bench_ranks3d, "scaling3d": bench_scaling3d}
 
 
 def main():

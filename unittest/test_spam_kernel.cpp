@@ -75,3 +75,47 @@ TEST(LucyKernel, OmegaIsThePotentialOfRw)
     EXPECT_NEAR(-numeric, r * k.w(r), 1e-9) << "r = " << r;    // |r w| <= 0.03 here
   }
 }
+
+// ---- 3d: w = 105/(16 pi h^3) (1 + 3q)(1 - q)^3
+
+TEST(LucyKernel3d, NormalisedOverSpace)
+{
+  for (double h : {0.5, 1.0, 2.5, 5.0, 10.0}) {
+    LucyKernel k(h, 3);
+    const double total = integrate([&](double r) { return 4.0 * M_PI * r * r * k.w(r); }, h);
+    EXPECT_NEAR(total, 1.0, 1e-13) << "h = " << h;
+  }
+}
+
+TEST(LucyKernel3d, ValueAtOriginAndEdge)
+{
+  LucyKernel k(2.0, 3);
+  EXPECT_EQ(k.dimension(), 3);
+  EXPECT_DOUBLE_EQ(k.w(0.0), 105.0 / (16.0 * M_PI * 8.0));
+  EXPECT_NEAR(k.w(2.0), 0.0, 1e-16);
+  EXPECT_NEAR(k.dw_over_r(2.0), 0.0, 1e-16);
+  EXPECT_NEAR(k.omega(2.0), 0.0, 1e-15);
+}
+
+TEST(LucyKernel3d, GradientMatchesFiniteDifference)
+{
+  LucyKernel k(2.5, 3);
+  const double eps = 1e-6;
+  for (double r = 0.05; r < 2.49; r += 0.07) {
+    const double numeric = (k.w(r + eps) - k.w(r - eps)) / (2.0 * eps);
+    EXPECT_NEAR(k.dw_over_r(r) * r, numeric, 1e-9 * std::fabs(k.w(0.0))) << "r = " << r;
+  }
+}
+
+TEST(LucyKernel3d, OmegaIsThePotentialOfRw)
+{
+  const double h = 4.0;
+  LucyKernel k(h, 3);
+  // omega(0) = int_0^h r w dr = 105/(16 pi h) * (1/10)
+  EXPECT_NEAR(k.omega(0.0), 105.0 / (160.0 * M_PI * h), 1e-15);
+  const double eps = 1e-6;
+  for (double r = 0.1; r < 3.9; r += 0.23) {
+    const double numeric = (k.omega(r + eps) - k.omega(r - eps)) / (2.0 * eps);
+    EXPECT_NEAR(-numeric, r * k.w(r), 1e-9) << "r = " << r;
+  }
+}

@@ -111,7 +111,7 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
     Sums sums = thread_sums(thr, tid, nall);
     clear_sums(sums, SUM_GRADIENT, 0, nsum);
     gradient_pass(ifrom, ito, sums);
-    reduce_thread_copies(gradient[0], gradient_thr[0], NGRADIENT * nsum, NGRADIENT * nall, tid);
+    reduce_thread_copies(gradient[0], gradient_thr[0], ngradient() * nsum, ngradient() * nall, tid);
     thr->timer(Timer::PAIR);
   }
   share_fluxes();
@@ -175,23 +175,23 @@ void PairSPAMVdwOMP::grow_arrays()
   nmax_thr = nmax;
   nthreads_thr = comm->nthreads;
   const bigint ncopies = (bigint) comm->nthreads * nmax;
-  if (ncopies * NGRADIENT > MAXSMALLINT)
+  if (ncopies * ngradient() > MAXSMALLINT)
     error->one(FLERR, "Pair spam/vdw/omp: too many atoms x threads on one rank ({})", ncopies);
   memory->destroy(rho_thr);
   memory->destroy(ecoh_thr);
   memory->destroy(gradient_thr);
   memory->create(rho_thr, ncopies, "pair:rho_thr");
   memory->create(ecoh_thr, ncopies, "pair:ecoh_thr");
-  memory->create(gradient_thr, ncopies, NGRADIENT, "pair:gradient_thr");
+  memory->create(gradient_thr, ncopies, ngradient(), "pair:gradient_thr");
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPAMVdwOMP::tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy,
-                                double delx, double dely, int tid)
+void PairSPAMVdwOMP::tally_pair(int i, int j, int nlocal, int newton_pair, const double *fij,
+                                const double *del, int tid)
 {
-  ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0,
-                   fix->get_thr(tid));
+  ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1], fij[2], del[0],
+                   del[1], del[2], fix->get_thr(tid));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -200,6 +200,6 @@ double PairSPAMVdwOMP::memory_usage()
 {
   double bytes = memory_usage_thr();
   bytes += PairSPAMVdw::memory_usage();
-  bytes += (double) nthreads_thr * nmax_thr * (2 + NGRADIENT) * sizeof(double);
+  bytes += (double) nthreads_thr * nmax_thr * (2 + ngradient()) * sizeof(double);
   return bytes;
 }

@@ -50,8 +50,8 @@ class PairSPAMVdwOMP : public PairSPAMVdw, public ThrOMP {
   void grow_arrays() override;
   Sums thread_sums(ThrData *thr, int tid, int nall);
   void reduce_thread_copies(double *target, const double *copies, int n, int stride, int tid);
-  void tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy, double delx,
-                  double dely, int tid) override;
+  void tally_pair(int i, int j, int nlocal, int newton_pair, const double *fij, const double *del,
+                  int tid) override;
 };
 
 }    // namespace LAMMPS_NS

@@ -19,6 +19,7 @@
 #include "compute_spam_atom.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -28,8 +29,13 @@
 using namespace LAMMPS_NS;
 
 namespace {
-constexpr int NCOLS = 10;    // rho T p u, grad v (4), grad T (2)
+// rho T p u, then grad v (d^2 columns) and grad T (d columns)
+constexpr int NSCALAR = 4;
+int ncols(int dimension)
+{
+  return NSCALAR + dimension * (dimension + 1);
 }
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -38,7 +44,7 @@ ComputeSPAMAtom::ComputeSPAMAtom(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg > 3) error->all(FLERR, 3, "Unknown compute spam/atom keyword: {}", arg[3]);
   peratom_flag = 1;
-  size_peratom_cols = NCOLS;
+  size_peratom_cols = ncols(domain->dimension);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -65,7 +71,7 @@ void ComputeSPAMAtom::compute_peratom()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(values);
-    memory->create(values, nmax, NCOLS, "spam/atom:values");
+    memory->create(values, nmax, size_peratom_cols, "spam/atom:values");
     array_atom = values;
   }
 
@@ -77,13 +83,13 @@ void ComputeSPAMAtom::compute_peratom()
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
     double *row = values[i];
-    for (int c = 0; c < NCOLS; c++) row[c] = 0.0;
+    for (int c = 0; c < size_peratom_cols; c++) row[c] = 0.0;
     if (!(mask[i] & groupbit)) continue;
     row[0] = atom->rho[i];
     row[1] = temperature[i];
     row[2] = pair->pressure(i);
     row[3] = atom->esph[i] / atom->mass[type[i]];
-    for (int c = 0; c < PairSPAMVdw::NGRADIENT; c++) row[4 + c] = gradients[i][c];
+    for (int c = 0; c < pair->ngradient(); c++) row[NSCALAR + c] = gradients[i][c];
   }
 }
 
@@ -91,5 +97,5 @@ void ComputeSPAMAtom::compute_peratom()
 
 double ComputeSPAMAtom::memory_usage()
 {
-  return (double) nmax * NCOLS * sizeof(double);
+  return (double) nmax * size_peratom_cols * sizeof(double);
 }

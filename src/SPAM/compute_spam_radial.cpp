@@ -43,7 +43,10 @@ namespace {
 constexpr int NVALUES = 6;    // rho_l rho_g R p_l p_g gamma
 constexpr int NCOLS = 4;      // r rho T p
 constexpr int MINANGLE = 8;   // fewest points on an automatic ring
+constexpr int MINSPHERE = 32;    // fewest points on an automatic 3d shell
 constexpr int MAXCELLS = 1024;    // per axis: a stray atom far out must not blow up the grid
+constexpr int MAXCELLS3D = 128;
+const double GOLDEN_ANGLE = MathConst::MY_PI * (3.0 - std::sqrt(5.0));
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 }    // namespace
 
@@ -128,7 +131,7 @@ void ComputeSPAMRadial::find_pair()
   if (!pair) error->all(FLERR, "Compute spam/radial requires pair_style spam/vdw");
   int dim;
   h = *static_cast<double *>(pair->extract("h", dim));
-  kernel.set_range(h);
+  kernel.set_range(h, domain->dimension);
   rfar = (rfar_user >= 0.0) ? rfar_user : std::max(0.0, rmax - h);
 }
 
@@ -169,32 +172,42 @@ void ComputeSPAMRadial::evaluate()
     error->all(FLERR, "Compute spam/radial needs a force evaluation of pair spam/vdw first (run 0)");
   if (group->count(igroup) == 0)
     error->all(FLERR, "Compute spam/radial group {} has no atoms", group->names[igroup]);
-  const int periodic[2] = {domain->xperiodic, domain->yperiodic};
-  for (int k = 0; k < 2; k++)
-    if (periodic[k] && domain->prd[k] < 2.0 * h)
+  const int dim = domain->dimension;
+  for (int k = 0; k < dim; k++) {
+    if (!domain->periodicity[k]) continue;
+    if (domain->prd[k] < 2.0 * h)
       error->all(FLERR, "Compute spam/radial needs periodic box lengths >= 2h = {}, got {}", 2.0 * h,
                  domain->prd[k]);
+    if (dim == 3 && rmax > 0.5 * domain->prd[k])
+      error->all(FLERR,
+                 "Compute spam/radial rmax = {} exceeds half the periodic box length {} along {}: "
+                 "in 3d the shells must lie inside the minimum-image cell",
+                 rmax, domain->prd[k], "xyz"[k]);
+  }
 
   double center[3], wrapped[3];
   SPAM::group_center(lmp, igroup, group->mass(igroup), center, wrapped);
   bin_atoms(wrapped, temperature);
 
-  // sums[0..2] at the centre, sums[3(k+1)..] over the points of ring k; a ring point outside
-  // the minimum-image cell about the centre is nearer to another image of the centre, so it
-  // is no sample of distance r: it is skipped
+  // sums[0..2] at the centre, sums[3(k+1)..] over the points of ring (shell) k; a point
+  // outside the minimum-image cell about the centre is nearer to another image of the
+  // centre, so it is no sample of distance r: it is skipped
   sums.assign(3 * (nbins + 1), 0.0);
   std::vector<int> npoints(nbins), nvalid(nbins, 0);
-  sample(0.0, 0.0, &sums[0]);
+  const double origin[3] = {0.0, 0.0, 0.0};
+  sample(origin, &sums[0]);
   for (int k = 0; k < nbins; k++) {
     const double r = (k + 0.5) * dr;
-    npoints[k] = nangle ? nangle : std::max(MINANGLE, (int) std::ceil(4.0 * MY_2PI * r / h));
+    npoints[k] = nangle ? nangle : automatic_points(r);
     for (int m = 0; m < npoints[k]; m++) {
-      const double theta = MY_2PI * m / npoints[k];
-      const double sx = r * cos(theta), sy = r * sin(theta);
-      if (periodic[0] && fabs(sx) > domain->xprd_half) continue;
-      if (periodic[1] && fabs(sy) > domain->yprd_half) continue;
+      double point[3];
+      sample_point(r, m, npoints[k], point);
+      bool inside = true;
+      for (int c = 0; c < dim; c++)
+        if (domain->periodicity[c] && fabs(point[c]) > 0.5 * domain->prd[c]) inside = false;
+      if (!inside) continue;
       nvalid[k]++;
-      sample(sx, sy, &sums[3 * (k + 1)]);
+      sample(point, &sums[3 * (k + 1)]);
     }
   }
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), (int) sums.size(), MPI_DOUBLE, MPI_SUM, world);
@@ -203,12 +216,13 @@ void ComputeSPAMRadial::evaluate()
     for (int c = 0; c < 3; c++)
       profile[k][1 + c] = nvalid[k] ? sums[3 * (k + 1) + c] / nvalid[k] : NaN;
 
-  // far field: area-weighted mean over the rings that reach beyond rfar; a ring point
-  // stands for the area 2 pi r dr / npoints of its annulus
+  // far field: area- (volume-) weighted mean over the rings (shells) that reach beyond rfar;
+  // a point stands for the area 2 pi r dr / npoints of its annulus (4 pi r^2 dr / npoints)
   double wsum = 0.0, rhosum = 0.0, psum = 0.0;
   for (int k = 0; k < nbins; k++) {
     if ((k + 1) * dr <= rfar || nvalid[k] == 0) continue;
-    const double wk = profile[k][0] * nvalid[k] / npoints[k];
+    const double r = profile[k][0];
+    const double wk = (dim == 3 ? r * r : r) * nvalid[k] / npoints[k];
     wsum += wk;
     rhosum += wk * profile[k][1];
     psum += wk * profile[k][3];
@@ -217,69 +231,109 @@ void ComputeSPAMRadial::evaluate()
   const double rho_g = wsum > 0.0 ? rhosum / wsum : NaN;
   const double p_g = wsum > 0.0 ? psum / wsum : NaN;
 
-  // equimolar radius, first equality of Eq. (17): trapezoid rule on the nodes r = 0 and the
-  // bin centres with valid points; the integrand (rho - rho_g) r vanishes at r = 0
+  // equimolar radius, first equality of Eq. (17) in d dimensions,
+  // R^d = d / (rho_l - rho_g) int (rho - rho_g) r^(d-1) dr: trapezoid rule on the nodes r = 0
+  // and the bin centres with valid points; the integrand vanishes at r = 0
   double integral = 0.0, rprev = 0.0, fprev = 0.0;
   for (int k = 0; k < nbins; k++) {
     if (nvalid[k] == 0) continue;
     const double r = profile[k][0];
-    const double f = (profile[k][1] - rho_g) * r;
+    const double f = (profile[k][1] - rho_g) * (dim == 3 ? r * r : r);
     integral += 0.5 * (f + fprev) * (r - rprev);
     rprev = r;
     fprev = f;
   }
-  const double rsq = 2.0 * integral / (rho_l - rho_g);
-  const double radius = (rsq > 0.0 && std::isfinite(rsq)) ? sqrt(rsq) : NaN;
+  const double rpow = dim * integral / (rho_l - rho_g);
+  double radius = NaN;
+  if (rpow > 0.0 && std::isfinite(rpow)) radius = (dim == 3) ? cbrt(rpow) : sqrt(rpow);
 
   values[0] = rho_l;
   values[1] = rho_g;
   values[2] = radius;
   values[3] = p_l;
   values[4] = p_g;
-  values[5] = (p_l - p_g) * radius;    // Laplace, Eq. (16)
+  values[5] = (p_l - p_g) * radius / (dim - 1);    // Laplace, Eq. (16): dp = (d - 1) gamma / R
   computed_step = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
+   default number of points on ring (shell) r: arc spacing <= h/4 in 2d;
+   in 3d an area of at most (h/2)^2 per point (the field is smooth on the
+   scale h, and the shells have many more points)
+------------------------------------------------------------------------- */
+
+int ComputeSPAMRadial::automatic_points(double r) const
+{
+  if (domain->dimension == 3)
+    return std::max(MINSPHERE, (int) std::ceil(4.0 * MY_2PI * 2.0 * r * r / (h * h)));
+  return std::max(MINANGLE, (int) std::ceil(4.0 * MY_2PI * r / h));
+}
+
+/* ----------------------------------------------------------------------
+   point m of npts on the ring (shell) of radius r about the centre: equal
+   angles in 2d; in 3d the Fibonacci lattice on the sphere, equal areas
+   (z equally spaced) with the azimuth advancing by the golden angle
+------------------------------------------------------------------------- */
+
+void ComputeSPAMRadial::sample_point(double r, int m, int npts, double *point) const
+{
+  if (domain->dimension == 3) {
+    const double z = 1.0 - (2.0 * m + 1.0) / npts;
+    const double rxy = sqrt(std::max(0.0, 1.0 - z * z));
+    const double phi = GOLDEN_ANGLE * m;
+    point[0] = r * rxy * cos(phi);
+    point[1] = r * rxy * sin(phi);
+    point[2] = r * z;
+  } else {
+    const double theta = MY_2PI * m / npts;
+    point[0] = r * cos(theta);
+    point[1] = r * sin(theta);
+    point[2] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
    owned group atoms by cells of size >= h in the frame of the centre, so
-   that a sample point needs at most 3 x 3 cells.  Periodic axes span the
-   minimum-image cell [-L/2, L/2], the others the atoms' extent.
+   that a sample point needs at most 3 cells per axis.  Periodic axes span
+   the minimum-image cell [-L/2, L/2], the others the atoms' extent.
 ------------------------------------------------------------------------- */
 
 void ComputeSPAMRadial::bin_atoms(const double *center, const double *temperature)
 {
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  std::vector<double> dx, dy, wm, wt, wp;
+  const int dim = domain->dimension;
+  std::vector<double> coord[3], wm, wt, wp;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     double d[3];
     SPAM::min_image_displacement(lmp, atom->x[i], center, d);
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    dx.push_back(d[0]);
-    dy.push_back(d[1]);
+    for (int k = 0; k < 3; k++) coord[k].push_back(d[k]);
     wm.push_back(m);
     wt.push_back(m * temperature[i] / atom->rho[i]);
     wp.push_back(m * pair->pressure(i) / atom->rho[i]);
   }
-  const int n = (int) dx.size();
+  const int n = (int) wm.size();
 
-  const int periodic[2] = {domain->xperiodic, domain->yperiodic};
-  const std::vector<double> *coord[2] = {&dx, &dy};
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < 3; k++) {
     Axis &a = axis[k];
-    a.periodic = periodic[k];
-    if (a.periodic) {
+    a.periodic = (k < dim) && domain->periodicity[k];
+    if (k >= dim) {    // 2d: one cell along z
+      a.lo = -0.5 * h;
+      a.len = h;
+    } else if (a.periodic) {
       a.lo = -0.5 * domain->prd[k];
       a.len = domain->prd[k];
     } else if (n > 0) {
-      const auto mm = std::minmax_element(coord[k]->begin(), coord[k]->end());
+      const auto mm = std::minmax_element(coord[k].begin(), coord[k].end());
       a.lo = *mm.first;
       a.len = *mm.second - *mm.first;
     } else {
       a.lo = a.len = 0.0;
     }
-    a.nc = std::max(1, std::min(MAXCELLS, (int) (a.len / h)));
+    a.nc = (k < dim) ? std::max(1, std::min(dim == 3 ? MAXCELLS3D : MAXCELLS, (int) (a.len / h)))
+                     : 1;
     a.cs = a.len > 0.0 ? a.len / a.nc : h;
   }
 
@@ -287,24 +341,23 @@ void ComputeSPAMRadial::bin_atoms(const double *center, const double *temperatur
     const Axis &a = axis[k];
     return std::min(a.nc - 1, std::max(0, (int) ((v - a.lo) / a.cs)));
   };
-  const int ncell = axis[0].nc * axis[1].nc;
+  const int ncell = axis[0].nc * axis[1].nc * axis[2].nc;
   std::vector<int> cell(n);
   cellstart.assign(ncell + 1, 0);
   for (int j = 0; j < n; j++) {
-    cell[j] = cell_of(1, dy[j]) * axis[0].nc + cell_of(0, dx[j]);
+    const int cz = (dim == 3) ? cell_of(2, coord[2][j]) : 0;
+    cell[j] = (cz * axis[1].nc + cell_of(1, coord[1][j])) * axis[0].nc + cell_of(0, coord[0][j]);
     cellstart[cell[j] + 1]++;
   }
   for (int c = 0; c < ncell; c++) cellstart[c + 1] += cellstart[c];
   std::vector<int> fill(cellstart.begin(), cellstart.end() - 1);
-  ax.resize(n);
-  ay.resize(n);
+  for (auto &a : apos) a.resize(n);
   am.resize(n);
   amt.resize(n);
   amp.resize(n);
   for (int j = 0; j < n; j++) {
     const int s = fill[cell[j]]++;
-    ax[s] = dx[j];
-    ay[s] = dy[j];
+    for (int k = 0; k < 3; k++) apos[k][s] = coord[k][j];
     am[s] = wm[j];
     amt[s] = wt[j];
     amp[s] = wp[j];
@@ -312,15 +365,15 @@ void ComputeSPAMRadial::bin_atoms(const double *center, const double *temperatur
 }
 
 /* ----------------------------------------------------------------------
-   Eq. (1) at the point (sx, sy) relative to the centre, over the owned
-   atoms: acc += sum_j w_h(r_j) (m_j, m_j T_j / rho_j, m_j p_j / rho_j)
+   Eq. (1) at the point s relative to the centre, over the owned atoms:
+   acc += sum_j w_h(r_j) (m_j, m_j T_j / rho_j, m_j p_j / rho_j)
 ------------------------------------------------------------------------- */
 
-void ComputeSPAMRadial::sample(double sx, double sy, double *acc) const
+void ComputeSPAMRadial::sample(const double *s, double *acc) const
 {
-  const double s[2] = {sx, sy};
-  int first[2], last[2];
-  for (int k = 0; k < 2; k++) {
+  const int dim = domain->dimension;
+  int first[3] = {0, 0, 0}, last[3] = {0, 0, 0};
+  for (int k = 0; k < dim; k++) {
     const Axis &a = axis[k];
     first[k] = (int) std::floor((s[k] - h - a.lo) / a.cs);
     last[k] = (int) std::floor((s[k] + h - a.lo) / a.cs);
@@ -337,31 +390,35 @@ void ComputeSPAMRadial::sample(double sx, double sy, double *acc) const
   }
 
   // both the point and the atoms lie in the minimum-image cell: one shift at most
-  const double len[2] = {axis[0].periodic ? axis[0].len : 0.0, axis[1].periodic ? axis[1].len : 0.0};
-  const double half[2] = {0.5 * len[0], 0.5 * len[1]};
+  double len[3], half[3];
+  for (int k = 0; k < 3; k++) {
+    len[k] = axis[k].periodic ? axis[k].len : 0.0;
+    half[k] = 0.5 * len[k];
+  }
   const double hsq = h * h;
   double rho = 0.0, temp = 0.0, press = 0.0;
-  for (int iy = first[1]; iy <= last[1]; iy++) {
-    const int cy = (iy + axis[1].nc) % axis[1].nc;
-    for (int ix = first[0]; ix <= last[0]; ix++) {
-      const int c = cy * axis[0].nc + (ix + axis[0].nc) % axis[0].nc;
-      for (int j = cellstart[c]; j < cellstart[c + 1]; j++) {
-        double delx = sx - ax[j];
-        double dely = sy - ay[j];
-        if (len[0] > 0.0) {
-          if (delx > half[0]) delx -= len[0];
-          else if (delx < -half[0]) delx += len[0];
+  for (int iz = first[2]; iz <= last[2]; iz++) {
+    const int cz = (iz + axis[2].nc) % axis[2].nc;
+    for (int iy = first[1]; iy <= last[1]; iy++) {
+      const int cy = cz * axis[1].nc + (iy + axis[1].nc) % axis[1].nc;
+      for (int ix = first[0]; ix <= last[0]; ix++) {
+        const int c = cy * axis[0].nc + (ix + axis[0].nc) % axis[0].nc;
+        for (int j = cellstart[c]; j < cellstart[c + 1]; j++) {
+          double rsq = 0.0;
+          for (int k = 0; k < dim; k++) {
+            double del = s[k] - apos[k][j];
+            if (len[k] > 0.0) {
+              if (del > half[k]) del -= len[k];
+              else if (del < -half[k]) del += len[k];
+            }
+            rsq += del * del;
+          }
+          if (rsq >= hsq) continue;
+          const double w = kernel.w(sqrt(rsq));
+          rho += w * am[j];
+          temp += w * amt[j];
+          press += w * amp[j];
         }
-        if (len[1] > 0.0) {
-          if (dely > half[1]) dely -= len[1];
-          else if (dely < -half[1]) dely += len[1];
-        }
-        const double rsq = delx * delx + dely * dely;
-        if (rsq >= hsq) continue;
-        const double w = kernel.w(sqrt(rsq));
-        rho += w * am[j];
-        temp += w * amt[j];
-        press += w * amp[j];
       }
     }
   }
@@ -375,6 +432,6 @@ void ComputeSPAMRadial::sample(double sx, double sy, double *acc) const
 double ComputeSPAMRadial::memory_usage()
 {
   return (double) nbins * NCOLS * sizeof(double) +
-      (double) (5 * ax.capacity() + sums.capacity()) * sizeof(double) +
+      (double) (6 * am.capacity() + sums.capacity()) * sizeof(double) +
       (double) cellstart.capacity() * sizeof(int);
 }

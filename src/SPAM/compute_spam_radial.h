@@ -45,25 +45,27 @@ class ComputeSPAMRadial : public Compute {
   int nbins;
   double rfar_user;      // far keyword, < 0 if not given
   double rfar;           // far-field radius used
-  int nangle;            // points per ring, 0 = automatic (arc spacing <= h/4)
+  int nangle;            // points per ring (3d: shell), 0 = automatic
   bigint computed_step;  // step of the last evaluation, shared by vector and array
   double values[6];
   double **profile;      // nbins x (r, rho, T, p)
 
   // owned group atoms, sorted by cell: displacement from the centre, m, m T/rho, m p/rho
-  std::vector<double> ax, ay, am, amt, amp;
+  std::vector<double> apos[3], am, amt, amp;
   std::vector<int> cellstart;
   std::vector<double> sums;    // (nbins + 1) x 3 point sums: centre, then the rings
 
   void find_pair();
   void evaluate();
   void bin_atoms(const double *center, const double *temperature);
-  void sample(double sx, double sy, double *acc) const;
+  int automatic_points(double r) const;
+  void sample_point(double r, int m, int npts, double *point) const;
+  void sample(const double *point, double *acc) const;
 
   struct Axis {
     int periodic, nc;
     double lo, len, cs;
-  } axis[2];
+  } axis[3];
 };
 
 }    // namespace LAMMPS_NS

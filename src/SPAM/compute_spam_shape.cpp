@@ -36,7 +36,9 @@
 using namespace LAMMPS_NS;
 
 namespace {
-constexpr int NVALUES = 9;    // xc yc extent_x extent_y aspect Lz I Lz/I count
+// xc yc extent_x extent_y aspect Lz I Lz/I count, and in 3d also zc extent_z Lx Ly
+constexpr int NVALUES2D = 9;
+constexpr int NVALUES3D = 13;
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 }    // namespace
 
@@ -60,7 +62,7 @@ ComputeSPAMShape::ComputeSPAMShape(LAMMPS *lmp, int narg, char **arg) :
   }
 
   vector_flag = 1;
-  size_vector = NVALUES;
+  size_vector = (domain->dimension == 3) ? NVALUES3D : NVALUES2D;
   extvector = 0;
   for (double &v : values) v = NaN;
   vector = values;
@@ -70,7 +72,6 @@ ComputeSPAMShape::ComputeSPAMShape(LAMMPS *lmp, int narg, char **arg) :
 
 void ComputeSPAMShape::init()
 {
-  if (domain->dimension != 2) error->all(FLERR, "Compute spam/shape requires a 2d simulation");
   if (rhomin_flag && !atom->rho_flag)
     error->all(FLERR, "Compute spam/shape rhomin requires the atom attribute rho (atom_style sph)");
 }
@@ -90,39 +91,52 @@ void ComputeSPAMShape::compute_vector()
   double **x = atom->x;
   double **v = atom->v;
   const int *mask = atom->mask;
-  // sums: Lz, I, number counted for the extents; bounds: -min dx, -min dy, max dx, max dy
-  double sums[3] = {0.0, 0.0, 0.0};
-  double bounds[4] = {-DBL_MAX, -DBL_MAX, -DBL_MAX, -DBL_MAX};
+  // sums: L (x, y, z), I about the z axis, number counted for the extents;
+  // bounds: -min d, max d along x, y, z
+  double sums[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double bounds[6] = {-DBL_MAX, -DBL_MAX, -DBL_MAX, -DBL_MAX, -DBL_MAX, -DBL_MAX};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
     double d[3];
     SPAM::min_image_displacement(lmp, x[i], wrapped, d);
     // velocities in the centre-of-mass frame: L is the spin, whatever the drop's drift
-    const double vx = v[i][0] - vcm[0], vy = v[i][1] - vcm[1];
-    sums[0] += m * (d[0] * vy - d[1] * vx);
-    sums[1] += m * (d[0] * d[0] + d[1] * d[1]);
+    const double vx = v[i][0] - vcm[0], vy = v[i][1] - vcm[1], vz = v[i][2] - vcm[2];
+    sums[0] += m * (d[1] * vz - d[2] * vy);
+    sums[1] += m * (d[2] * vx - d[0] * vz);
+    sums[2] += m * (d[0] * vy - d[1] * vx);
+    sums[3] += m * (d[0] * d[0] + d[1] * d[1]);
     if (rhomin_flag && !(atom->rho[i] >= rhomin)) continue;
-    sums[2] += 1.0;
-    bounds[0] = std::max(bounds[0], -d[0]);
-    bounds[1] = std::max(bounds[1], -d[1]);
-    bounds[2] = std::max(bounds[2], d[0]);
-    bounds[3] = std::max(bounds[3], d[1]);
+    sums[4] += 1.0;
+    for (int k = 0; k < 3; k++) {
+      bounds[k] = std::max(bounds[k], -d[k]);
+      bounds[3 + k] = std::max(bounds[3 + k], d[k]);
+    }
   }
-  MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(MPI_IN_PLACE, bounds, 4, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, bounds, 6, MPI_DOUBLE, MPI_MAX, world);
 
-  const double count = sums[2];
-  const double extx = count > 0.0 ? bounds[2] + bounds[0] : NaN;
-  const double exty = count > 0.0 ? bounds[3] + bounds[1] : NaN;
-  const double shorter = std::min(extx, exty), longer = std::max(extx, exty);
+  const int dim = domain->dimension;
+  const double count = sums[4];
+  double extent[3], shorter = DBL_MAX, longer = 0.0;
+  for (int k = 0; k < dim; k++) {
+    extent[k] = count > 0.0 ? bounds[3 + k] + bounds[k] : NaN;
+    shorter = std::min(shorter, extent[k]);
+    longer = std::max(longer, extent[k]);
+  }
   values[0] = center[0];
   values[1] = center[1];
-  values[2] = extx;
-  values[3] = exty;
-  values[4] = shorter > 0.0 ? longer / shorter : NaN;
-  values[5] = sums[0];
-  values[6] = sums[1];
-  values[7] = sums[1] > 0.0 ? sums[0] / sums[1] : NaN;
+  values[2] = extent[0];
+  values[3] = extent[1];
+  values[4] = (count > 0.0 && shorter > 0.0) ? longer / shorter : NaN;
+  values[5] = sums[2];
+  values[6] = sums[3];
+  values[7] = sums[3] > 0.0 ? sums[2] / sums[3] : NaN;
   values[8] = count;
+  if (dim == 3) {
+    values[9] = center[2];
+    values[10] = extent[2];
+    values[11] = sums[0];
+    values[12] = sums[1];
+  }
 }

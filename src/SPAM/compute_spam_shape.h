@@ -33,7 +33,7 @@ class ComputeSPAMShape : public Compute {
  private:
   int rhomin_flag;
   double rhomin;    // atoms below this density do not count for the extents
-  double values[9];
+  double values[13];    // 9 in 2d, 13 in 3d
 };
 
 }    // namespace LAMMPS_NS

@@ -65,10 +65,10 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
   force_reneighbor = 1;
   next_reneighbor = -1;
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 7;
   global_freq = 1;
   extvector = -1;    // per-entry: see extlist
-  extlist = new int[5]{1, 1, 1, 1, 0};
+  extlist = new int[7]{1, 1, 1, 1, 0, 1, 1};
 
   temp_init = -1.0;
   temp_applied = 0;
@@ -336,17 +336,18 @@ double FixSPAMRK4::displacement_sq(int i, double **xhold) const
 
 /* ----------------------------------------------------------------------
    [1] kinetic energy, [2] internal energy, [3] their sum, [4] L_z about the
-   group's centre of mass, [5] mass-weighted mean temperature
+   group's centre of mass, [5] mass-weighted mean temperature, [6] L_x and
+   [7] L_y about the centre of mass (appended for 3d; 0 in 2d)
 ------------------------------------------------------------------------- */
 
 double FixSPAMRK4::compute_vector(int n)
 {
-  if (n == 3) {
+  if (n == 3 || n == 5 || n == 6) {
     double xcm[3], angmom[3];
     const double masstotal = group->mass(igroup);
     group->xcm(igroup, masstotal, xcm);
     group->angmom(igroup, xcm, angmom);
-    return angmom[2];
+    return angmom[n == 3 ? 2 : n - 5];
   }
 
   double **v = atom->v;

@@ -38,26 +38,32 @@ namespace {
 // communication stages: forward (owners to ghosts) and, with newton on, reverse (ghost sums)
 enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM };
 constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
-constexpr int NFLUX = 5;        // P/rho^2 (xx, xy, yy), Q/rho^2 (x, y)
+constexpr int MAXFLUX = 9;      // forward: P/rho^2 (6 in 3d), Q/rho^2 (3 in 3d)
 
-// a row of atom->x, v or f: the passes index rows as flat arrays, one load less per access
-struct Vec3 {
-  double x, y, z;
-};
+// entries of the pressure tensor's upper triangle, stored by rows: ntensor(dim) of them,
+// (a, b) with a <= b at tensor_index(dim, a, b)
+constexpr int ntensor(int dim)
+{
+  return dim * (dim + 1) / 2;
+}
+constexpr int tensor_index(int dim, int a, int b)
+{
+  return a <= b ? a * dim - a * (a - 1) / 2 + (b - a) : tensor_index(dim, b, a);
+}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
-    Pair(lmp), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
+    Pair(lmp), dim(2), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
     ptensor(nullptr), qflux(nullptr), short_first(nullptr), short_num(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
   one_coeff = 1;
   manybody_flag = 1;
-  comm_forward = NFLUX;
-  comm_reverse = NGRADIENT;
+  comm_forward = MAXFLUX;
+  comm_reverse = MAXGRADIENT;
   comm_stage = COMM_DENSITY;
   nmax = 0;
   short_pairs.resize(1);
@@ -141,10 +147,10 @@ void PairSPAMVdw::share_densities()
 
 void PairSPAMVdw::share_fluxes()
 {
-  sum_ghost_contributions(COMM_GRADIENT_SUM, NGRADIENT);
+  sum_ghost_contributions(COMM_GRADIENT_SUM, ngradient());
   flux_from_gradients();
   comm_stage = COMM_FLUX;
-  comm->forward_comm(this, NFLUX);
+  comm->forward_comm(this, ntensor(dim) + dim);
 }
 
 /* ----------------------------------------------------------------------
@@ -183,7 +189,7 @@ void PairSPAMVdw::clear_sums(Sums &sums, int which, int first, int last)
     if (which == SUM_DENSITY) {
       sums.rho[i] = sums.ecoh[i] = 0.0;
     } else {
-      for (int c = 0; c < NGRADIENT; c++) sums.gradient[i][c] = 0.0;
+      for (int c = 0; c < ngradient(); c++) sums.gradient[i][c] = 0.0;
     }
   }
 }
@@ -203,26 +209,33 @@ void PairSPAMVdw::clear_sums(Sums &sums, int which, int first, int last)
 
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums)
 {
+  if (dim == 3) long_range_pass<3>(iifrom, iito, with_forces, sums);
+  else long_range_pass<2>(iifrom, iito, with_forces, sums);
+}
+
+template <int DIM>
+void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums)
+{
   const int newton_pair = force->newton_pair;
   if (!with_forces) {
-    if (newton_pair) long_range_pass<0, 0, 1>(iifrom, iito, sums);
-    else long_range_pass<0, 0, 0>(iifrom, iito, sums);
+    if (newton_pair) long_range_pass<DIM, 0, 0, 1>(iifrom, iito, sums);
+    else long_range_pass<DIM, 0, 0, 0>(iifrom, iito, sums);
   } else if (evflag) {
-    if (newton_pair) long_range_pass<1, 1, 1>(iifrom, iito, sums);
-    else long_range_pass<1, 1, 0>(iifrom, iito, sums);
+    if (newton_pair) long_range_pass<DIM, 1, 1, 1>(iifrom, iito, sums);
+    else long_range_pass<DIM, 1, 1, 0>(iifrom, iito, sums);
   } else {
-    if (newton_pair) long_range_pass<1, 0, 1>(iifrom, iito, sums);
-    else long_range_pass<1, 0, 0>(iifrom, iito, sums);
+    if (newton_pair) long_range_pass<DIM, 1, 0, 1>(iifrom, iito, sums);
+    else long_range_pass<DIM, 1, 0, 0>(iifrom, iito, sums);
   }
 }
 
-template <int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+template <int DIM, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
 {
-  // flat views (one load less per access) of arrays that do not overlap
-  const auto *_noalias const x = (Vec3 *) atom->x[0];
-  const auto *_noalias const v = (Vec3 *) atom->v[0];
-  auto *_noalias const f = (Vec3 *) sums.f[0];
+  // flat views (rows of 3: one load less per access) of arrays that do not overlap
+  const double *_noalias const x = atom->x[0];
+  const double *_noalias const v = atom->v[0];
+  double *_noalias const f = sums.f[0];
   double *_noalias const rho = sums.rho;
   double *_noalias const ecoh_sum = sums.ecoh;
   double *_noalias const desph = sums.desph;
@@ -247,24 +260,27 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
   int npairs = 0;
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i].x;
-    const double yi = x[i].y;
-    const double vxi = v[i].x;
-    const double vyi = v[i].y;
+    double xi[DIM], vi[DIM];
+    for (int c = 0; c < DIM; c++) {
+      xi[c] = x[3 * i + c];
+      vi[c] = v[3 * i + c];
+    }
     const double mi = mass[type[i]];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
     near.grow(jnum + 1);
     int *near_j = near.j.data();
-    double *near_delx = near.delx.data(), *near_dely = near.dely.data(), *near_r = near.r.data();
-    double *near_coh = near.coh.data(), *near_fcentral = near.fcentral.data();
+    double *near_del[DIM];
+    for (int c = 0; c < DIM; c++) near_del[c] = near.del[c].data();
+    double *near_r = near.r.data(), *near_coh = near.coh.data();
+    double *near_fcentral = near.fcentral.data();
     int *short_j = pairs.j + npairs;
-    double *short_grad = pairs.grad + 2 * npairs;
+    double *short_grad = pairs.grad + DIM * npairs;
     int nshort = 0;
 
     double rhoi = mi * rho_self, cohi = mi * coh_self;
-    double fxi = 0.0, fyi = 0.0, dei = 0.0;
+    double fi[DIM] = {}, dei = 0.0;
 
     // the neighbours closer than h go to the front of the scratch arrays, those between h and H
     // to the back, without branches (which range a neighbour is in is unpredictable); then
@@ -272,14 +288,15 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     int ninner = 0, nouter = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j].x;
-      const double dely = yi - x[j].y;
-      const double rsq = delx * delx + dely * dely;
+      double del[DIM], rsq = 0.0;
+      for (int c = 0; c < DIM; c++) {
+        del[c] = xi[c] - x[3 * j + c];
+        rsq += del[c] * del[c];
+      }
       const int inner = rsq < cut_hsq;
       const int k = inner ? ninner : jnum - nouter;    // slot jnum - nouter is free scratch
       near_j[k] = j;
-      near_delx[k] = delx;
-      near_dely[k] = dely;
+      for (int c = 0; c < DIM; c++) near_del[c][k] = del[c];
       near_r[k] = rsq;
       ninner += inner;
       nouter += !(rsq >= cut_Hsq) & !inner;    // NaN counts, so that it reaches check_state()
@@ -300,8 +317,6 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
 
     auto add_pair = [&](int k, bool inner) {
       const int j = near_j[k];
-      const double delx = near_delx[k];
-      const double dely = near_dely[k];
       const double mj = mass[type[j]];
       const bool j_sums = NEWTON_PAIR || j < nlocal;
 
@@ -316,25 +331,29 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
         if (j_sums) rho[j] += mi * wh;
         const double dw = kh.dw_over_r(r);
         short_j[nshort] = j;
-        short_grad[2 * nshort] = dw * delx;
-        short_grad[2 * nshort + 1] = dw * dely;
+        for (int c = 0; c < DIM; c++) short_grad[DIM * nshort + c] = dw * near_del[c][k];
         nshort++;
       }
 
       if (WITH_FORCES) {
         const double fcentral = mi * mj * near_fcentral[k];
-        const double fx = fcentral * delx;
-        const double fy = fcentral * dely;
-        const double work = 0.5 * (fx * (vxi - v[j].x) + fy * (vyi - v[j].y));
-        fxi += fx;
-        fyi += fy;
+        double fij[3] = {0.0, 0.0, 0.0}, fdotv = 0.0;
+        for (int c = 0; c < DIM; c++) {
+          fij[c] = fcentral * near_del[c][k];
+          fdotv += fij[c] * (vi[c] - v[3 * j + c]);
+        }
+        const double work = 0.5 * fdotv;
+        for (int c = 0; c < DIM; c++) fi[c] += fij[c];
         dei -= work;
         if (j_sums) {
-          f[j].x -= fx;
-          f[j].y -= fy;
+          for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];
           desph[j] -= work;
         }
-        if (EVFLAG) tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);
+        if (EVFLAG) {
+          double del[3] = {0.0, 0.0, 0.0};
+          for (int c = 0; c < DIM; c++) del[c] = near_del[c][k];
+          tally_pair(i, j, nlocal, NEWTON_PAIR, fij, del, sums.tid);
+        }
       }
     };
     for (int k = 0; k < ninner; k++) add_pair(k, true);
@@ -346,8 +365,7 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     rho[i] += rhoi;
     ecoh_sum[i] -= cohi;
     if (WITH_FORCES) {
-      f[i].x += fxi;
-      f[i].y += fyi;
+      for (int c = 0; c < DIM; c++) f[3 * i + c] += fi[c];
       desph[i] += dei;
     }
   }
@@ -382,10 +400,11 @@ void PairSPAMVdw::finish_densities()
    tally the per-pair virial of a long- or short-range pair force
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy,
-                             double delx, double dely, int /*tid*/)
+void PairSPAMVdw::tally_pair(int i, int j, int nlocal, int newton_pair, const double *fij,
+                             const double *del, int /*tid*/)
 {
-  ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+  ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1], fij[2], del[0], del[1],
+               del[2]);
 }
 
 /* ----------------------------------------------------------------------
@@ -447,14 +466,21 @@ void PairSPAMVdw::check_state()
 
 void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
 {
-  if (force->newton_pair) gradient_pass<1>(iifrom, iito, sums);
-  else gradient_pass<0>(iifrom, iito, sums);
+  const int newton_pair = force->newton_pair;
+  if (dim == 3) {
+    if (newton_pair) gradient_pass<3, 1>(iifrom, iito, sums);
+    else gradient_pass<3, 0>(iifrom, iito, sums);
+  } else {
+    if (newton_pair) gradient_pass<2, 1>(iifrom, iito, sums);
+    else gradient_pass<2, 0>(iifrom, iito, sums);
+  }
 }
 
-template <int NEWTON_PAIR>
+template <int DIM, int NEWTON_PAIR>
 void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
 {
-  const auto *_noalias const v = (Vec3 *) atom->v[0];
+  constexpr int NGRAD = DIM * (DIM + 1);
+  const double *_noalias const v = atom->v[0];
   const double *rho = atom->rho;
   const int *type = atom->type;
   const double *mass = atom->mass;
@@ -466,57 +492,78 @@ void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const double mi = mass[type[i]];
-    const double vxi = v[i].x;
-    const double vyi = v[i].y;
+    double vi[DIM];
+    for (int c = 0; c < DIM; c++) vi[c] = v[3 * i + c];
     const double ti = temperature[i];
     const double rhoi = rho[i];
     const int *short_j = pairs.j + short_first[ii];
-    const double *short_grad = pairs.grad + 2 * short_first[ii];
-    double gi[NGRADIENT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    const double *short_grad = pairs.grad + DIM * short_first[ii];
+    double gi[NGRAD] = {};
 
     for (int k = 0; k < short_num[ii]; k++) {
       const int j = short_j[k];
-      const double gx = short_grad[2 * k];
-      const double gy = short_grad[2 * k + 1];
-      const double dvx = v[j].x - vxi;
-      const double dvy = v[j].y - vyi;
+      const double *gw = short_grad + DIM * k;
       const double dt = temperature[j] - ti;
-      const double g[NGRADIENT] = {dvx * gx, dvx * gy, dvy * gx, dvy * gy, dt * gx, dt * gy};
+      // g = (v_j - v_i) (x) grad_i w (row a: component a of v), then (T_j - T_i) grad_i w
+      double g[NGRAD];
+      for (int a = 0; a < DIM; a++) {
+        const double dv = v[3 * j + a] - vi[a];
+        for (int b = 0; b < DIM; b++) g[a * DIM + b] = dv * gw[b];
+      }
+      for (int b = 0; b < DIM; b++) g[DIM * DIM + b] = dt * gw[b];
       const double scale = 2.0 / (rhoi + rho[j]);
       const double ci = mass[type[j]] * scale;
-      for (int c = 0; c < NGRADIENT; c++) gi[c] += ci * g[c];
+      for (int c = 0; c < NGRAD; c++) gi[c] += ci * g[c];
       if (NEWTON_PAIR || j < nlocal) {
         const double cj = mi * scale;
-        for (int c = 0; c < NGRADIENT; c++) grad[j][c] += cj * g[c];
+        for (int c = 0; c < NGRAD; c++) grad[j][c] += cj * g[c];
       }
     }
-    for (int c = 0; c < NGRADIENT; c++) grad[i][c] += gi[c];
+    for (int c = 0; c < NGRAD; c++) grad[i][c] += gi[c];
   }
 }
 
 /* ----------------------------------------------------------------------
-   P_i/rho_i^2 from Eqs. (6)-(7) and Q_i/rho_i^2 from Eq. (9), owned atoms
+   P_i/rho_i^2 from Eqs. (6)-(7) and Q_i/rho_i^2 from Eq. (9), owned atoms:
+   P = p 1 - sigma - eta_v div(v) 1, with the traceless shear stress
+   sigma = eta (grad v + grad v^T - (2/d) div(v) 1), Q = -kappa grad T
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::flux_from_gradients()
+{
+  if (dim == 3) flux_from_gradients<3>();
+  else flux_from_gradients<2>();
+}
+
+template <int DIM> void PairSPAMVdw::flux_from_gradients()
 {
   const double *rho = atom->rho;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double *gv = gradient[i];
-    const double *gt = gradient[i] + 4;
-
-    // P = p 1 - sigma - eta_v div(v) 1, sigma = eta (grad v + grad v^T - div(v) 1) in 2d
-    const double div = gv[0] + gv[3];
-    const double sxx = eta * (gv[0] - gv[3]);
-    const double sxy = eta * (gv[1] + gv[2]);
+    const double *gt = gradient[i] + DIM * DIM;
     const double p = short_range_pressure(rho[i], temperature[i]);
     const double rhosqinv = 1.0 / (rho[i] * rho[i]);
-    ptensor[i][0] = (p - sxx - eta_v * div) * rhosqinv;
-    ptensor[i][1] = -sxy * rhosqinv;
-    ptensor[i][2] = (p + sxx - eta_v * div) * rhosqinv;
-    qflux[i][0] = -kappa * gt[0] * rhosqinv;
-    qflux[i][1] = -kappa * gt[1] * rhosqinv;
+    double *pt = ptensor[i];
+
+    if (DIM == 2) {    // sigma_xx = -sigma_yy = eta (dvx/dx - dvy/dy)
+      const double div = gv[0] + gv[3];
+      const double sxx = eta * (gv[0] - gv[3]);
+      const double sxy = eta * (gv[1] + gv[2]);
+      pt[0] = (p - sxx - eta_v * div) * rhosqinv;
+      pt[1] = -sxy * rhosqinv;
+      pt[2] = (p + sxx - eta_v * div) * rhosqinv;
+    } else {
+      double div = 0.0;
+      for (int a = 0; a < DIM; a++) div += gv[a * DIM + a];
+      const double diagonal = p - eta_v * div + eta * (2.0 / DIM) * div;
+      for (int a = 0; a < DIM; a++)
+        for (int b = a; b < DIM; b++) {
+          const double sigma = eta * (gv[a * DIM + b] + gv[b * DIM + a]);
+          pt[tensor_index(DIM, a, b)] = ((a == b ? diagonal : 0.0) - sigma) * rhosqinv;
+        }
+    }
+    for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa * gt[c] * rhosqinv;
   }
 }
 
@@ -529,33 +576,40 @@ void PairSPAMVdw::flux_from_gradients()
 
 void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 {
+  if (dim == 3) short_range_force_pass<3>(iifrom, iito, sums);
+  else short_range_force_pass<2>(iifrom, iito, sums);
+}
+
+template <int DIM> void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
+{
   const int newton_pair = force->newton_pair;
   const bool own = work_split == WORK_OWN;
   if (evflag) {
     if (newton_pair) {
-      if (own) short_range_force_pass<1, 1, 1>(iifrom, iito, sums);
-      else short_range_force_pass<1, 1, 0>(iifrom, iito, sums);
+      if (own) short_range_force_pass<DIM, 1, 1, 1>(iifrom, iito, sums);
+      else short_range_force_pass<DIM, 1, 1, 0>(iifrom, iito, sums);
     } else {
-      if (own) short_range_force_pass<1, 0, 1>(iifrom, iito, sums);
-      else short_range_force_pass<1, 0, 0>(iifrom, iito, sums);
+      if (own) short_range_force_pass<DIM, 1, 0, 1>(iifrom, iito, sums);
+      else short_range_force_pass<DIM, 1, 0, 0>(iifrom, iito, sums);
     }
   } else {
     if (newton_pair) {
-      if (own) short_range_force_pass<0, 1, 1>(iifrom, iito, sums);
-      else short_range_force_pass<0, 1, 0>(iifrom, iito, sums);
+      if (own) short_range_force_pass<DIM, 0, 1, 1>(iifrom, iito, sums);
+      else short_range_force_pass<DIM, 0, 1, 0>(iifrom, iito, sums);
     } else {
-      if (own) short_range_force_pass<0, 0, 1>(iifrom, iito, sums);
-      else short_range_force_pass<0, 0, 0>(iifrom, iito, sums);
+      if (own) short_range_force_pass<DIM, 0, 0, 1>(iifrom, iito, sums);
+      else short_range_force_pass<DIM, 0, 0, 0>(iifrom, iito, sums);
     }
   }
 }
 
-template <int EVFLAG, int NEWTON_PAIR, int WORK_OWN_PRESSURE>
+template <int DIM, int EVFLAG, int NEWTON_PAIR, int WORK_OWN_PRESSURE>
 void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
 {
-  const auto *_noalias const x = (Vec3 *) atom->x[0];
-  const auto *_noalias const v = (Vec3 *) atom->v[0];
-  auto *_noalias const f = (Vec3 *) sums.f[0];
+  constexpr int NT = ntensor(DIM);
+  const double *_noalias const x = atom->x[0];
+  const double *_noalias const v = atom->v[0];
+  double *_noalias const f = sums.f[0];
   double *_noalias const desph = sums.desph;
   const int *type = atom->type;
   const double *mass = atom->mass;
@@ -566,52 +620,65 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const double mi = mass[type[i]];
-    const double vxi = v[i].x;
-    const double vyi = v[i].y;
-    const double pi[3] = {ptensor[i][0], ptensor[i][1], ptensor[i][2]};
-    const double qi[2] = {qflux[i][0], qflux[i][1]};
+    double vi[DIM], pi[NT], qi[DIM];
+    for (int c = 0; c < DIM; c++) {
+      vi[c] = v[3 * i + c];
+      qi[c] = qflux[i][c];
+    }
+    for (int c = 0; c < NT; c++) pi[c] = ptensor[i][c];
     const int *short_j = pairs.j + short_first[ii];
-    const double *short_grad = pairs.grad + 2 * short_first[ii];
-    double fxi = 0.0, fyi = 0.0, dei = 0.0;
+    const double *short_grad = pairs.grad + DIM * short_first[ii];
+    double fi[DIM] = {}, dei = 0.0;
 
     for (int k = 0; k < short_num[ii]; k++) {
       const int j = short_j[k];
-      const double gx = short_grad[2 * k];
-      const double gy = short_grad[2 * k + 1];
+      const double *gw = short_grad + DIM * k;
       const double mimj = mi * mass[type[j]];
       const double *pj = ptensor[j];
       const double *qj = qflux[j];
-      const double fx = -mimj * ((pi[0] + pj[0]) * gx + (pi[1] + pj[1]) * gy);
-      const double fy = -mimj * ((pi[1] + pj[1]) * gx + (pi[2] + pj[2]) * gy);
-      const double heat = -mimj * ((qi[0] + qj[0]) * gx + (qi[1] + qj[1]) * gy);
-      const double dvx = vxi - v[j].x;
-      const double dvy = vyi - v[j].y;
+      // f_a = -m_i m_j sum_b (P_i + P_j)_ab / rho^2 grad_b w; the heat likewise with Q
+      double fij[3] = {0.0, 0.0, 0.0}, dv[DIM], heat = 0.0, fdotv = 0.0;
+      for (int a = 0; a < DIM; a++) {
+        double sum = 0.0;
+        for (int b = 0; b < DIM; b++) {
+          const int ab = tensor_index(DIM, a, b);
+          sum += (pi[ab] + pj[ab]) * gw[b];
+        }
+        fij[a] = -mimj * sum;
+        heat += (qi[a] + qj[a]) * gw[a];
+        dv[a] = vi[a] - v[3 * j + a];
+        fdotv += fij[a] * dv[a];
+      }
+      heat *= -mimj;
       // the work f.v_ij the pair takes from the internal energy: half each (Eq. 5), or each
       // particle the part of its own P/rho^2 (work own)
       double work_i, work_j;
       if (WORK_OWN_PRESSURE) {
-        work_i = -mimj * ((pi[0] * gx + pi[1] * gy) * dvx + (pi[1] * gx + pi[2] * gy) * dvy);
-        work_j = fx * dvx + fy * dvy - work_i;
+        double own = 0.0;
+        for (int a = 0; a < DIM; a++) {
+          double sum = 0.0;
+          for (int b = 0; b < DIM; b++) sum += pi[tensor_index(DIM, a, b)] * gw[b];
+          own += sum * dv[a];
+        }
+        work_i = -mimj * own;
+        work_j = fdotv - work_i;
       } else {
-        work_i = work_j = 0.5 * (fx * dvx + fy * dvy);
+        work_i = work_j = 0.5 * fdotv;
       }
-      fxi += fx;
-      fyi += fy;
+      for (int c = 0; c < DIM; c++) fi[c] += fij[c];
       dei += heat - work_i;
       if (NEWTON_PAIR || j < nlocal) {
-        f[j].x -= fx;
-        f[j].y -= fy;
+        for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];
         desph[j] -= heat + work_j;
       }
       if (EVFLAG) {
-        const double delx = x[i].x - x[j].x;
-        const double dely = x[i].y - x[j].y;
-        tally_pair(i, j, nlocal, NEWTON_PAIR, fx, fy, delx, dely, sums.tid);
+        double del[3] = {0.0, 0.0, 0.0};
+        for (int c = 0; c < DIM; c++) del[c] = x[3 * i + c] - x[3 * j + c];
+        tally_pair(i, j, nlocal, NEWTON_PAIR, fij, del, sums.tid);
       }
     }
 
-    f[i].x += fxi;
-    f[i].y += fyi;
+    for (int c = 0; c < DIM; c++) f[3 * i + c] += fi[c];
     desph[i] += dei;
   }
 }
@@ -685,9 +752,9 @@ void PairSPAMVdw::grow_arrays()
   nmax = atom->nmax;
   memory->grow(temperature, nmax, "pair:temperature");
   memory->grow(ecoh, nmax, "pair:ecoh");
-  memory->grow(gradient, nmax, NGRADIENT, "pair:gradient");
-  memory->grow(ptensor, nmax, 3, "pair:ptensor");
-  memory->grow(qflux, nmax, 2, "pair:qflux");
+  memory->grow(gradient, nmax, ngradient(), "pair:gradient");
+  memory->grow(ptensor, nmax, ntensor(dim), "pair:ptensor");
+  memory->grow(qflux, nmax, dim, "pair:qflux");
   memory->grow(short_first, nmax, "pair:short_first");
   memory->grow(short_num, nmax, "pair:short_num");
 }
@@ -705,7 +772,7 @@ void PairSPAMVdw::grow_short_pairs(ShortPairs &pairs, bigint npairs)
     error->one(FLERR, "Pair spam/vdw: too many pairs closer than h on one rank ({})", want);
   pairs.max = (int) want;
   memory->grow(pairs.j, pairs.max, "pair:short_j");
-  memory->grow(pairs.grad, 2 * pairs.max, "pair:short_grad");
+  memory->grow(pairs.grad, (bigint) dim * pairs.max, "pair:short_grad");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -748,8 +815,6 @@ void PairSPAMVdw::settings(int narg, char **arg)
 
   cut_h = h;
   cut_H = hlong;
-  kernel_h.set_range(cut_h);
-  kernel_H.set_range(cut_H);
 }
 
 /* ----------------------------------------------------------------------
@@ -835,8 +900,10 @@ void PairSPAMVdw::coeff(int narg, char **arg)
 
 void PairSPAMVdw::init_style()
 {
-  if (domain->dimension != 2)
-    error->all(FLERR, "Pair style spam/vdw requires a 2d simulation (dimension 2)");
+  // the layout of the per-atom arrays follows the dimension, fixed once the box exists
+  dim = domain->dimension;
+  kernel_h.set_range(cut_h, dim);
+  kernel_H.set_range(cut_H, dim);
   if (!atom->rho_flag || !atom->esph_flag)
     error->all(FLERR, "Pair style spam/vdw requires atom attributes rho and esph (atom_style sph)");
   if (atom->rmass_flag) error->all(FLERR, "Pair style spam/vdw requires per-type masses");
@@ -886,8 +953,6 @@ void PairSPAMVdw::read_restart(FILE *fp)
   kappa = values[10];
   caloric = (int) values[11];
   work_split = (int) values[12];
-  kernel_h.set_range(cut_h);
-  kernel_H.set_range(cut_H);
 
   allocate();
   for (int i = 1; i <= atom->ntypes; i++)
@@ -906,11 +971,11 @@ int PairSPAMVdw::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag
       buf[m++] = temperature[j];
     }
   } else {
+    const int nt = ntensor(dim);
     for (int k = 0; k < n; k++) {
       const int j = list[k];
-      for (int c = 0; c < 3; c++) buf[m++] = ptensor[j][c];
-      buf[m++] = qflux[j][0];
-      buf[m++] = qflux[j][1];
+      for (int c = 0; c < nt; c++) buf[m++] = ptensor[j][c];
+      for (int c = 0; c < dim; c++) buf[m++] = qflux[j][c];
     }
   }
   return m;
@@ -928,10 +993,10 @@ void PairSPAMVdw::unpack_forward_comm(int n, int first, double *buf)
       temperature[i] = buf[m++];
     }
   } else {
+    const int nt = ntensor(dim);
     for (int i = first; i < last; i++) {
-      for (int c = 0; c < 3; c++) ptensor[i][c] = buf[m++];
-      qflux[i][0] = buf[m++];
-      qflux[i][1] = buf[m++];
+      for (int c = 0; c < nt; c++) ptensor[i][c] = buf[m++];
+      for (int c = 0; c < dim; c++) qflux[i][c] = buf[m++];
     }
   }
 }
@@ -947,7 +1012,7 @@ int PairSPAMVdw::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = atom->rho[i];
       buf[m++] = ecoh[i];
     } else {
-      for (int c = 0; c < NGRADIENT; c++) buf[m++] = gradient[i][c];
+      for (int c = 0; c < ngradient(); c++) buf[m++] = gradient[i][c];
     }
   }
   return m;
@@ -964,7 +1029,7 @@ void PairSPAMVdw::unpack_reverse_comm(int n, int *list, double *buf)
       atom->rho[j] += buf[m++];
       ecoh[j] += buf[m++];
     } else {
-      for (int c = 0; c < NGRADIENT; c++) gradient[j][c] += buf[m++];
+      for (int c = 0; c < ngradient(); c++) gradient[j][c] += buf[m++];
     }
   }
 }
@@ -992,10 +1057,11 @@ void *PairSPAMVdw::extract_peratom(const char *str, int &ncol)
 
 double PairSPAMVdw::memory_usage()
 {
-  double bytes = (double) nmax * (2 + NGRADIENT + NFLUX) * sizeof(double);
+  double bytes = (double) nmax * (2 + ngradient() + ntensor(dim) + dim) * sizeof(double);
   bytes += (double) nmax * 2 * sizeof(int);
-  for (const auto &pairs : short_pairs) bytes += (double) pairs.max * (sizeof(int) + 2 * sizeof(double));
+  for (const auto &pairs : short_pairs)
+    bytes += (double) pairs.max * (sizeof(int) + dim * sizeof(double));
   for (const auto &near : near_scratch)
-    bytes += (double) near.j.size() * (sizeof(int) + 5 * sizeof(double));
+    bytes += (double) near.j.size() * (sizeof(int) + 6 * sizeof(double));
   return bytes;
 }

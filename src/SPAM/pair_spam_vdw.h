@@ -57,11 +57,16 @@ class PairSPAMVdw : public Pair {
   double pressure(int i) const;
   double boltzmann() const { return kboltz; }
   const double *temperature_array() const { return temperature; }
-  // per atom: dvx/dx, dvx/dy, dvy/dx, dvy/dy, dT/dx, dT/dy
+  int dimension() const { return dim; }
+  // per atom, ngradient() columns: dv_a/dx_b at grad_v(a, b), then dT/dx_b at grad_T(b)
   const double *const *gradients() const { return gradient; }
-  static constexpr int NGRADIENT = 6;
+  int ngradient() const { return dim * (dim + 1); }
+  int grad_v(int a, int b) const { return a * dim + b; }
+  int grad_T(int b) const { return dim * dim + b; }
+  static constexpr int MAXGRADIENT = 12;    // 3d
 
  protected:
+  int dim;                    // 2 or 3, from the dimension command
   double cut_h, cut_H;        // short range h of all SPAM terms, long range H of the cohesion
   SPAM::LucyKernel kernel_h, kernel_H;
   int eos;                    // EOS_VDW or EOS_QUADRATIC
@@ -76,9 +81,10 @@ class PairSPAMVdw : public Pair {
   int nmax;                   // allocated length of the per-atom arrays
   double *temperature;        // T_i
   double *ecoh;               // cohesive energy per mass of atom i (H range)
-  double **gradient;          // (dvx/dx, dvx/dy, dvy/dx, dvy/dy)_i Eq. (8), (dT/dx, dT/dy)_i Eq. (10)
-  double **ptensor;           // (Pxx, Pxy, Pyy)_i / rho_i^2, Eqs. (6)-(7)
-  double **qflux;             // (Qx, Qy)_i / rho_i^2, Eq. (9)
+  double **gradient;          // (grad v)_i Eq. (8), (grad T)_i Eq. (10): see grad_v(), grad_T()
+  double **ptensor;           // upper triangle of P_i / rho_i^2 by rows, Eqs. (6)-(7):
+                              // 2d (xx, xy, yy), 3d (xx, xy, xz, yy, yz, zz)
+  double **qflux;             // Q_i / rho_i^2, Eq. (9)
   int comm_stage;             // which fields the pack/unpack functions move
 
   // where a pass adds its per-atom sums: the atom arrays, or one thread's copies
@@ -92,7 +98,7 @@ class PairSPAMVdw : public Pair {
 
   // the pairs closer than h (each once) with grad_i w_h(r_ij), collected by the long-range pass, one
   // set per thread: partners of ilist[ii] are j[short_first[ii] + k], k < short_num[ii],
-  // with the gradient (grad[2 (short_first[ii] + k)], grad[2 (short_first[ii] + k) + 1])
+  // with the gradient grad[dim (short_first[ii] + k) + c], c < dim
   struct ShortPairs {
     int *j = nullptr;
     double *grad = nullptr;
@@ -103,12 +109,12 @@ class PairSPAMVdw : public Pair {
   // scratch, one per thread: the neighbours of one atom closer than H with their H-range terms
   struct NearNeighbours {
     std::vector<int> j;
-    std::vector<double> delx, dely, r, coh, fcentral;
+    std::vector<double> del[3], r, coh, fcentral;
     void grow(int n)
     {
       if ((int) j.size() >= n) return;
       j.resize(n);
-      for (auto *column : {&delx, &dely, &r, &coh, &fcentral}) column->resize(n);
+      for (auto *column : {&del[0], &del[1], &del[2], &r, &coh, &fcentral}) column->resize(n);
     }
   };
   std::vector<NearNeighbours> near_scratch;
@@ -120,21 +126,25 @@ class PairSPAMVdw : public Pair {
   int nsummed() const;
   void clear_sums(Sums &sums, int which, int first, int last);
   void long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums);
-  template <int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+  template <int DIM> void long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums);
+  template <int DIM, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
   void long_range_pass(int iifrom, int iito, Sums &sums);
   void sum_ghost_contributions(int stage, int nvalues);
   void finish_densities();
   void check_state();
   void gradient_pass(int iifrom, int iito, Sums &sums);
-  template <int NEWTON_PAIR> void gradient_pass(int iifrom, int iito, Sums &sums);
+  template <int DIM, int NEWTON_PAIR> void gradient_pass(int iifrom, int iito, Sums &sums);
   void flux_from_gradients();
+  template <int DIM> void flux_from_gradients();
   void share_densities();
   void share_fluxes();
   void short_range_force_pass(int iifrom, int iito, Sums &sums);
-  template <int EVFLAG, int NEWTON_PAIR, int WORK_OWN_PRESSURE>
+  template <int DIM> void short_range_force_pass(int iifrom, int iito, Sums &sums);
+  template <int DIM, int EVFLAG, int NEWTON_PAIR, int WORK_OWN_PRESSURE>
   void short_range_force_pass(int iifrom, int iito, Sums &sums);
-  virtual void tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy,
-                          double delx, double dely, int tid);
+  // fij and del have 3 components (z = 0 in 2d)
+  virtual void tally_pair(int i, int j, int nlocal, int newton_pair, const double *fij,
+                          const double *del, int tid);
   void tally_internal_energy();
   void allocate();
   double thermal_energy(int i) const;

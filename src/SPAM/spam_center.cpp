@@ -34,15 +34,13 @@ constexpr int MAXITER = 100;    // each step lowers a piecewise quadratic: it en
 // c remapped into the periodic box, so that x - c needs at most one image shift
 void wrap(const Domain *domain, const double *c, double *cw)
 {
-  const int periodic[2] = {domain->xperiodic, domain->yperiodic};
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < 3; k++) {
     cw[k] = c[k];
-    if (periodic[k]) {
+    if (k < domain->dimension && domain->periodicity[k]) {
       const double len = domain->prd[k];
       cw[k] -= len * std::floor((c[k] - domain->boxlo[k]) / len);
     }
   }
-  cw[2] = c[2];
 }
 }    // namespace
 
@@ -52,7 +50,7 @@ void SPAM::min_image_displacement(LAMMPS *lmp, const double *x, const double *wr
 {
   d[0] = x[0] - wrapped[0];
   d[1] = x[1] - wrapped[1];
-  d[2] = 0.0;
+  d[2] = (lmp->domain->dimension == 3) ? x[2] - wrapped[2] : 0.0;
   lmp->domain->minimum_image(d[0], d[1], d[2]);
 }
 
@@ -62,30 +60,35 @@ void SPAM::group_center(LAMMPS *lmp, int igroup, double masstotal, double *c, do
 {
   Domain *domain = lmp->domain;
   Atom *atom = lmp->atom;
+  const int dim = domain->dimension;
   lmp->group->xcm(igroup, masstotal, c);
   double cw[3];
   wrap(domain, c, cw);
 
-  if ((domain->xperiodic || domain->yperiodic) && masstotal > 0.0) {
+  bool periodic = false;
+  for (int k = 0; k < dim; k++) periodic = periodic || domain->periodicity[k];
+  if (periodic && masstotal > 0.0) {
     const int groupbit = lmp->group->bitmask[igroup];
-    const double tol = 1.0e-13 * std::max(domain->xprd, domain->yprd);
+    const double tol = 1.0e-13 * std::max(std::max(domain->xprd, domain->yprd),
+                                          dim == 3 ? domain->zprd : 0.0);
     for (int iter = 0; iter < MAXITER; iter++) {
-      double local[2] = {0.0, 0.0}, shift[2];
+      double local[3] = {0.0, 0.0, 0.0}, shift[3];
       for (int i = 0; i < atom->nlocal; i++) {
         if (!(atom->mask[i] & groupbit)) continue;
         const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
         double d[3];
         min_image_displacement(lmp, atom->x[i], cw, d);
-        local[0] += m * d[0];
-        local[1] += m * d[1];
+        for (int k = 0; k < dim; k++) local[k] += m * d[k];
       }
-      MPI_Allreduce(local, shift, 2, MPI_DOUBLE, MPI_SUM, lmp->world);
-      shift[0] /= masstotal;
-      shift[1] /= masstotal;
-      c[0] += shift[0];
-      c[1] += shift[1];
+      MPI_Allreduce(local, shift, dim, MPI_DOUBLE, MPI_SUM, lmp->world);
+      bool converged = true;
+      for (int k = 0; k < dim; k++) {
+        shift[k] /= masstotal;
+        c[k] += shift[k];
+        converged = converged && std::fabs(shift[k]) <= tol;
+      }
       wrap(domain, c, cw);
-      if (std::fabs(shift[0]) <= tol && std::fabs(shift[1]) <= tol) break;
+      if (converged) break;
     }
   }
   if (wrapped)

@@ -41,9 +41,37 @@ timestep        {dt}
 
 VDW = "eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0"
 
+# the standard 3d test system: an 8 x 8 x 8 simple cubic lattice (spacing 1) in a box of 24;
+# h = 2.5 gives 65 neighbours within h (and 523 within H = 2h)
+SYSTEM3D = """
+units           lj
+dimension       3
+atom_style      sph
+atom_modify     map array
+boundary        {boundary}
+comm_modify     vel yes
+newton          {newton}
+lattice         sc 1.0
+region          box block 0 24 0 24 0 24 units box
+create_box      1 box
+region          cube block 8 {top} 8 {top} 8 {top} units box
+create_atoms    1 region cube
+mass            * 1.0
+reset_atoms     id sort yes
+pair_style      spam/vdw h {h} H {H}
+pair_coeff      * * {coeff}
+neighbor        0.8 bin
+timestep        {dt}
+"""
+
 
 def system(boundary="p p p", newton="on", h=3.0, H=6.0, coeff=VDW, dt=0.05):
     return SYSTEM.format(boundary=boundary, newton=newton, h=h, H=H, coeff=coeff, dt=dt)
+
+
+def system3d(boundary="p p p", newton="on", h=2.5, H=5.0, coeff=VDW, dt=0.05, side=8):
+    return SYSTEM3D.format(boundary=boundary, newton=newton, h=h, H=H, coeff=coeff, dt=dt,
+                           top=8 + side - 0.1)
 
 
 def new_lammps():

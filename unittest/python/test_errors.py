@@ -16,9 +16,6 @@ def base_with(old, new):
 
 
 CASES = {
-    "dimension 3": (base_with("dimension       2", "dimension       3").replace("-0.5 0.5", "0 10")
-                    .replace("lattice         sq", "lattice         sc")
-                    + FIX + "run 1", r"Pair style spam/vdw requires a 2d simulation"),
     "atom style without SPH fields": (base_with("atom_style      sph", "atom_style      atomic") + "run 0",
                                       r"requires atom attributes rho and esph \(atom_style sph\)"),
     "comm_modify vel no": (base_with("comm_modify     vel yes", "comm_modify     vel no") + "run 0",
