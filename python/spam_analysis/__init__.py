@@ -1,7 +1,7 @@
 """Analysis of SPAM runs against Nugent & Posch, Phys. Rev. E 62, 4968 (2000).
 
-    vdw       2d van der Waals theory: EOS, critical point, Maxwell coexistence, Laplace, Rayleigh,
-              equimolar radius
+    vdw       van der Waals theory: EOS, critical point, Maxwell coexistence, Laplace, Rayleigh,
+              equimolar radius (2d and 3d)
     lammpsio  LAMMPS log, dump and fix ave/time readers
     fits      damped-cosine, exponential-decay and c/h^2 fits
     figures   Figs. 1-11 as PNG files (matplotlib, Agg); import it explicitly:
@@ -10,7 +10,7 @@
 """
 from .vdw import (pressure, internal_energy, helmholtz, chemical_potential, critical_point,
                   spinodal, spinodal_curve, coexistence, coexistence_curve, gamma_laplace,
-                  rayleigh_period, gamma_tau, equimolar_radius)
+                  rayleigh_period, gamma_tau, equimolar_radius, liquid_density)
 from .lammpsio import read_log, read_dump, read_ave_time, read_ave_time_scalar
 from .fits import fit_damped_cosine, fit_period_xy, fit_exponential, fit_inverse_square
 from .report import PAPER, SETUP, paper_table, row
@@ -18,7 +18,7 @@ from .report import PAPER, SETUP, paper_table, row
 __all__ = [
     "pressure", "internal_energy", "helmholtz", "chemical_potential", "critical_point",
     "spinodal", "spinodal_curve", "coexistence", "coexistence_curve", "gamma_laplace",
-    "rayleigh_period", "gamma_tau", "equimolar_radius",
+    "rayleigh_period", "gamma_tau", "equimolar_radius", "liquid_density",
     "read_log", "read_dump", "read_ave_time", "read_ave_time_scalar",
     "fit_damped_cosine", "fit_period_xy", "fit_exponential", "fit_inverse_square",
     "PAPER", "SETUP", "paper_table", "row",

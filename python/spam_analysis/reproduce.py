@@ -31,13 +31,15 @@ from pathlib import Path
 import numpy as np
 
 from . import vdw
+from . import analysis3d
 from .fits import fit_exponential, fit_inverse_square, fit_period_xy
 from .lammpsio import read_ave_time, read_ave_time_scalar, read_dump, read_log
 from .report import PAPER, paper_table, row
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLES = REPO / "examples"
-GROUPS = ("drops", "oscillation", "squeeze", "rotation")
+GROUPS = ("drops", "oscillation", "squeeze", "rotation", "3d")
+QUICK_GROUPS = GROUPS[:4]    # quick mode runs the 3d group only when asked (--only 3d)
 
 
 # --- the jobs ----------------------------------------------------------------------------------
@@ -55,14 +57,29 @@ class Job:
     def script(self):
         return EXAMPLES / self.example / f"in.{self.example}"
 
+    @property
+    def group(self):
+        return "3d" if self.example.endswith("3d") else self.example
+
+
+# the stages of each example, whose steps add up to a run
+STAGES = {"drops": ("nprep", "nrun"), "oscillation": ("nprep", "nrelax", "nosc"),
+          "squeeze": ("nprep", "nrelax", "nfree", "nhold"),
+          "rotation": ("nprep", "nsettle", "nspin", "ndecay"), "drop3d": ("nprep", "nrun"),
+          "oscillation3d": ("nprep", "nrelax", "nosc"),
+          "rotation3d": ("nprep", "nsettle", "nspin", "ndecay")}
+
+
+def script_defaults(example):
+    """The `variable NAME index VALUE` defaults of examples/<example>/in.<example>."""
+    text = (EXAMPLES / example / f"in.{example}").read_text()
+    return dict(re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", text, re.M))
+
 
 def _steps(example, v):
-    """Total steps of a job from its -var settings and the script defaults (quick values)."""
-    d = {"drops": dict(nprep=2000, nrun=2000),
-         "oscillation": dict(nprep=2000, nrelax=2000, nosc=4000),
-         "squeeze": dict(nprep=2000, nrelax=500, nfree=4000, nhold=400),
-         "rotation": dict(nprep=800, nsettle=400, nspin=400, ndecay=2000)}[example]
-    d.update({k: int(x) for k, x in v.items() if k in d})
+    """Total steps of a job from its -var settings and the script defaults."""
+    defaults = script_defaults(example)
+    d = {k: int(v.get(k, defaults[k])) for k in STAGES[example]}
     if example == "squeeze":   # the pistons travel about 23 - 8.5 = 14.5 at speed vwall
         d["nsq"] = int(14.5 / (float(v.get("vwall", 0.1)) * float(v.get("dt", 0.05))))
     return sum(d.values())
@@ -152,6 +169,7 @@ def jobs(mode):
     for eta in etas:
         add(f"rotation_N{N_h}_h15_eta{eta:g}", "rotation", f"rotation N = {N_h}, h = 15, eta = {eta:g}",
             N=N_h, h=15, eta=eta, **decay(15, eta))
+    analysis3d.jobs(mode, add)
     return J
 
 
@@ -517,10 +535,11 @@ def analyse(results, out, mode, log=print):
     osc = analyse_oscillation(by["oscillation"]) if "oscillation" in by else {}
     squeeze = analyse_squeeze(by["squeeze"]) if "squeeze" in by else {}
     rot = [analyse_rotation(r) for t, r in by.items() if t.startswith("rotation")]
-    figs = _fig_all(out, drops, osc, squeeze, rot, n_h, log)
+    figs = _fig_all(out, drops, osc, squeeze, rot, n_h, log) if len(by) > sum(t.startswith("3d_") for t in by) else {}
     S = summarise(drops, osc, squeeze, rot, n_h)
     rows = table_rows(drops, osc, squeeze, rot, S, n_h)
-    return S, rows, figs
+    S["3d"], rows3d = analysis3d.analyse({t: r for t, r in by.items() if t.startswith("3d_")})
+    return S, rows + rows3d, figs
 
 
 def write_report(out, mode, nprocs, results, S, rows, figs, wall):
@@ -556,7 +575,10 @@ def estimate(job_list, out, nprocs, nsteps=200, log=print):
     short = {"drops": dict(nprep=nsteps, nrun=100, nave=100, ndump=nsteps),
              "oscillation": dict(nprep=nsteps, nrelax=100, nave=100, nosc=0),
              "squeeze": dict(nprep=nsteps, nrelax=0, ratio0=1.2, nhold=0, nfree=0),
-             "rotation": dict(nprep=nsteps, nsettle=0, nspin=10, ndecay=10)}
+             "rotation": dict(nprep=nsteps, nsettle=0, nspin=10, ndecay=10),
+             "drop3d": dict(nprep=nsteps, nrun=100, nave=100),
+             "oscillation3d": dict(nprep=nsteps, nrelax=100, nave=100, nosc=0),
+             "rotation3d": dict(nprep=nsteps, nsettle=0, nspin=10, ndecay=10)}
     rows, total = [], 0.0
     for job in job_list:
         v = dict(short[job.example])
@@ -582,7 +604,8 @@ def main(argv=None):
     ap.add_argument("--out", default=None, help="output folder (default: reproduce-<mode>)")
     ap.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks per LAMMPS run")
     ap.add_argument("--only", default=None,
-                    help=f"comma-separated subset of {','.join(GROUPS)} (analysis of the rest is skipped)")
+                    help=f"comma-separated subset of {','.join(GROUPS)} (analysis of the rest is skipped); "
+                         f"default: all in full mode, all but 3d in quick mode")
     ap.add_argument("--analyse-only", action="store_true",
                     help="do not run LAMMPS; analyse the runs already in OUT/runs")
     ap.add_argument("--estimate", action="store_true",
@@ -592,13 +615,11 @@ def main(argv=None):
 
     out = Path(args.out or f"reproduce-{args.mode}").resolve()
     out.mkdir(parents=True, exist_ok=True)
-    job_list = jobs(args.mode)
-    if args.only:
-        keep = set(args.only.split(","))
-        bad = keep - set(GROUPS)
-        if bad:
-            ap.error(f"--only: unknown {sorted(bad)}")
-        job_list = [j for j in job_list if j.example in keep]
+    keep = set(args.only.split(",")) if args.only else set(GROUPS if args.mode == "full" else QUICK_GROUPS)
+    bad = keep - set(GROUPS)
+    if bad:
+        ap.error(f"--only: unknown {sorted(bad)}")
+    job_list = [j for j in jobs(args.mode) if j.group in keep]
     if not lmp_path().exists():
         sys.exit(f"{lmp_path()} not found: run tools/setup.sh first (or set SPAM_LMP)")
 

@@ -150,26 +150,40 @@ def coexistence_curve(Ts, a=A, b=B, k=K):
 
 # --- surface tension ---------------------------------------------------------------------------
 
-def gamma_laplace(p_liquid, p_gas, R):
-    """Laplace relation in 2d, Eq. (16): gamma = (p_l - p_g) R."""
-    return (p_liquid - p_gas) * R
+def gamma_laplace(p_liquid, p_gas, R, dim=2):
+    """Laplace relation, p_l - p_g = (d - 1) gamma / R: Eq. (16), gamma = (p_l - p_g) R, in 2d;
+    gamma = (p_l - p_g) R / 2 for a sphere."""
+    return (p_liquid - p_gas) * R / (dim - 1)
 
 
-def rayleigh_period(R, rho, gamma):
-    """Rayleigh's period of the n = 2 shape oscillation of a 2d drop, Eq. (19):
-    tau = 2 pi sqrt(R^3 rho / (6 gamma))."""
-    return 2.0 * np.pi * np.sqrt(R ** 3 * rho / (6.0 * gamma))
+def rayleigh_factor(dim=2, l=2):
+    """omega^2 rho R^3 / gamma of the mode l of an inviscid drop: l (l^2 - 1) in 2d (Eq. 19 has
+    6 for l = 2), l (l - 1) (l + 2) in 3d (Rayleigh; 8 for l = 2)."""
+    return l * (l * l - 1) if dim == 2 else l * (l - 1) * (l + 2)
 
 
-def gamma_tau(tau, R, rho):
-    """Surface tension from the oscillation period, Eq. (19) inverted:
-    gamma = 4 pi^2 R^3 rho / (6 tau^2)."""
-    return 4.0 * np.pi ** 2 * R ** 3 * rho / (6.0 * tau ** 2)
+def rayleigh_period(R, rho, gamma, dim=2):
+    """Rayleigh's period of the l = 2 shape oscillation, tau = 2 pi sqrt(R^3 rho / (f gamma)),
+    f = 6 in 2d (Eq. 19), 8 in 3d."""
+    return 2.0 * np.pi * np.sqrt(R ** 3 * rho / (rayleigh_factor(dim) * gamma))
 
 
-def equimolar_radius(r, rho, rho_liquid=None, rho_gas=None):
+def gamma_tau(tau, R, rho, dim=2):
+    """Surface tension from the l = 2 period, rayleigh_period inverted:
+    gamma = 4 pi^2 R^3 rho / (f tau^2)."""
+    return 4.0 * np.pi ** 2 * R ** 3 * rho / (rayleigh_factor(dim) * tau ** 2)
+
+
+def liquid_density(p, T, a=A, b=B, k=K):
+    """The liquid-branch density at pressure p and temperature T < T_c (e.g. the Laplace-
+    compressed liquid inside a drop, p = p_sat + (d - 1) gamma / R)."""
+    return _liquid_density(p, T, spinodal(T, a, b, k)[1], a, b, k)
+
+
+def equimolar_radius(r, rho, rho_liquid=None, rho_gas=None, dim=2):
     """Equimolar radius of a radial density profile, first equality of Eq. (17):
-    R^2 = 2/(rho_l - rho_g) * int_0^inf (rho(r) - rho_g) r dr.
+    R^2 = 2/(rho_l - rho_g) * int_0^inf (rho(r) - rho_g) r dr; in 3d
+    R^3 = 3/(rho_l - rho_g) * int_0^inf (rho(r) - rho_g) r^2 dr.
 
     r must be increasing and reach the vapour; rho_liquid and rho_gas default to rho[0] and
     rho[-1] (the paper's rho(0) and rho(inf)).  The trapezoid rule runs from r = 0: if r[0] > 0,
@@ -183,9 +197,10 @@ def equimolar_radius(r, rho, rho_liquid=None, rho_gas=None):
         raise ValueError("r must be non-negative and strictly increasing")
     rho_l = rho[0] if rho_liquid is None else rho_liquid
     rho_g = rho[-1] if rho_gas is None else rho_gas
-    integrand = (rho - rho_g) * r
+    integrand = (rho - rho_g) * (r if dim == 2 else r * r)
     if r[0] > 0:
         r = np.concatenate(([0.0], r))
         integrand = np.concatenate(([0.0], integrand))
     integral = np.sum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(r))
-    return float(np.sqrt(2.0 * integral / (rho_l - rho_g)))
+    power = dim * integral / (rho_l - rho_g)
+    return float(np.sqrt(power) if dim == 2 else np.cbrt(power))

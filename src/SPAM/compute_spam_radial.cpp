@@ -40,7 +40,6 @@ using namespace LAMMPS_NS;
 using MathConst::MY_2PI;
 
 namespace {
-constexpr int NVALUES = 6;    // rho_l rho_g R p_l p_g gamma
 constexpr int NCOLS = 4;      // r rho T p
 constexpr int MINANGLE = 8;   // fewest points on an automatic ring
 constexpr int MINSPHERE = 32;    // fewest points on an automatic 3d shell

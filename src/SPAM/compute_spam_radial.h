@@ -47,7 +47,8 @@ class ComputeSPAMRadial : public Compute {
   double rfar;           // far-field radius used
   int nangle;            // points per ring (3d: shell), 0 = automatic
   bigint computed_step;  // step of the last evaluation, shared by vector and array
-  double values[6];
+  static constexpr int NVALUES = 6;    // rho_l rho_g R p_l p_g gamma
+  double values[NVALUES];
   double **profile;      // nbins x (r, rho, T, p)
 
   // owned group atoms, sorted by cell: displacement from the centre, m, m T/rho, m p/rho

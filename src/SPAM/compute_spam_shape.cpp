@@ -36,9 +36,6 @@
 using namespace LAMMPS_NS;
 
 namespace {
-// xc yc extent_x extent_y aspect Lz I Lz/I count, and in 3d also zc extent_z Lx Ly
-constexpr int NVALUES2D = 9;
-constexpr int NVALUES3D = 13;
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 }    // namespace
 

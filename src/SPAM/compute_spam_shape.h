@@ -33,7 +33,9 @@ class ComputeSPAMShape : public Compute {
  private:
   int rhomin_flag;
   double rhomin;    // atoms below this density do not count for the extents
-  double values[13];    // 9 in 2d, 13 in 3d
+  // xc yc extent_x extent_y aspect Lz I Lz/I count, and in 3d also zc extent_z Lx Ly
+  static constexpr int NVALUES2D = 9, NVALUES3D = 13;
+  double values[NVALUES3D];
 };
 
 }    // namespace LAMMPS_NS

@@ -45,6 +45,9 @@ const char *const STAGE_FIX_STYLES[] = {
     "lineforce",  "planeforce",    "setforce",    "viscous",     "wall/harmonic",
     "wall/lj93",  "wall/lj126",    "wall/lj1043", "wall/morse"};
 
+// the global vector, f_ID[1] ... f_ID[7]; L_x and L_y were appended for 3d
+enum { VEC_KINETIC, VEC_INTERNAL, VEC_TOTAL, VEC_LZ, VEC_TEMP, VEC_LX, VEC_LY, NVECTOR };
+
 bool is_stage_fix(const Fix *fix, LAMMPS *lmp)
 {
   const std::string style = utils::strip_style_suffix(fix->style, lmp);
@@ -65,10 +68,11 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
   force_reneighbor = 1;
   next_reneighbor = -1;
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = NVECTOR;
   global_freq = 1;
   extvector = -1;    // per-entry: see extlist
-  extlist = new int[7]{1, 1, 1, 1, 0, 1, 1};
+  extlist = new int[NVECTOR];
+  for (int k = 0; k < NVECTOR; k++) extlist[k] = (k == VEC_TEMP) ? 0 : 1;
 
   temp_init = -1.0;
   temp_applied = 0;
@@ -342,12 +346,12 @@ double FixSPAMRK4::displacement_sq(int i, double **xhold) const
 
 double FixSPAMRK4::compute_vector(int n)
 {
-  if (n == 3 || n == 5 || n == 6) {
+  if (n == VEC_LX || n == VEC_LY || n == VEC_LZ) {
     double xcm[3], angmom[3];
     const double masstotal = group->mass(igroup);
     group->xcm(igroup, masstotal, xcm);
     group->angmom(igroup, xcm, angmom);
-    return angmom[n == 3 ? 2 : n - 5];
+    return angmom[n == VEC_LX ? 0 : (n == VEC_LY ? 1 : 2)];
   }
 
   double **v = atom->v;
@@ -368,10 +372,10 @@ double FixSPAMRK4::compute_vector(int n)
   MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
   global[0] *= force->mvv2e;
 
-  if (n == 0) return global[0];
-  if (n == 1) return global[1];
-  if (n == 2) return global[0] + global[1];
-  return global[3] > 0.0 ? global[2] / global[3] : 0.0;
+  if (n == VEC_KINETIC) return global[0];
+  if (n == VEC_INTERNAL) return global[1];
+  if (n == VEC_TOTAL) return global[0] + global[1];
+  return global[3] > 0.0 ? global[2] / global[3] : 0.0;    // VEC_TEMP
 }
 
 /* ---------------------------------------------------------------------- */

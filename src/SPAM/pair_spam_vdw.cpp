@@ -35,6 +35,15 @@
 using namespace LAMMPS_NS;
 
 namespace {
+// the numeric pair_coeff keywords, in the order of PairSPAMVdw::Coeff
+const char *const COEFF_NAMES[] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "kappa"};
+
+// the restart record (see write_restart)
+constexpr int RESTART_MAGIC = 0x4d415053;    // "SPAM"
+constexpr int RESTART_VERSION = 2;
+enum RestartInt { RI_EOS, RI_CALORIC, RI_WORK, NRESTART_INT };
+enum RestartDouble { RD_CUT_H, RD_CUT_HLONG, RD_COEFF, NRESTART_DOUBLE = RD_COEFF + PairSPAMVdw::NCOEFF };
+
 // communication stages: forward (owners to ghosts) and, with newton on, reverse (ghost sums)
 enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM };
 constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
@@ -51,6 +60,11 @@ constexpr int tensor_index(int dim, int a, int b)
   return a <= b ? a * dim - a * (a - 1) / 2 + (b - a) : tensor_index(dim, b, a);
 }
 }    // namespace
+
+// the members that hold the numeric pair_coeff keywords, in the order of Coeff
+double PairSPAMVdw::*const PairSPAMVdw::COEFF_MEMBERS[PairSPAMVdw::NCOEFF] = {
+    &PairSPAMVdw::avdw,   &PairSPAMVdw::bvdw, &PairSPAMVdw::aquad, &PairSPAMVdw::sattr,
+    &PairSPAMVdw::kboltz, &PairSPAMVdw::eta,  &PairSPAMVdw::eta_v, &PairSPAMVdw::kappa};
 
 /* ---------------------------------------------------------------------- */
 
@@ -831,9 +845,12 @@ void PairSPAMVdw::coeff(int narg, char **arg)
   int neos = -1;
   int ncaloric = CALORIC_PAIR;
   int nwork = WORK_SYMMETRIC;
-  double values[8] = {0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
-  bool given[8] = {false, false, false, false, false, false, false, false};
-  static const char *const names[8] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "kappa"};
+  double values[NCOEFF];
+  bool given[NCOEFF];
+  for (int k = 0; k < NCOEFF; k++) {
+    values[k] = (k == COEFF_KB) ? 1.0 : 0.0;
+    given[k] = false;
+  }
 
   // the value of a two-word keyword (eos, caloric, work): 0 for the first word, 1 for the
   // second, as the enums EOS_*, CALORIC_* and WORK_* count
@@ -861,36 +878,32 @@ void PairSPAMVdw::coeff(int narg, char **arg)
       continue;
     }
     int k = 0;
-    while (k < 8 && strcmp(arg[iarg], names[k]) != 0) k++;
-    if (k == 8) error->all(FLERR, iarg, "Unknown pair_coeff spam/vdw keyword: {}", arg[iarg]);
+    while (k < NCOEFF && strcmp(arg[iarg], COEFF_NAMES[k]) != 0) k++;
+    if (k == NCOEFF) error->all(FLERR, iarg, "Unknown pair_coeff spam/vdw keyword: {}", arg[iarg]);
     values[k] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     given[k] = true;
-    if (values[k] < 0.0 || (k == 4 && values[k] == 0.0))
-      error->all(FLERR, iarg + 1, "Pair_coeff spam/vdw {} must be {}, got {}", names[k],
-                 k == 4 ? "> 0" : ">= 0", values[k]);
+    const bool positive = (k == COEFF_KB);
+    if (values[k] < 0.0 || (positive && values[k] == 0.0))
+      error->all(FLERR, iarg + 1, "Pair_coeff spam/vdw {} must be {}, got {}", COEFF_NAMES[k],
+                 positive ? "> 0" : ">= 0", values[k]);
   }
 
   if (neos < 0) error->all(FLERR, "Pair_coeff spam/vdw needs the keyword eos (vdw or quadratic)");
   if (neos == EOS_VDW) {
-    if (!given[0] || !given[1]) error->all(FLERR, "Pair_coeff spam/vdw eos vdw needs a and b");
-    if (given[2]) error->all(FLERR, "Pair_coeff spam/vdw keyword A belongs to eos quadratic");
+    if (!given[COEFF_A] || !given[COEFF_B])
+      error->all(FLERR, "Pair_coeff spam/vdw eos vdw needs a and b");
+    if (given[COEFF_AQUAD])
+      error->all(FLERR, "Pair_coeff spam/vdw keyword A belongs to eos quadratic");
   } else {
-    if (!given[2]) error->all(FLERR, "Pair_coeff spam/vdw eos quadratic needs A");
-    if (given[0] || given[1])
+    if (!given[COEFF_AQUAD]) error->all(FLERR, "Pair_coeff spam/vdw eos quadratic needs A");
+    if (given[COEFF_A] || given[COEFF_B])
       error->all(FLERR, "Pair_coeff spam/vdw keywords a and b belong to eos vdw");
   }
 
   eos = neos;
   caloric = ncaloric;
   work_split = nwork;
-  avdw = values[0];
-  bvdw = values[1];
-  aquad = values[2];
-  sattr = values[3];
-  kboltz = values[4];
-  eta = values[5];
-  eta_v = values[6];
-  kappa = values[7];
+  for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = values[k];
 
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
@@ -900,6 +913,10 @@ void PairSPAMVdw::coeff(int narg, char **arg)
 
 void PairSPAMVdw::init_style()
 {
+  if (update->whichflag == 2)
+    error->all(FLERR, "Pair style spam/vdw does not support minimize: its energy includes the "
+                      "internal energy, which minimize cannot change; use fix spam/rk4 with "
+                      "fix viscous to relax a configuration");
   // the layout of the per-atom arrays follows the dimension, fixed once the box exists
   dim = domain->dimension;
   kernel_h.set_range(cut_h, dim);
@@ -924,39 +941,93 @@ double PairSPAMVdw::init_one(int i, int j)
   return cut_H;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   restart record, version 2: RESTART_MAGIC, the version, the counts of the
+   integer and the floating-point fields, then the fields in the order of
+   RestartInt and RestartDouble.  Version 1 (13 doubles, no header: h, H,
+   eos, a, b, A, s, kB, eta, eta_v, kappa, caloric, work) is still read.
+------------------------------------------------------------------------- */
 
 void PairSPAMVdw::write_restart(FILE *fp)
 {
-  double values[13] = {cut_h, cut_H, (double) eos, avdw, bvdw, aquad, sattr,
-                       kboltz, eta, eta_v, kappa, (double) caloric, (double) work_split};
-  fwrite(values, sizeof(double), 13, fp);
+  const int header[4] = {RESTART_MAGIC, RESTART_VERSION, NRESTART_INT, NRESTART_DOUBLE};
+  int ints[NRESTART_INT];
+  ints[RI_EOS] = eos;
+  ints[RI_CALORIC] = caloric;
+  ints[RI_WORK] = work_split;
+  double doubles[NRESTART_DOUBLE];
+  doubles[RD_CUT_H] = cut_h;
+  doubles[RD_CUT_HLONG] = cut_H;
+  for (int k = 0; k < NCOEFF; k++) doubles[RD_COEFF + k] = this->*COEFF_MEMBERS[k];
+  fwrite(header, sizeof(int), 4, fp);
+  fwrite(ints, sizeof(int), NRESTART_INT, fp);
+  fwrite(doubles, sizeof(double), NRESTART_DOUBLE, fp);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairSPAMVdw::read_restart(FILE *fp)
 {
-  double values[13];
-  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 13, fp, nullptr, error);
-  MPI_Bcast(values, 13, MPI_DOUBLE, 0, world);
-  cut_h = values[0];
-  cut_H = values[1];
-  eos = (int) values[2];
-  avdw = values[3];
-  bvdw = values[4];
-  aquad = values[5];
-  sattr = values[6];
-  kboltz = values[7];
-  eta = values[8];
-  eta_v = values[9];
-  kappa = values[10];
-  caloric = (int) values[11];
-  work_split = (int) values[12];
+  int ints[NRESTART_INT];
+  double doubles[NRESTART_DOUBLE];
+  int version = 0;
+  if (comm->me == 0) version = read_restart_record(fp, ints, doubles);
+  MPI_Bcast(&version, 1, MPI_INT, 0, world);
+  if (version < 0)
+    error->all(FLERR, "Pair style spam/vdw cannot read this restart file: its pair record {}",
+               version == -1 ? "is of an unknown format (written before version 1?)"
+                             : fmt::format("is of version {}, newer than this code's {}", -version - 1,
+                                           RESTART_VERSION));
+  MPI_Bcast(ints, NRESTART_INT, MPI_INT, 0, world);
+  MPI_Bcast(doubles, NRESTART_DOUBLE, MPI_DOUBLE, 0, world);
+  eos = ints[RI_EOS];
+  caloric = ints[RI_CALORIC];
+  work_split = ints[RI_WORK];
+  cut_h = doubles[RD_CUT_H];
+  cut_H = doubles[RD_CUT_HLONG];
+  for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = doubles[RD_COEFF + k];
 
   allocate();
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   rank 0: the fields of a version 2 or version 1 record; returns the
+   version, -1 for a record it cannot recognise, -(v + 1) for a version
+   v newer than RESTART_VERSION
+------------------------------------------------------------------------- */
+
+int PairSPAMVdw::read_restart_record(FILE *fp, int *ints, double *doubles)
+{
+  int header[2];
+  utils::sfread(FLERR, header, sizeof(int), 2, fp, nullptr, error);
+  int version = 1;
+  if (header[0] == RESTART_MAGIC) {
+    version = header[1];
+    if (version > RESTART_VERSION) return -(version + 1);
+    int counts[2];
+    utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
+    if (counts[0] != NRESTART_INT || counts[1] != NRESTART_DOUBLE) return -1;
+    utils::sfread(FLERR, ints, sizeof(int), NRESTART_INT, fp, nullptr, error);
+    utils::sfread(FLERR, doubles, sizeof(double), NRESTART_DOUBLE, fp, nullptr, error);
+  } else {
+    // version 1, 13 doubles: h H eos, the NCOEFF coefficients, caloric work; the two ints just
+    // read are the first double
+    double v1[13];
+    memcpy(&v1[0], header, sizeof(double));
+    utils::sfread(FLERR, &v1[1], sizeof(double), 12, fp, nullptr, error);
+    doubles[RD_CUT_H] = v1[0];
+    doubles[RD_CUT_HLONG] = v1[1];
+    for (int k = 0; k < NCOEFF; k++) doubles[RD_COEFF + k] = v1[3 + k];
+    const double v1_int[NRESTART_INT] = {v1[2], v1[11], v1[12]};
+    for (int k = 0; k < NRESTART_INT; k++) {
+      if (v1_int[k] != 0.0 && v1_int[k] != 1.0) return -1;
+      ints[k] = (int) v1_int[k];
+    }
+  }
+  if (!(doubles[RD_CUT_H] > 0.0) || !(doubles[RD_CUT_HLONG] >= doubles[RD_CUT_H])) return -1;
+  return version;
 }
 
 /* ---------------------------------------------------------------------- */

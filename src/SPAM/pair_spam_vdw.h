@@ -32,6 +32,8 @@ class PairSPAMVdw : public Pair {
   enum { EOS_VDW, EOS_QUADRATIC };        // in the order coeff() parses them
   enum { CALORIC_PAIR, CALORIC_LOCAL };
   enum { WORK_SYMMETRIC, WORK_OWN };
+  // the numeric pair_coeff keywords a b A s kB eta eta_v kappa
+  enum Coeff { COEFF_A, COEFF_B, COEFF_AQUAD, COEFF_S, COEFF_KB, COEFF_ETA, COEFF_ETA_V, COEFF_KAPPA, NCOEFF };
 
   PairSPAMVdw(class LAMMPS *);
   ~PairSPAMVdw() override;
@@ -77,6 +79,8 @@ class PairSPAMVdw : public Pair {
   double sattr;               // s of the extra central attraction, Eq. (A4)
   double kboltz;              // k = k_B/m
   double eta, eta_v, kappa;   // shear and bulk viscosity, heat conductivity
+
+  static double PairSPAMVdw::*const COEFF_MEMBERS[NCOEFF];
 
   int nmax;                   // allocated length of the per-atom arrays
   double *temperature;        // T_i
@@ -147,6 +151,7 @@ class PairSPAMVdw : public Pair {
                           const double *del, int tid);
   void tally_internal_energy();
   void allocate();
+  int read_restart_record(FILE *fp, int *ints, double *doubles);
   double thermal_energy(int i) const;
   double potential_energy(int i) const;
   double cold_energy(double rho) const;

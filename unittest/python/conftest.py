@@ -7,12 +7,14 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "python"))    # spam_analysis, for the tests that use it
 BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))
 LMP = Path(os.environ.get("SPAM_LMP", BUILD / "lmp"))
 

@@ -67,6 +67,8 @@ CASES = {
     "negative temperature": (BASE + "set atom 17 sph/e -100.0\nrun 0",
                              r"atom 17 is unphysical at step 0: T = -\d"),
     "rho b >= 1": (base_with("b 0.5", "b 1.5") + FIX + "run 0", r"unphysical at step 0: .*rho\*b = 1\.\d+"),
+    "minimize": (BASE + FIX + "minimize 1e-6 1e-8 100 1000",
+                 r"Pair style spam/vdw does not support minimize"),
 }
 
 

@@ -1,0 +1,149 @@
+"""The 3d group of the reproduction driver: jobs, analyses and report rows for
+examples/{drop3d,oscillation3d,rotation3d} (pair_style spam/vdw with dimension 3).
+
+What each run is compared with:
+- drops: the centre density rho_l against the vdW liquid at the Laplace pressure,
+  p_sat + 2 gamma / R (the Maxwell density compressed by the drop's curvature); the Laplace
+  gamma = (p_l - p_g) R / 2 against the planar gamma of the mean-field theory (3d kernels)
+- oscillation: the l = 2 period against Rayleigh's omega^2 = 8 gamma / (rho R^3) with the
+  run's Laplace gamma, and gamma_tau (the period inverted) against it
+- rotation: L_z(t) fitted by L0 exp(-t/tau); c = tau h^2 for three h; tau eta for two eta
+"""
+import numpy as np
+
+from . import vdw
+from .fits import fit_exponential, fit_period_xy
+from .lammpsio import read_ave_time_scalar, read_log
+
+QUICK = {"T": (0.6,), "h": (7.5,), "eta": ()}
+FULL = {"T": (0.6, 0.8), "h": (6.0, 7.5, 10.0), "eta": (2.5, 10.0)}
+# full-mode stage lengths in steps of the scripts' dt = 0.1
+FULL_DROP = dict(nprep=1000, nrun=3000, nave=2000)
+# the resolution check: twice the particles per volume (m = 6, 144 neighbours within h)
+FINE = dict(n=20, m=6.0, spacing=round(6.0 ** (1.0 / 3.0) * 12.0 ** (-1.0 / 3.0) * 2.0, 6))
+FULL_OSC = dict(nprep=1000, nrelax=2000, nave=1000, nosc=3000)
+T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as in 2d)
+
+
+def rotation_steps(h, eta):
+    """about two decay times (measured at h = 7.5: tau h^2 ~ 6e3 at eta = 5) in steps of 0.1"""
+    return int(round(2.0 * 6.0e3 / h ** 2 * 5.0 / eta / 0.1, -1))
+
+
+def jobs(mode, add):
+    """Adds the 3d jobs with add(tag, example, what, **vars)."""
+    full = mode == "full"
+    sets = FULL if full else QUICK
+    for T in sets["T"]:
+        add(f"3d_drop_T{T:g}", "drop3d", f"3d drop at T = {T:g}, L = 64", T=T, image="no",
+            **(FULL_DROP if full else {}))
+        add(f"3d_oscillation_T{T:g}", "oscillation3d", f"3d l = 2 oscillation at T = {T:g}", T=T,
+            **(FULL_OSC if full else {}))
+    if full:
+        add("3d_drop_T0.6_m6", "drop3d", "3d drop at T = 0.6, m = 6 (144 neighbours)", T=0.6, image="no",
+            **FULL_DROP, **FINE)
+    for h in sets["h"]:
+        add(f"3d_rotation_h{h:g}", "rotation3d", f"3d rotation, h = {h:g}", h=h,
+            **(dict(ndecay=rotation_steps(h, 5.0)) if full else {}))
+    for eta in sets["eta"]:
+        add(f"3d_rotation_h7.5_eta{eta:g}", "rotation3d", f"3d rotation, h = 7.5, eta = {eta:g}",
+            h=7.5, eta=eta, **(dict(ndecay=rotation_steps(7.5, eta)) if full else {}))
+
+
+def _laplace(path):
+    a = read_ave_time_scalar(path)
+    d = {k: float(a[f"c_rad[{j}]"][-1]) for j, k in
+         enumerate(("rho_l", "rho_g", "R", "p_l", "p_g", "gamma"), 1)}
+    d["T"] = float(a["v_Tc"][-1])
+    d["T_mean"] = float(a["f_int[5]"][-1])
+    if "c_rhocore" in a:
+        d["rho_core"] = float(a["c_rhocore"][-1])
+    return d
+
+
+def compressed_liquid(T, gamma, R):
+    """vdW liquid density at the pressure inside a drop of radius R: p_sat + 2 gamma / R"""
+    return vdw.liquid_density(vdw.coexistence(T).p_sat + 2.0 * gamma / R, T)
+
+
+def analyse_drop(res):
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.vars.get("m", 12.0)),
+         "status": res.status}
+    if not res.ok:
+        return d
+    d.update(_laplace(res.dir / "drop3d.laplace"))
+    coex = vdw.coexistence(d["T_set"])
+    d["maxwell_rho_l"], d["maxwell_rho_g"], d["p_sat"] = coex.rho_liquid, coex.rho_gas, coex.p_sat
+    d["rho_l_expected"] = compressed_liquid(d["T_set"], d["gamma"], d["R"])
+    try:
+        from .theory import planar_interface
+        d["gamma_theory"] = float(planar_interface(d["T_set"], h=5.0, H=10.0, dim=3).gamma)
+    except ImportError:
+        pass
+    return d
+
+
+def analyse_oscillation(res):
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "status": res.status}
+    if not res.ok:
+        return d
+    d.update(_laplace(res.dir / "osc3d.laplace"))
+    blk = read_log(res.dir / "log.lammps")[-1]
+    # the mean squared x and z distances from the centre: the oblate-prolate l = 2 mode
+    fit = fit_period_xy(blk["Time"], blk["c_gyr[1]"], blk["c_gyr[3]"])
+    d.update(tau=fit.tau, tau_err=fit.tau_err, cycles=float(fit.fit_x.cycles),
+             t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase))
+    d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=3))
+    d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3))
+    return d
+
+
+def analyse_rotation(res):
+    v = res.job.vars
+    d = {"tag": res.job.tag, "h": float(v.get("h", 7.5)), "eta": float(v.get("eta", 5.0)),
+         "status": res.status}
+    if not res.ok:
+        return d
+    blk = read_log(res.dir / "log.lammps")[-1]
+    t, L = blk["Time"], blk["c_shape[6]"]
+    keep = t >= T_SKIP * t[-1]
+    fit = fit_exponential(t[keep], L[keep])
+    d.update(tau=fit.tau, tau_err=fit.tau_err, exp_residual=fit.max_rel_residual,
+             rate_drift=fit.rate_drift, c=fit.tau * d["h"] ** 2, tau_eta=fit.tau * d["eta"])
+    return d
+
+
+def analyse(by_tag):
+    """All 3d results from {tag: Result}: (summary dict for results.json, report rows)."""
+    drops = [analyse_drop(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_drop")]
+    oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
+    rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
+    keys = ("T_set", "m", "T", "rho_l", "rho_core", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
+            "gamma_theory", "tau", "tau_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "h", "eta",
+            "exp_residual", "rate_drift", "c", "tau_eta", "status")
+    S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
+    rows = []
+    for d in drops:
+        if "rho_l" not in d:
+            continue
+        T, m = d["T_set"], f", m = {d['m']:g}"
+        rows.append((f"3d: ρ_l at T = {T:g}{m} (vdW liquid at p_sat + 2γ/R)", d["rho_l_expected"], d["rho_l"], "3d"))
+        if "rho_core" in d:
+            rows.append((f"3d: core particles' ρ_i at T = {T:g}{m} (as above)", d["rho_l_expected"], d["rho_core"], "3d"))
+        rows.append((f"3d: Laplace γ at T = {T:g}{m} (mean-field planar γ, 3d kernels)",
+                     d.get("gamma_theory"), d["gamma"], "3d"))
+    for d in oscs:
+        if "tau" not in d:
+            continue
+        T = d["T_set"]
+        rows.append((f"3d: l = 2 period at T = {T:g} (Rayleigh, this run's Laplace γ)", d["tau_rayleigh"],
+                     d["tau"], "3d"))
+        rows.append((f"3d: γ_τ at T = {T:g} (this run's Laplace γ)", d["gamma"], d["gamma_tau"], "3d"))
+    base = sorted((d for d in rots if "tau" in d and d["eta"] == 5.0), key=lambda d: d["h"])
+    for d in base:
+        rows.append((f"3d rotation: c = τh² at h = {d['h']:g} (h = {base[0]['h']:g})", base[0]["c"], d["c"], "3d"))
+    ref = next((d for d in base if d["h"] == 7.5), None)
+    for d in rots:
+        if "tau" in d and d["eta"] != 5.0 and ref:
+            rows.append((f"3d rotation: τη at η = {d['eta']:g} (η = 5)", ref["tau_eta"], d["tau_eta"], "3d"))
+    return S, rows
