@@ -25,14 +25,14 @@ CENTER = "src/SPAM/spam_center.cpp"
 PY = "unittest/python/"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
-COHESION_WORK = "        const double work = 0.5 * fdotv;"
+COHESION_WORK = "        const double work = 0.5 * dot<DIM>(fij, dv);"
 COHESION_WORK_2A = ("        double ddv = 0.0;\n"
-                    "        for (int c = 0; c < DIM; c++) ddv += near_del[c][k] * (vi[c] - v[3 * j + c]);\n"
-                    "        const double work = 0.5 * (fdotv + mi * mj * two_a * kH.dw_over_r(near_r[k]) * ddv);")
+                    "        for (int c = 0; c < DIM; c++) ddv += near_del[c][k] * dv[c];\n"
+                    "        const double work = 0.5 * (dot<DIM>(fij, dv) + mi * mj * two_a * kH.dw_over_r(near_r[k]) * ddv);")
 SHORT_WORK = "        work_i = work_j = 0.5 * fdotv;"
 SHORT_REACTION = "      if (NEWTON_PAIR || j < nlocal) {\n        for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];"
-LONG_TALLY = ("          for (int c = 0; c < DIM; c++) del[c] = near_del[c][k];\n"
-              "          tally_pair(i, j, nlocal, NEWTON_PAIR, fij, del, sums.tid);\n")
+LONG_TALLY = ("            del[c] = near_del[c][k];\n          }\n"
+              "          tally_pair(i, j, nlocal, NEWTON_PAIR, f3, del, sums.tid);\n")
 
 MUTATIONS = [
     # name, file, original text, broken text, tests that must fail
@@ -65,15 +65,15 @@ MUTATIONS = [
     ("work term without the factor 1/2", PAIR, SHORT_WORK, SHORT_WORK.replace("0.5 * ", ""),
      [PY + "test_conservation.py::test_total_energy_drift_at_dt_005"]),
     ("work own with the neighbour's pressure", PAIR,
-     "for (int b = 0; b < DIM; b++) sum += pi[tensor_index(DIM, a, b)] * gw[b];",
-     "for (int b = 0; b < DIM; b++) sum += pj[tensor_index(DIM, a, b)] * gw[b];",
+     "tensor_times<DIM>(pi, gw, own);", "tensor_times<DIM>(pj, gw, own);",
      [PY + "test_work.py"]),
     ("work own: the pair's work not all taken", PAIR, "work_j = fdotv - work_i;",
      "work_j = work_i;", [PY + "test_work.py", PY + "test_conservation.py"]),
     ("work keyword ignored", PAIR, "  work_split = nwork;\n", "", [PY + "test_work.py"]),
     ("work not read from restart files", PAIR, "  work_split = ints[RI_WORK];\n", "",
      [PY + "test_parallel.py::test_restart_keeps_the_caloric_and_work_choices"]),
-    ("heat flux sign", PAIR, "heat *= -mimj;", "heat *= mimj;",
+    ("heat flux sign", PAIR, "const double heat = -mimj * dot<DIM>(qsum, gw);",
+     "const double heat = mimj * dot<DIM>(qsum, gw);",
      [PY + "test_transport.py::test_heat_conduction_rate"]),
     ("shear viscosity doubled", PAIR, "const double sxx = eta * (gv[0] - gv[3]);",
      "const double sxx = eta * (gv[0] - gv[3]);\n    const double eta = 2.0 * this->eta;",

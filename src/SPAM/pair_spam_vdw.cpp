@@ -59,6 +59,32 @@ constexpr int tensor_index(int dim, int a, int b)
 {
   return a <= b ? a * dim - a * (a - 1) / 2 + (b - a) : tensor_index(dim, b, a);
 }
+
+// small vectors and symmetric tensors of the passes, written out per dimension: the hot loops
+// must not depend on the compiler unrolling loops over components
+template <int DIM> double dot(const double *a, const double *b);
+template <> inline double dot<2>(const double *a, const double *b)
+{
+  return a[0] * b[0] + a[1] * b[1];
+}
+template <> inline double dot<3>(const double *a, const double *b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// out = P g for the symmetric tensor P stored as its upper triangle by rows
+template <int DIM> void tensor_times(const double *p, const double *g, double *out);
+template <> inline void tensor_times<2>(const double *p, const double *g, double *out)
+{
+  out[0] = p[0] * g[0] + p[1] * g[1];
+  out[1] = p[1] * g[0] + p[2] * g[1];
+}
+template <> inline void tensor_times<3>(const double *p, const double *g, double *out)
+{
+  out[0] = p[0] * g[0] + p[1] * g[1] + p[2] * g[2];
+  out[1] = p[1] * g[0] + p[3] * g[1] + p[4] * g[2];
+  out[2] = p[2] * g[0] + p[4] * g[1] + p[5] * g[2];
+}
 }    // namespace
 
 // the members that hold the numeric pair_coeff keywords, in the order of Coeff
@@ -302,11 +328,9 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     int ninner = 0, nouter = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      double del[DIM], rsq = 0.0;
-      for (int c = 0; c < DIM; c++) {
-        del[c] = xi[c] - x[3 * j + c];
-        rsq += del[c] * del[c];
-      }
+      double del[DIM];
+      for (int c = 0; c < DIM; c++) del[c] = xi[c] - x[3 * j + c];
+      const double rsq = dot<DIM>(del, del);
       const int inner = rsq < cut_hsq;
       const int k = inner ? ninner : jnum - nouter;    // slot jnum - nouter is free scratch
       near_j[k] = j;
@@ -351,12 +375,12 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
 
       if (WITH_FORCES) {
         const double fcentral = mi * mj * near_fcentral[k];
-        double fij[3] = {0.0, 0.0, 0.0}, fdotv = 0.0;
+        double fij[DIM], dv[DIM];
         for (int c = 0; c < DIM; c++) {
           fij[c] = fcentral * near_del[c][k];
-          fdotv += fij[c] * (vi[c] - v[3 * j + c]);
+          dv[c] = vi[c] - v[3 * j + c];
         }
-        const double work = 0.5 * fdotv;
+        const double work = 0.5 * dot<DIM>(fij, dv);
         for (int c = 0; c < DIM; c++) fi[c] += fij[c];
         dei -= work;
         if (j_sums) {
@@ -364,9 +388,12 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
           desph[j] -= work;
         }
         if (EVFLAG) {
-          double del[3] = {0.0, 0.0, 0.0};
-          for (int c = 0; c < DIM; c++) del[c] = near_del[c][k];
-          tally_pair(i, j, nlocal, NEWTON_PAIR, fij, del, sums.tid);
+          double f3[3] = {0.0, 0.0, 0.0}, del[3] = {0.0, 0.0, 0.0};
+          for (int c = 0; c < DIM; c++) {
+            f3[c] = fij[c];
+            del[c] = near_del[c][k];
+          }
+          tally_pair(i, j, nlocal, NEWTON_PAIR, f3, del, sums.tid);
         }
       }
     };
@@ -650,31 +677,24 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
       const double mimj = mi * mass[type[j]];
       const double *pj = ptensor[j];
       const double *qj = qflux[j];
-      // f_a = -m_i m_j sum_b (P_i + P_j)_ab / rho^2 grad_b w; the heat likewise with Q
-      double fij[3] = {0.0, 0.0, 0.0}, dv[DIM], heat = 0.0, fdotv = 0.0;
-      for (int a = 0; a < DIM; a++) {
-        double sum = 0.0;
-        for (int b = 0; b < DIM; b++) {
-          const int ab = tensor_index(DIM, a, b);
-          sum += (pi[ab] + pj[ab]) * gw[b];
-        }
-        fij[a] = -mimj * sum;
-        heat += (qi[a] + qj[a]) * gw[a];
-        dv[a] = vi[a] - v[3 * j + a];
-        fdotv += fij[a] * dv[a];
+      // f = -m_i m_j (P_i + P_j) / rho^2 . grad w; the heat likewise with Q
+      double psum[NT], qsum[DIM], dv[DIM], fij[DIM];
+      for (int c = 0; c < NT; c++) psum[c] = pi[c] + pj[c];
+      for (int c = 0; c < DIM; c++) {
+        qsum[c] = qi[c] + qj[c];
+        dv[c] = vi[c] - v[3 * j + c];
       }
-      heat *= -mimj;
+      tensor_times<DIM>(psum, gw, fij);
+      for (int c = 0; c < DIM; c++) fij[c] *= -mimj;
+      const double heat = -mimj * dot<DIM>(qsum, gw);
+      const double fdotv = dot<DIM>(fij, dv);
       // the work f.v_ij the pair takes from the internal energy: half each (Eq. 5), or each
       // particle the part of its own P/rho^2 (work own)
       double work_i, work_j;
       if (WORK_OWN_PRESSURE) {
-        double own = 0.0;
-        for (int a = 0; a < DIM; a++) {
-          double sum = 0.0;
-          for (int b = 0; b < DIM; b++) sum += pi[tensor_index(DIM, a, b)] * gw[b];
-          own += sum * dv[a];
-        }
-        work_i = -mimj * own;
+        double own[DIM];
+        tensor_times<DIM>(pi, gw, own);
+        work_i = -mimj * dot<DIM>(own, dv);
         work_j = fdotv - work_i;
       } else {
         work_i = work_j = 0.5 * fdotv;
@@ -686,9 +706,12 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
         desph[j] -= heat + work_j;
       }
       if (EVFLAG) {
-        double del[3] = {0.0, 0.0, 0.0};
-        for (int c = 0; c < DIM; c++) del[c] = x[3 * i + c] - x[3 * j + c];
-        tally_pair(i, j, nlocal, NEWTON_PAIR, fij, del, sums.tid);
+        double f3[3] = {0.0, 0.0, 0.0}, del[3] = {0.0, 0.0, 0.0};
+        for (int c = 0; c < DIM; c++) {
+          f3[c] = fij[c];
+          del[c] = x[3 * i + c] - x[3 * j + c];
+        }
+        tally_pair(i, j, nlocal, NEWTON_PAIR, f3, del, sums.tid);
       }
     }
 

@@ -4,7 +4,9 @@ within a wide margin of the budget measured when the passes were last optimised.
 
 The budget is for the standard 400-particle square (h = 3, H = 6) on the Debian 12 toolchain:
 3.16 million instructions per evaluation on 12 Dec 2026 (at N = 2500, h = 5, the first,
-full-neighbour-list version needed 2.4 times as many).  The last optimisation (branch-free
+full-neighbour-list version needed 2.4 times as many); 3.40 million on 15 Dec 2026, after the
+passes were written for 2d and 3d (the same arithmetic in 2d; the peer ratio of bench/ did not
+move beyond its noise).  The last optimisation (branch-free
 sorting of the neighbours by range) raised the count by 10 % and cut the time by 20 %: the
 budget guards against large regressions, it does not measure speed.  Margin 1.5: a change that makes
 an evaluation half as slow again fails (tools/mutate.py checks it with a wasted extra pass);
@@ -17,7 +19,7 @@ import pytest
 
 from conftest import LMP, clean_env, system
 
-BUDGET = 3.16e6    # instructions per force evaluation
+BUDGET = 3.40e6    # instructions per force evaluation
 MARGIN = 1.5
 STEPS = 4          # RK4 steps: 4 evaluations each, plus the one of the setup
 

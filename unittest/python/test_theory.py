@@ -1,0 +1,233 @@
+"""spam_analysis.theory: the mean-field density functional of the SPAM model (no LAMMPS).
+
+Each test checks the solver against something computed another way: the kernels against
+direct quadrature and the d-dimensional Fourier transform of w; the bulk ends of the profile
+against vdw.coexistence (they are not imposed); gamma near T_c against van der Waals' square-
+gradient theory of the same functional (a separate quadrature over rho) and its exponent 3/2;
+the exact scaling gamma(2h, 2H) = 2 gamma(h, H); the Euler-Lagrange equation by quadrature at
+points of the interface; the Tolman length against critical drops of the 3d functional.
+"""
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.fft import dct
+from scipy.integrate import quad
+from scipy.special import j0
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+
+from spam_analysis import theory, vdw  # noqa: E402
+
+TC = 32 / 27
+H_, HH = 5.0, 10.0
+
+
+# --- kernels -------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_planar_kernel_integrates_to_one(dim):
+    total = 2 * quad(lambda y: theory.planar_kernel(y, H_, dim), 0, H_, epsabs=0, epsrel=1e-13,
+                     limit=200)[0]
+    assert abs(total - 1) < 1e-12
+    w0 = {2: 4 / (math.pi * H_), 3: 21 / (16 * H_)}[dim]
+    assert theory.planar_kernel(0.0, H_, dim) == pytest.approx(w0, rel=1e-14)
+    assert theory.planar_kernel(H_ * 1.0001, H_, dim) == 0.0
+    # and w itself is normalised in d dimensions (the 3d constant 105/(16 pi h^3))
+    shell = {2: lambda r: 2 * math.pi * r, 3: lambda r: 4 * math.pi * r * r}[dim]
+    norm = quad(lambda r: theory.lucy_kernel(r, H_, dim) * shell(r), 0, H_, epsrel=1e-13)[0]
+    assert abs(norm - 1) < 1e-12
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("t", [0.0, 0.05, 0.3, 0.6, 0.9, 0.99])
+def test_planar_kernel_is_the_projection_of_w(dim, t):
+    """W(y) against the integral of w over the transverse line (2d) or plane (3d, in polar
+    coordinates of that plane: not the r dr substitution the closed form uses)."""
+    y = t * H_
+    s_max = math.sqrt(H_ * H_ - y * y)
+    if dim == 2:
+        direct = 2 * quad(lambda x: theory.lucy_kernel(math.hypot(x, y), H_, 2), 0, s_max,
+                          epsabs=0, epsrel=1e-13)[0]
+    else:
+        direct = 2 * math.pi * quad(lambda s: theory.lucy_kernel(math.hypot(s, y), H_, 3) * s,
+                                    0, s_max, epsabs=0, epsrel=1e-13)[0]
+    assert theory.planar_kernel(y, H_, dim) == pytest.approx(direct, rel=1e-10, abs=1e-15)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_kernel_transform_and_second_moment(dim):
+    """W-hat(k) of the planar kernel is the d-dimensional Fourier transform of w at |k|
+    (Hankel transform in 2d, sinc transform in 3d); it is negative in a band, which is why the
+    solver filters short wavelengths."""
+    def ft(k):
+        if dim == 2:
+            weight = lambda r: 2 * math.pi * r * j0(k * r)  # noqa: E731
+        else:
+            weight = lambda r: 4 * math.pi * r * r * np.sinc(k * r / math.pi)  # noqa: E731
+        return quad(lambda r: weight(r) * theory.lucy_kernel(r, H_, dim), 0, H_, epsabs=1e-14,
+                    epsrel=1e-12, limit=400)[0]
+    kh = np.array([0.0, 0.5, 3.0, 9.83, 10.2, 16.2])
+    got = theory.kernel_transform(kh / H_, H_, dim)
+    want = np.array([ft(k) for k in kh / H_])
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+    negative_at = {2: 16.2, 3: 10.2}[dim]
+    assert got[list(kh).index(negative_at)] < 0
+    m2 = 2 * quad(lambda y: y * y * theory.planar_kernel(y, H_, dim), 0, H_, epsrel=1e-13)[0]
+    assert theory.second_moment(H_, dim) == pytest.approx(m2, rel=1e-10)
+
+
+# --- bulk ----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("T", [0.5, 0.9, 1.1])
+def test_uniform_limit_is_the_vdw_fluid(T):
+    """rho^2 psi' = p_h, and the functional's uniform p and mu are the vdW ones (Eq. 12)."""
+    rho = np.linspace(0.01, 1.9, 40)
+    np.testing.assert_allclose(rho * rho * theory._dpsi(rho, T, 0.5, 1.0),
+                               rho * T / (1 - 0.5 * rho), rtol=1e-13)
+    np.testing.assert_allclose(theory.bulk_pressure(rho, T), vdw.pressure(rho, T), rtol=1e-12)
+    np.testing.assert_allclose(theory.bulk_chemical_potential(rho, T),
+                               vdw.chemical_potential(rho, T), rtol=1e-12, atol=1e-13)
+
+
+@pytest.mark.parametrize("dim,T", [(2, 0.8), (3, 0.7)])
+def test_bulk_ends_of_the_profile_are_maxwell_coexistence(dim, T):
+    """The reflecting box fixes only the mass: the bulk densities and mu come out of the
+    Euler-Lagrange equation, and must be vdw.coexistence's."""
+    p = theory.planar_interface(T, dim=dim)
+    co = vdw.coexistence(T)
+    assert abs(p.rho_l - co.rho_liquid) < 1e-7
+    assert abs(p.rho_g - co.rho_gas) < 1e-7
+    assert abs(p.mu - float(vdw.chemical_potential(co.rho_liquid, T))) < 1e-7
+    outer = np.abs(p.y) > 0.6 * p.L                    # both bulk regions are flat
+    step = np.where(p.y < 0, co.rho_liquid, co.rho_gas)
+    assert np.max(np.abs(p.rhobar - step)[outer]) < 1e-6
+    step[p.y == 0] = 0.5 * (co.rho_liquid + co.rho_gas)
+    w = p.box.dy * p.box.tau                            # equimolar surface at y = 0
+    assert abs(np.sum(w * (p.rho - step))) < 1e-9 * p.L
+    assert p.gamma > 0 and p.filter_energy < 1e-4 * p.gamma
+
+
+def trig_interpolant(p, f):
+    """The cosine series of grid values f on the box (DCT-I), evaluated anywhere: exact for the
+    band-limited ln rho, spectrally accurate for smooth f."""
+    N = p.y.size
+    X = dct(f, type=1) / (N - 1)
+    X[0] /= 2
+    X[-1] /= 2
+    k = np.pi * np.arange(N) / (2 * p.L)
+    return lambda y: float(np.cos(k * (y + p.L)) @ X)
+
+
+def test_profile_solves_the_euler_lagrange_equation():
+    """mu = psi(rhobar) + W_h*(rho psi') - 2a W_H*rho, with every convolution redone by
+    quadrature of planar_kernel against the profile, at points of the interface.  Without the
+    short-wavelength filter (kh_c = inf) the band kh < 12 holds the whole profile at T = 0.9,
+    so the equation holds pointwise; the filter leaves a residual ~1e-4 there."""
+    T = 0.9
+    p = theory.planar_interface(T, dim=2, kh_c=math.inf)
+    ln_rho = trig_interpolant(p, np.log(p.rho))
+    rho = lambda y: math.exp(ln_rho(y))  # noqa: E731
+    g = trig_interpolant(p, p.rho * theory._dpsi(p.rhobar, T, 0.5, 1.0))
+
+    def conv(f, rng, y):
+        return quad(lambda u: theory.planar_kernel(u, rng, 2) * f(y - u), -rng, rng,
+                    points=[0.0], epsabs=1e-12, epsrel=1e-12, limit=200)[0]
+    for j in np.searchsorted(p.y, [-12.0, -4.0, 0.0, 3.0, 10.0]):
+        y = p.y[j]
+        rb = conv(rho, H_, y)
+        assert rb == pytest.approx(p.rhobar[j], abs=1e-10)
+        E = theory._psi(rb, T, 0.5, 1.0) + conv(g, H_, y) - 2 * 2.0 * conv(rho, HH, y)
+        assert E == pytest.approx(p.mu, abs=1e-6)
+
+
+# --- gamma ---------------------------------------------------------------------------------
+
+_near_tc = {}
+
+
+def near_tc(dim, t):
+    """Interfaces near T_c, shared by the exponent and square-gradient tests: wide and smooth,
+    so a smaller band (kh < 4.5) and dy = h/4 suffice (at t = 0.02 they change gamma by 3e-7)."""
+    if (dim, t) not in _near_tc:
+        _near_tc[dim, t] = theory.planar_interface(TC * (1 - t), dim=dim, kh_c=3.0,
+                                                   kh_band=4.5, dy=H_ / 4)
+    return _near_tc[dim, t]
+
+
+def test_gamma_vanishes_at_tc_with_the_mean_field_exponent():
+    ts = np.array([0.0025, 0.005, 0.01])
+    gammas = np.array([near_tc(2, t).gamma for t in ts])
+    exponent = np.polyfit(np.log(ts), np.log(gammas), 1)[0]
+    assert exponent == pytest.approx(1.5, abs=0.01)
+    assert np.all(np.diff(gammas) > 0)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_square_gradient_limit_near_tc(dim):
+    """Near T_c the interface is many H wide and the nonlocal functional reduces to
+    int [f + K rho'^2/2], K = a m2(H) - m2(h) kT b/(1 - b rho)^2: gamma/gamma_sg -> 1 with
+    a deviation linear in t = 1 - T/T_c."""
+    dev = {}
+    for t in (0.005, 0.01):
+        sg = theory.square_gradient_tension(TC * (1 - t), H_, HH, dim)
+        dev[t] = near_tc(dim, t).gamma / sg - 1
+    assert abs(dev[0.01]) < 2e-3
+    assert dev[0.01] / dev[0.005] == pytest.approx(2.0, rel=0.15)
+
+
+def test_gamma_scales_with_the_kernel_ranges():
+    """At fixed T, F is invariant under y -> 2y, h -> 2h, H -> 2H except for the area: gamma
+    doubles.  With dy, L and the band in units of h the discrete problems are similar (exact to
+    round-off); with the same dy for both, to the grid accuracy."""
+    T = 0.9
+    g1 = theory.surface_tension(T, H_, HH, 2)
+    g2 = theory.surface_tension(T, 2 * H_, 2 * HH, 2)
+    assert g2 == pytest.approx(2 * g1, rel=1e-10)
+    g2_same_dy = theory.surface_tension(T, 2 * H_, 2 * HH, 2, dy=H_ / 8)
+    assert g2_same_dy == pytest.approx(2 * g1, rel=1e-8)
+
+
+def test_grid_and_box_convergence():
+    """The convolutions are exact multipliers on the cosine modes, so dy only enters through
+    the pointwise nonlinear terms: gamma converges spectrally in dy.  The tails decay
+    exponentially, so a larger box changes nothing."""
+    T = 0.7
+    g = {n: theory.surface_tension(T, dim=2, dy=H_ / n) for n in (8, 12, 16)}
+    assert abs(g[8] - g[16]) < 1e-9 and abs(g[12] - g[16]) < 1e-9
+    assert theory.surface_tension(T, dim=2, L=1.3 * 190.0) == pytest.approx(g[8], abs=1e-8)
+
+
+def test_short_wavelength_filter_does_not_matter_when_warm():
+    T = 0.8
+    g8 = theory.planar_interface(T, dim=2)
+    g6 = theory.planar_interface(T, dim=2, kh_c=6.0)
+    assert g6.gamma == pytest.approx(g8.gamma, rel=3e-5)
+    assert g8.filter_energy < 1e-5 * g8.gamma
+
+
+# --- Tolman length -------------------------------------------------------------------------
+
+def test_tolman_length_against_spherical_drops():
+    """delta from the planar profile against critical drops of the 3d functional: gamma_s(R)
+    from d_omega and p_l - p_g, delta(R) = (1 - gamma_s/gamma) R_s/2 -> delta + O(1/R),
+    extrapolated from R = 120 and 240.  The 'mechanical' z_e - z_s alone is far off."""
+    T = 1.0
+    p = theory.planar_interface(T, dim=3, kh_c=math.inf)  # unfiltered, as spherical_drop
+    tl = theory.tolman_length(p)
+    m2 = theory.second_moment(HH, 3)
+    co = p.coexistence
+    assert tl.smoothing_H == pytest.approx(2.0 * m2 / 4 * (co.rho_liquid ** 2 - co.rho_gas ** 2),
+                                           rel=1e-8)
+    d = {R: theory.spherical_drop(T, R, planar=p) for R in (120.0, 240.0)}
+    delta_R = {R: (1 - dr.gamma_s / p.gamma) * dr.R_s / 2 for R, dr in d.items()}
+    extrapolated = 2 * delta_R[240.0] - delta_R[120.0]
+    assert extrapolated == pytest.approx(tl.delta, abs=0.01)
+    assert abs(tl.delta) < 0.05 * HH and abs(tl.delta_mechanical - tl.delta) > 0.3 * HH
+
+
+def test_gamma_of_radius():
+    assert theory.gamma_of_radius(2.0, 0.5, 10.0, 2) == pytest.approx(2.0 * (1 - 0.05))
+    assert theory.gamma_of_radius(2.0, 0.5, 10.0, 3) == pytest.approx(2.0 * (1 - 0.10))
