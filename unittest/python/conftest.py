@@ -134,8 +134,12 @@ def pytest_configure(config):
                                        "deselect with -m 'not slow')")
 
 
-@pytest.fixture(scope="session", autouse=True)
-def _lammps_available():
+@pytest.fixture(scope="module", autouse=True)
+def _lammps_available(request):
+    """Stops the session at the first module that runs LAMMPS when there is none; modules that
+    set NEEDS_LAMMPS = False (the pure-Python analysis and theory tests) run without a build."""
+    if not getattr(request.module, "NEEDS_LAMMPS", True):
+        return
     if not LMP.exists():
         pytest.exit(f"{LMP} not found: run tools/setup.sh first", returncode=2)
     if shutil.which("mpirun") is None:

@@ -19,6 +19,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 
 from spam_analysis import fits, lammpsio, report, vdw  # noqa: E402
 
+NEEDS_LAMMPS = False    # pure Python: runs without build/lmp (conftest.py)
+
 TC, RHOC, PC = 32 / 27, 2 / 3, 8 / 27
 
 
@@ -515,3 +517,33 @@ def test_paper_table():
     assert report.deviation(4.0, 3.0) == pytest.approx(-25.0)
     plain = report.paper_table([("a", 1.0, 1.1)]).splitlines()
     assert plain[0] == "| quantity | paper | this run | deviation |" and plain[2].endswith("+10.0 % |")
+
+
+# ---- 3d forms of the drop relations
+
+def test_laplace_and_rayleigh_in_3d():
+    assert vdw.gamma_laplace(1.2, 0.2, 10.0, dim=3) == pytest.approx(5.0)
+    assert vdw.gamma_laplace(1.2, 0.2, 10.0) == pytest.approx(10.0)
+    # omega^2 = l (l - 1) (l + 2) gamma / (rho R^3) = 8 gamma / (rho R^3) for l = 2
+    tau = vdw.rayleigh_period(19.0, 1.7, 4.2, dim=3)
+    assert (2 * np.pi / tau) ** 2 == pytest.approx(8 * 4.2 / (1.7 * 19.0 ** 3), rel=1e-12)
+    assert vdw.gamma_tau(tau, 19.0, 1.7, dim=3) == pytest.approx(4.2, rel=1e-12)
+    assert vdw.rayleigh_factor(2) == 6 and vdw.rayleigh_factor(3) == 8
+
+
+def test_equimolar_radius_of_a_ball():
+    r = np.linspace(0.05, 30.0, 600)
+    rho = np.where(r < 12.0, 1.6, 0.02)
+    assert vdw.equimolar_radius(r, rho, dim=3) == pytest.approx(12.0, abs=0.05)
+    # a linear ramp from 1.6 to 0.02 over 10 <= r <= 14 has R^3 = 3 int (rho - rho_g) r^2 dr / drho
+    ramp = np.interp(r, [10.0, 14.0], [1.6, 0.02])
+    expected = np.cbrt(10.0 ** 3 + 3 * np.trapz(np.interp(r, [10.0, 14.0], [1.0, 0.0])[(r >= 10) & (r <= 14)]
+                                                 * r[(r >= 10) & (r <= 14)] ** 2, r[(r >= 10) & (r <= 14)]))
+    assert vdw.equimolar_radius(r, ramp, dim=3) == pytest.approx(expected, rel=2e-3)
+
+
+def test_liquid_density_at_pressure():
+    c = vdw.coexistence(0.6)
+    assert vdw.liquid_density(c.p_sat, 0.6) == pytest.approx(c.rho_liquid, rel=1e-10)
+    rho = vdw.liquid_density(c.p_sat + 0.44, 0.6)
+    assert vdw.pressure(rho, 0.6) == pytest.approx(c.p_sat + 0.44, rel=1e-10) and rho > c.rho_liquid

@@ -21,6 +21,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 
 from spam_analysis import theory, vdw  # noqa: E402
 
+NEEDS_LAMMPS = False    # pure Python: runs without build/lmp (conftest.py)
+
 TC = 32 / 27
 H_, HH = 5.0, 10.0
 
