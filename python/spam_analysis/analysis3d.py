@@ -41,7 +41,7 @@ def jobs(mode, add):
             **(FULL_OSC if full else {}))
     if full:
         add("3d_drop_T0.6_m6", "drop3d", "3d drop at T = 0.6, m = 6 (144 neighbours)", T=0.6, image="no",
-            **FULL_DROP, **FINE)
+            **FINE)    # the quick stage lengths: 8000 particles with twice the neighbours
     for h in sets["h"]:
         add(f"3d_rotation_h{h:g}", "rotation3d", f"3d rotation, h = {h:g}", h=h,
             **(dict(ndecay=rotation_steps(h, 5.0)) if full else {}))

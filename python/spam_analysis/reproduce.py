@@ -17,6 +17,7 @@ parameters (N = 2500 etc.) with Delta t = 0.1 (the squeeze 0.2, the rotation at 
 Environment: SPAM_LMP (path of lmp, default build/lmp of this repository).
 """
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -183,6 +184,7 @@ class Result:
     wall: float
     error: str = ""          # the first "ERROR..." line, if any
     loop_time: float = 0.0   # sum of LAMMPS loop times
+    reused: bool = False     # a finished run of the same script, variables and binary
 
     @property
     def ok(self):
@@ -206,12 +208,56 @@ def _clean_env():
             if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
 
 
+def _file_digest(path, cache={}):
+    path = Path(path).resolve()
+    if path not in cache:
+        cache[path] = hashlib.sha256(path.read_bytes()).hexdigest()
+    return cache[path]
+
+
+def fingerprint(job, v, nprocs):
+    """What a run's result depends on: the script, its -var settings, the rank count (the runs
+    are deterministic at a fixed one) and the LAMMPS binary with its library."""
+    exe = lmp_path()
+    binaries = [exe] + sorted(p for p in exe.resolve().parent.glob("liblammps.so*") if not p.is_symlink())
+    return {"script": _file_digest(job.script), "vars": {k: str(x) for k, x in sorted(v.items())},
+            "nprocs": nprocs, "binary": [_file_digest(b) for b in binaries]}
+
+
+def finished(rundir):
+    """A run that ran to its end: LAMMPS printed its total wall time, or stopped with an ERROR."""
+    screen = Path(rundir) / "screen.txt"
+    if not screen.exists():
+        return False
+    text = screen.read_text(errors="replace")
+    return "Total wall time" in text or any(ln.startswith("ERROR") for ln in text.splitlines())
+
+
+def _result_of(job, rundir, wall, rc=None, reused=False):
+    text = (rundir / "screen.txt").read_text(errors="replace")
+    err = next((ln.strip() for ln in text.splitlines() if ln.startswith("ERROR")), "")
+    loops = [float(m) for m in re.findall(r"^Loop time of (\S+)", text, re.M)]
+    return Result(job, rundir, (1 if err else 0) if rc is None else rc, wall, err, sum(loops), reused)
+
+
 def run_job(job, rundir, nprocs=1, extra_vars=None, log=print):
+    """Run one job in rundir, or reuse the finished run there if nothing it depends on changed.
+    A finished run that is out of date is kept, renamed to <rundir>.stale-<time>; only an
+    unfinished one is deleted."""
     rundir = Path(rundir)
-    if rundir.exists():
-        shutil.rmtree(rundir)
-    rundir.mkdir(parents=True)
     v = dict(job.vars, **(extra_vars or {}))
+    fp = fingerprint(job, v, nprocs)
+    stamp = rundir / "job.json"
+    if finished(rundir) and stamp.exists() and json.loads(stamp.read_text()) == fp:
+        res = _result_of(job, rundir, 0.0, reused=True)
+        log(f"  {job.tag:28s} {res.status:22s}  reused")
+        return res
+    if rundir.exists():
+        if finished(rundir):
+            rundir.rename(rundir.with_name(f"{rundir.name}.stale-{time.strftime('%Y%m%d-%H%M%S')}"))
+        else:
+            shutil.rmtree(rundir)
+    rundir.mkdir(parents=True)
     cmd = [str(lmp_path()), "-in", str(job.script), "-log", "log.lammps", "-nocite"]
     for k, x in v.items():
         cmd += ["-var", k, str(x)]
@@ -223,11 +269,10 @@ def run_job(job, rundir, nprocs=1, extra_vars=None, log=print):
         rc = subprocess.run(cmd, cwd=rundir, stdout=out, stderr=subprocess.STDOUT,
                             env=_clean_env()).returncode
     wall = time.time() - t0
-    text = (rundir / "screen.txt").read_text(errors="replace")
-    err = next((ln.strip() for ln in text.splitlines() if ln.startswith("ERROR")), "")
-    loops = [float(m) for m in re.findall(r"^Loop time of (\S+)", text, re.M)]
-    res = Result(job, rundir, rc, wall, err, sum(loops))
-    log(f"  {job.tag:28s} {res.status:22s} {wall:7.1f} s" + (f"   {err[:90]}" if err else ""))
+    if finished(rundir):
+        stamp.write_text(json.dumps(fp, indent=1) + "\n")
+    res = _result_of(job, rundir, wall, rc)
+    log(f"  {job.tag:28s} {res.status:22s} {wall:7.1f} s" + (f"   {res.error[:90]}" if res.error else ""))
     return res
 
 
@@ -556,11 +601,14 @@ def write_report(out, mode, nprocs, results, S, rows, figs, wall):
              "reports its drops follow; Fig. 10 rows compare with the paper's fit c/h² (c = 107100).", "",
              "## Figures", ""]
     lines += [f"- [{k}]({Path(p).name})" for k, p in sorted(figs.items(), key=lambda kv: int(kv[0][3:]))]
-    lines += ["", "## Runs", "", "| run | what | status | wall time (s) | LAMMPS loop time (s) | note |",
+    lines += ["", "## Runs", "", f"{sum(r.reused for r in results)} of {len(results)} runs reused (finished "
+              "earlier with the same script, variables, rank count and binary), the others computed now.", "",
+              "| run | what | status | wall time (s) | LAMMPS loop time (s) | note |",
               "|---|---|---|---|---|---|"]
     for r in results:
         note = re.sub(r"\(src/.*", "", r.error).replace("|", "/")[:110]
-        lines.append(f"| {r.job.tag} | {r.job.what} | {r.status} | {r.wall:.1f} | {r.loop_time:.1f} | {note} |")
+        wall = "reused" if r.reused else f"{r.wall:.1f}"
+        lines.append(f"| {r.job.tag} | {r.job.what} | {r.status} | {wall} | {r.loop_time:.1f} | {note} |")
     text = "\n".join(lines) + "\n"
     (out / "report.md").write_text(text)
     (out / "results.json").write_text(json.dumps(_jsonable(S), indent=1) + "\n")
@@ -636,10 +684,7 @@ def main(argv=None):
     for job in job_list:
         rundir = out / "runs" / job.tag
         if args.analyse_only:
-            text = (rundir / "screen.txt").read_text(errors="replace")
-            err = next((ln.strip() for ln in text.splitlines() if ln.startswith("ERROR")), "")
-            loops = [float(m) for m in re.findall(r"^Loop time of (\S+)", text, re.M)]
-            results.append(Result(job, rundir, 1 if err else 0, float("nan"), err, sum(loops)))
+            results.append(_result_of(job, rundir, float("nan")))
         else:
             results.append(run_job(job, rundir, args.nprocs))
     wall = None if args.analyse_only else time.time() - t0

@@ -26,14 +26,21 @@
 #include "pair_spam_vdw.h"
 #include "update.h"
 
+#include <cstring>
+
 using namespace LAMMPS_NS;
 
 namespace {
-// rho T p u, then grad v (d^2 columns) and grad T (d columns)
-constexpr int NSCALAR = 4;
-int ncols(int dimension)
+// the fields, in their default order: rho T p u, then grad v (d^2 columns, by rows) and grad T
+// (d columns)
+enum { FIELD_RHO, FIELD_TEMP, FIELD_PRESS, FIELD_U, FIELD_GRADV, FIELD_GRADT, NFIELDS };
+const char *const FIELD_NAMES[NFIELDS] = {"rho", "temp", "press", "u", "gradv", "gradT"};
+
+int field_columns(int field, int dimension)
 {
-  return NSCALAR + dimension * (dimension + 1);
+  if (field == FIELD_GRADV) return dimension * dimension;
+  if (field == FIELD_GRADT) return dimension;
+  return 1;
 }
 }    // namespace
 
@@ -42,9 +49,21 @@ int ncols(int dimension)
 ComputeSPAMAtom::ComputeSPAMAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), nmax(0), values(nullptr)
 {
-  if (narg > 3) error->all(FLERR, 3, "Unknown compute spam/atom keyword: {}", arg[3]);
+  // optional field names select and order the columns; default: all, in FIELD_NAMES order
+  for (int iarg = 3; iarg < narg; iarg++) {
+    int field = 0;
+    while (field < NFIELDS && strcmp(arg[iarg], FIELD_NAMES[field]) != 0) field++;
+    if (field == NFIELDS)
+      error->all(FLERR, iarg,
+                 "Unknown compute spam/atom field: {} (use rho, temp, press, u, gradv or gradT)",
+                 arg[iarg]);
+    fields.push_back(field);
+  }
+  if (fields.empty())
+    for (int field = 0; field < NFIELDS; field++) fields.push_back(field);
   peratom_flag = 1;
-  size_peratom_cols = ncols(domain->dimension);
+  size_peratom_cols = 0;
+  for (int field : fields) size_peratom_cols += field_columns(field, domain->dimension);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -85,11 +104,18 @@ void ComputeSPAMAtom::compute_peratom()
     double *row = values[i];
     for (int c = 0; c < size_peratom_cols; c++) row[c] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    row[0] = atom->rho[i];
-    row[1] = temperature[i];
-    row[2] = pair->pressure(i);
-    row[3] = atom->esph[i] / atom->mass[type[i]];
-    for (int c = 0; c < pair->ngradient(); c++) row[NSCALAR + c] = gradients[i][c];
+    double *out = row;
+    for (int field : fields) {
+      if (field == FIELD_RHO) *out++ = atom->rho[i];
+      else if (field == FIELD_TEMP) *out++ = temperature[i];
+      else if (field == FIELD_PRESS) *out++ = pair->pressure(i);
+      else if (field == FIELD_U) *out++ = atom->esph[i] / atom->mass[type[i]];
+      else {
+        const int dim = pair->dimension();
+        const double *g = gradients[i] + (field == FIELD_GRADV ? pair->grad_v(0, 0) : pair->grad_T(0));
+        for (int c = 0; c < field_columns(field, dim); c++) *out++ = g[c];
+      }
+    }
   }
 }
 

@@ -22,6 +22,8 @@ ComputeStyle(spam/atom,ComputeSPAMAtom);
 
 #include "compute.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class ComputeSPAMAtom : public Compute {
@@ -36,6 +38,7 @@ class ComputeSPAMAtom : public Compute {
   class PairSPAMVdw *pair;
   int nmax;
   double **values;
+  std::vector<int> fields;    // the fields of the columns, in output order
 };
 
 }    // namespace LAMMPS_NS

@@ -63,7 +63,8 @@ CASES = {
     "rk4 without spam pair": (base_with("pair_style      spam/vdw h 3.0 H 6.0", "pair_style zero 6.0")
                               .replace("pair_coeff      * * " + "eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0", "pair_coeff * *")
                               + FIX + "run 1", r"Fix spam/rk4 requires pair_style spam/vdw"),
-    "compute keyword": (BASE + "compute s all spam/atom rho\n", r"Unknown compute spam/atom keyword: rho"),
+    "compute field": (BASE + "compute s all spam/atom rho density\n",
+                      r"Unknown compute spam/atom field: density \(use rho, temp, press, u, gradv or gradT\)"),
     "negative temperature": (BASE + "set atom 17 sph/e -100.0\nrun 0",
                              r"atom 17 is unphysical at step 0: T = -\d"),
     "rho b >= 1": (base_with("b 0.5", "b 1.5") + FIX + "run 0", r"unphysical at step 0: .*rho\*b = 1\.\d+"),
