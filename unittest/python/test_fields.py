@@ -1,5 +1,6 @@
 """compute spam/atom with named fields: the columns of the fields asked for, in that order, equal
-the columns of the default output (all fields), in 2d and 3d."""
+the columns of the default output (all fields), in 2d and 3d; and the default columns are what
+they say (rho and u against the atom arrays, T against the mean temperature of fix spam/rk4)."""
 import numpy as np
 import pytest
 
@@ -21,6 +22,12 @@ def test_named_fields_are_the_default_columns_in_their_order(dim, fields):
     everything = gather(lmp, "c_all", ncols)
     wanted = [c for f in fields.split() for c in COLUMNS[dim][f]]
     some = gather(lmp, "c_some", len(wanted))
+    rho, esph = gather(lmp, "rho", 1)[:, 0], gather(lmp, "esph", 1)[:, 0]
+    mean_temp = lmp.extract_fix("int", 0, 1, 4)
     lmp.close()
+    np.testing.assert_array_equal(everything[:, 0], rho)
+    np.testing.assert_allclose(everything[:, 3], esph, rtol=1e-14)          # mass 1
+    assert everything[:, 1].mean() == pytest.approx(mean_temp, rel=1e-12)  # equal masses
+    assert np.ptp(everything[:, 1]) > 1e-4
     assert np.abs(everything[:, wanted]).min(axis=0).max() > 0.0    # not all zero
     np.testing.assert_array_equal(some, everything[:, wanted])
