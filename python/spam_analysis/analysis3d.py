@@ -58,6 +58,9 @@ def _laplace(path):
     d["T_mean"] = float(a["f_int[5]"][-1])
     if "c_rhocore" in a:
         d["rho_core"] = float(a["c_rhocore"][-1])
+    if "v_pcore" in a:    # Laplace with the mechanical pressure of the drop's core
+        d["p_core"] = float(a["v_pcore"][-1])
+        d["gamma_mech"] = vdw.gamma_laplace(d["p_core"], d["p_g"], d["R"], dim=3)
     return d
 
 
@@ -118,7 +121,7 @@ def analyse(by_tag):
     drops = [analyse_drop(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_drop")]
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
-    keys = ("T_set", "m", "T", "rho_l", "rho_core", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
+    keys = ("T_set", "m", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
             "gamma_theory", "tau", "tau_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
@@ -132,6 +135,9 @@ def analyse(by_tag):
             rows.append((f"3d: core particles' ρ_i at T = {T:g}{m} (as above)", d["rho_l_expected"], d["rho_core"], "3d"))
         rows.append((f"3d: Laplace γ at T = {T:g}{m} (mean-field planar γ, 3d kernels)",
                      d.get("gamma_theory"), d["gamma"], "3d"))
+        if "gamma_mech" in d:
+            rows.append((f"3d: Laplace γ from the core's mechanical pressure at T = {T:g}{m} (as above)",
+                         d.get("gamma_theory"), d["gamma_mech"], "3d"))
     for d in oscs:
         if "tau" not in d:
             continue
