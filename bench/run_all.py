@@ -119,28 +119,34 @@ def table(header, rows):
     return "\n".join(lines)
 
 
+PEER_HEADER = ["system", "spam/vdw force (ms)", "/ peer", "spam/rk4 step (ms)", "/ peer", "SPH peer step (ms)"]
+
+
+def peer_row(label, base, rho, reps, steps, rk4_steps):
+    """One row of the peer table: spam force evaluation, spam RK4 step and SPH peer step on the
+    particles of the script base, median of reps interleaved repetitions."""
+    cases = {"force": (lammps_instance(base + SPAM_FORCE), steps),
+             "rk4": (lammps_instance(base + SPAM_RK4), rk4_steps),
+             "peer": (lammps_instance(base + PEER.format(rho=rho)), steps)}
+    natoms = cases["peer"][0].get_natoms()
+    times = {name: [] for name in cases}
+    for _ in range(reps):
+        for name, (lmp, nsteps) in cases.items():
+            wall, pair = seconds_per_step(lmp, nsteps)
+            times[name].append(pair if name == "force" else wall)
+    med = {name: statistics.median(t) for name, t in times.items()}
+    for lmp, _ in cases.values():
+        lmp.close()
+    peer = med["peer"]
+    return [f"{label} (N = {natoms})", f"{1e3 * med['force']:.2f}", f"**{med['force'] / peer:.2f}**",
+            f"{1e3 * med['rk4']:.2f}", f"**{med['rk4'] / peer:.2f}**", f"{1e3 * peer:.2f}"]
+
+
 def bench_peer(quick):
     reps, steps = (3, 10) if quick else (9, 20)
-    rows = []
-    for label, rho in (("rho = 1", 1.0), ("liquid, rho = 1.69", 1.69)):
-        base = SYSTEM.format(rho=rho, L=50)
-        cases = {"force": (lammps_instance(base + SPAM_FORCE), steps),
-                 "rk4": (lammps_instance(base + SPAM_RK4), max(1, steps // 4)),
-                 "peer": (lammps_instance(base + PEER.format(rho=rho)), steps)}
-        natoms = cases["peer"][0].get_natoms()
-        times = {name: [] for name in cases}
-        for _ in range(reps):
-            for name, (lmp, nsteps) in cases.items():
-                wall, pair = seconds_per_step(lmp, nsteps)
-                times[name].append(pair if name == "force" else wall)
-        med = {name: statistics.median(t) for name, t in times.items()}
-        peer = med["peer"]
-        rows.append([f"{label} (N = {natoms})", f"{1e3 * med['force']:.2f}", f"**{med['force'] / peer:.2f}**",
-                     f"{1e3 * med['rk4']:.2f}", f"**{med['rk4'] / peer:.2f}**", f"{1e3 * peer:.2f}"])
-        for lmp, _ in cases.values():
-            lmp.close()
-    return table(["system", "spam/vdw force (ms)", "/ peer", "spam/rk4 step (ms)", "/ peer",
-                  "SPH peer step (ms)"], rows) + (
+    rows = [peer_row(label, SYSTEM.format(rho=rho, L=50), rho, reps, steps, max(1, steps // 4))
+            for label, rho in (("rho = 1", 1.0), ("liquid, rho = 1.69", 1.69))]
+    return table(PEER_HEADER, rows) + (
         f"\n\nserial, median of {reps} interleaved repetitions.  force: the time in pair spam/vdw "
         "(LAMMPS's Pair timer) of a fix nve step, i.e. one force evaluation without neighbour-list "
         "builds; rk4 and peer: wall time of a whole step, neighbour-list builds included (the peer "
@@ -249,33 +255,43 @@ def rk4_script(n, steps):
     return SYSTEM.format(rho=1.0, L=n) + SPAM_RK4 + THERMO + f"thermo {max(1, steps)}\nrun 0\nrun {steps}\n"
 
 
-def bench_scaling(quick):
-    sizes = (50, 100, 200) if quick else (50, 100, 200, 400, 800, 1000)
+def scaling_table(sizes, natoms_of, steps_of, script_of, what):
+    """CPU time per RK4 step and per particle-step, and peak memory, for each system size"""
     rows = []
     for n in sizes:
-        natoms = n * n
-        steps = max(3, min(20, 2_000_000 // natoms))
-        log, rss = run_lmp(rk4_script(n, steps))
+        natoms, steps = natoms_of(n), steps_of(n)
+        log, rss = run_lmp(script_of(n, steps))
         seconds = loop_seconds(log)[-1] / steps
         rows.append([f"{natoms:,}", steps, f"{1e3 * seconds:.1f}", f"{1e6 * seconds / natoms:.2f}",
                      f"{rss / 1024:.0f}", f"{rss * 1024 / natoms:.0f}"])
     return table(["N", "RK4 steps", "ms / step", "us / (particle step)", "peak RSS (MB)", "bytes / particle"],
-                 rows) + "\n\nserial, rho = 1 periodic square lattice; peak RSS of the whole lmp process"
+                 rows) + f"\n\nserial, {what}; peak RSS of the whole lmp process"
 
 
-def bench_ranks(quick):
-    n = 100 if quick else 200
-    steps = 4 if quick else 10
-    script = rk4_script(n, steps)
+def bench_scaling(quick):
+    return scaling_table((50, 100, 200) if quick else (50, 100, 200, 400, 800, 1000), lambda n: n * n,
+                         lambda n: max(3, min(20, 2_000_000 // (n * n))), rk4_script,
+                         "rho = 1 periodic square lattice")
+
+
+def ranks_table(script, steps, reps, natoms):
+    """1 and 2 MPI ranks on the same RK4 script: time per step, speed-up, and how far apart the
+    final thermo values are"""
     times, states = {}, {}
     for nprocs in (1, 2):
-        runs = [run_lmp(script, nprocs) for _ in range(1 if quick else 3)]
+        runs = [run_lmp(script, nprocs) for _ in range(reps)]
         times[nprocs] = statistics.median(loop_seconds(log)[-1] / steps for log, _ in runs)
         states[nprocs] = last_thermo(runs[0][0])
     diff = max(abs(a - b) / max(abs(a), 1e-300) for a, b in zip(states[1][1:], states[2][1:]))
     return table(["MPI ranks", "ms / RK4 step", "speed-up"],
                  [[p, f"{1e3 * t:.1f}", f"**{times[1] / t:.2f}**"] for p, t in times.items()]) + (
-        f"\n\nN = {n * n:,}; largest relative difference of pe, ke, press after {steps} steps: {diff:.1e}")
+        f"\n\nN = {natoms:,}; largest relative difference of pe, ke, press after {steps} steps: {diff:.1e}")
+
+
+def bench_ranks(quick):
+    n = 100 if quick else 200
+    steps = 4 if quick else 10
+    return ranks_table(rk4_script(n, steps), steps, 1 if quick else 3, n * n)
 
 
 def bench_threads(quick):
@@ -385,25 +401,8 @@ def system3d(n):
 
 def bench_peer3d(quick):
     reps, steps = (3, 2) if quick else (7, 4)
-    rho = 1.5
-    base = system3d(20)
-    cases = {"force": (lammps_instance(base + SPAM_FORCE), steps),
-             "rk4": (lammps_instance(base + SPAM_RK4), 1),
-             "peer": (lammps_instance(base + PEER.format(rho=rho)), steps)}
-    natoms = cases["peer"][0].get_natoms()
-    times = {name: [] for name in cases}
-    for _ in range(reps):
-        for name, (lmp, nsteps) in cases.items():
-            wall, pair = seconds_per_step(lmp, nsteps)
-            times[name].append(pair if name == "force" else wall)
-    med = {name: statistics.median(t) for name, t in times.items()}
-    for lmp, _ in cases.values():
-        lmp.close()
-    peer = med["peer"]
-    row = [f"3d, rho = {rho} (N = {natoms})", f"{1e3 * med['force']:.1f}", f"**{med['force'] / peer:.2f}**",
-           f"{1e3 * med['rk4']:.1f}", f"**{med['rk4'] / peer:.2f}**", f"{1e3 * peer:.1f}"]
-    return table(["system", "spam/vdw force (ms)", "/ peer", "spam/rk4 step (ms)", "/ peer",
-                  "SPH peer step (ms)"], [row]) + (
+    row = peer_row("3d, rho = 1.5", system3d(20), 1.5, reps, steps, 1)
+    return table(PEER_HEADER, [row]) + (
         f"\n\nserial, median of {reps} interleaved repetitions, as in the 2d peer section")
 
 
@@ -414,30 +413,12 @@ def rk4_script3d(n, steps):
 def bench_ranks3d(quick):
     n = 30 if quick else 47
     steps = 2 if quick else 3
-    script = rk4_script3d(n, steps)
-    times, states = {}, {}
-    for nprocs in (1, 2):
-        runs = [run_lmp(script, nprocs) for _ in range(1 if quick else 2)]
-        times[nprocs] = statistics.median(loop_seconds(log)[-1] / steps for log, _ in runs)
-        states[nprocs] = last_thermo(runs[0][0])
-    diff = max(abs(a - b) / max(abs(a), 1e-300) for a, b in zip(states[1][1:], states[2][1:]))
-    return table(["MPI ranks", "ms / RK4 step", "speed-up"],
-                 [[p, f"{1e3 * t:.0f}", f"**{times[1] / t:.2f}**"] for p, t in times.items()]) + (
-        f"\n\n3d, N = {n ** 3:,}; largest relative difference of pe, ke, press after {steps} steps: {diff:.1e}")
+    return ranks_table(rk4_script3d(n, steps), steps, 1 if quick else 2, n ** 3) + " (the 3d lattice)"
 
 
 def bench_scaling3d(quick):
-    sizes = (20, 30) if quick else (20, 47, 100)
-    rows = []
-    for n in sizes:
-        natoms = n ** 3
-        steps = 2 if n < 100 else 1
-        log, rss = run_lmp(rk4_script3d(n, steps))
-        seconds = loop_seconds(log)[-1] / steps
-        rows.append([f"{natoms:,}", steps, f"{seconds:.2f}", f"{1e6 * seconds / natoms:.1f}",
-                     f"{rss / 1024:.0f}", f"{rss * 1024 / natoms:.0f}"])
-    return table(["N", "RK4 steps", "s / step", "us / (particle step)", "peak RSS (MB)", "bytes / particle"],
-                 rows) + "\n\nserial, the 3d lattice above; peak RSS of the whole lmp process"
+    return scaling_table((20, 30) if quick else (20, 47, 100), lambda n: n ** 3,
+                         lambda n: 2 if n < 100 else 1, rk4_script3d, "the 3d lattice above")
 
 
 SECTIONS = {"peer": bench_peer, "rate": bench_rate, "scaling": bench_scaling, "ranks": bench_ranks,

@@ -1,5 +1,6 @@
-"""examples/{drops,oscillation,squeeze,rotation}: the quick variants against their reference
-logs log.12Dec26.<name>.g++.1 and .g++.4, and the physics the reference logs record.
+"""examples/{drops,oscillation,squeeze,rotation} and their 3d counterparts {drop3d,oscillation3d,
+rotation3d}: the quick variants against their reference logs log.DDMonYY.<name>.g++.1 and .g++.4,
+and the physics the reference logs record (the 3d physics in test_examples3d.py).
 
 A fresh serial run with the first stage shortened (-var nprep 400 ..., the later stages cut to a
 few steps) must reproduce the first 400 steps of the serial reference log to its 8 printed
@@ -17,7 +18,7 @@ import pytest
 from conftest import REPO, run_lmp, thermo_table
 
 EXAMPLES = REPO / "examples"
-NAMES = ("drops", "oscillation", "squeeze", "rotation")
+NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d")
 
 # the first stage shortened to 400 steps, the rest to a few steps
 SHORT = {
@@ -25,6 +26,9 @@ SHORT = {
     "oscillation": dict(nprep=400, nrelax=100, nave=100, nosc=10),
     "squeeze": dict(nprep=400, nrelax=0, ratio0=1.2, nhold=0, nfree=0),
     "rotation": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
+    "drop3d": dict(nprep=200, nrun=100, nave=100, image="no"),
+    "oscillation3d": dict(nprep=200, nrelax=100, nave=100, nosc=10),
+    "rotation3d": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
 }
 NOISE = ("f_int[4]", "c_shape[6]", "c_shape[8]")   # L_z, L_z/I: zero up to round-off at first
 
@@ -62,7 +66,7 @@ def test_first_stage_serial(name, tmp_path):
     cols, want = ref[0]
     got_cols, got = fresh(name, tmp_path, 1, **SHORT[name])[0]
     assert got_cols == cols
-    assert len(got) == 3                                   # steps 0, 200, 400
+    assert len(got) == 3                                   # steps 0, 200, 400 (3d drops: 0, 100, 200)
     compare(cols, got, want, lz_scale(ref, cols))
 
 
@@ -88,7 +92,8 @@ def column(block, name):
 
 
 @pytest.mark.parametrize("name,blocks", [("drops", [1]), ("oscillation", [1, 2]), ("squeeze", [1, 3]),
-                                         ("rotation", [1, 3])])
+                                         ("rotation", [1, 3]), ("drop3d", [1]), ("oscillation3d", [1, 2]),
+                                         ("rotation3d", [1, 3])])
 def test_microcanonical_stages_conserve_energy(name, blocks):
     """Stages without thermostat, walls or torque conserve the total energy (RK4 error only).
     The runs without viscosity (oscillation, stage 3) still conserve it."""
