@@ -3,6 +3,8 @@
 #   bash tools/reproduce.sh quick [--out DIR] [--np N]      # minutes
 #   bash tools/reproduce.sh full  [--out DIR] [--np N]      # the paper's parameters: 47 min, --np 2
 #   bash tools/reproduce.sh full --estimate                 # time a few hundred steps per job
+#   bash tools/reproduce.sh full --only 3d --np 2           # the 3d group (quick mode: only when asked)
+# A finished run whose script, variables, rank count and binary are unchanged is reused.
 # Builds build/lmp first if it is missing.  See doc/reproduce.md.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -3,8 +3,10 @@
     python3 -m spam_analysis.reproduce quick|full [--out DIR] [--np N] [--only GROUP,...]
     python3 -m spam_analysis.reproduce full --estimate      # time a few hundred steps per job
 
-runs the input scripts examples/{drops,oscillation,squeeze,rotation}/in.* with build/lmp (under
-mpirun when --np > 1), one job after the other, each in DIR/runs/<tag>/; reads their logs,
+runs the input scripts examples/{drops,oscillation,squeeze,rotation}/in.* (and, in full mode or
+with --only 3d, examples/{drop3d,oscillation3d,rotation3d}: module analysis3d) with build/lmp
+(under mpirun when --np > 1), one job after the other, each in DIR/runs/<tag>/ (a finished run
+whose script, variables, rank count and binary are unchanged is reused); reads their logs,
 dumps and fix ave/time files with spam_analysis.lammpsio; fits; draws DIR/fig1.png ...
 DIR/fig11.png; and writes DIR/report.md (the table "paper vs this run", the runs and their
 timings) and DIR/results.json (every number of the table, for tests).
