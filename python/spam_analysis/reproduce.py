@@ -211,10 +211,13 @@ def _clean_env():
 
 
 def _file_digest(path, cache={}):
+    """sha256 of a file, computed once per file version (path, size, mtime)"""
     path = Path(path).resolve()
-    if path not in cache:
-        cache[path] = hashlib.sha256(path.read_bytes()).hexdigest()
-    return cache[path]
+    st = path.stat()
+    key = (path, st.st_size, st.st_mtime_ns)
+    if key not in cache:
+        cache[key] = hashlib.sha256(path.read_bytes()).hexdigest()
+    return cache[key]
 
 
 def fingerprint(job, v, nprocs):
