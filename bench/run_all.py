@@ -33,8 +33,11 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))
-LMP = BUILD / "lmp"
+sys.path.insert(0, str(REPO / "python"))
+from spam_analysis import lammpsrun  # noqa: E402  (the binary, mpirun, the environment, log parsing)
+from spam_analysis.lammpsio import read_log  # noqa: E402
+
+LMP = lammpsrun.lmp_path()
 
 # a periodic square lattice at density rho in an L x L box, RK4-ready SPAM fluid; positions
 # perturbed and velocities random (both independent of the rank count) so that no sum is special
@@ -91,8 +94,7 @@ def lammps_instance(script, args=()):
 
 def pair_seconds(log):
     """Pair time (average over ranks) of the last run in a LAMMPS log's timing breakdown."""
-    rows = re.findall(r"^Pair\s*\|\s*[\d.eE+-]+\s*\|\s*([\d.eE+-]+)", log.read_text(), re.M)
-    return float(rows[-1])
+    return lammpsrun.timer_seconds(log.read_text(), "Pair")[-1]
 
 
 def seconds_per_step(lmp, steps):
@@ -229,11 +231,9 @@ def run_lmp(script, nprocs=1, args=(), workdir=None):
     """Run build/lmp in a child process; returns (log text, peak RSS in kB of the child)."""
     workdir = Path(workdir or tempfile.mkdtemp())
     (workdir / "in.bench").write_text(script)
-    cmd = [str(LMP), "-in", "in.bench", "-log", "log.lammps", "-screen", "none", *args]
-    if nprocs > 1:
-        cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "-np", str(nprocs), *cmd]
-    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
-    proc = subprocess.Popen(cmd, cwd=workdir, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    cmd = lammpsrun.lmp_command("in.bench", nprocs, ["-log", "log.lammps", "-screen", "none", *args])
+    proc = subprocess.Popen(cmd, cwd=workdir, env=lammpsrun.clean_env(), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE)
     _, status, usage = os.wait4(proc.pid, 0)
     proc.returncode = os.waitstatus_to_exitcode(status)
     if proc.returncode != 0:
@@ -241,13 +241,11 @@ def run_lmp(script, nprocs=1, args=(), workdir=None):
     return (workdir / "log.lammps").read_text(), usage.ru_maxrss
 
 
-def loop_seconds(log):
-    return [float(m) for m in re.findall(r"Loop time of ([\d.eE+-]+) on", log)]
+loop_seconds = lammpsrun.loop_seconds
 
 
 def last_thermo(log):
-    rows = [line.split() for line in log.splitlines() if re.match(r"^\s+\d+\s+-?\d", line)]
-    return [float(v) for v in rows[-1]]
+    return list(read_log(log)[-1].data[-1])
 
 
 def rk4_script(n, steps):
@@ -331,9 +329,7 @@ run             {steps}
 def bench_timestep(quick):
     """Fig. 7 on 2 cores: prepare, deform (examples/oscillation), then the free oscillation for
     t_free at several dt from the same deformed state; tau and the energy drift against dt."""
-    sys.path.insert(0, str(REPO / "python"))
     from spam_analysis.fits import fit_period_xy
-    from spam_analysis.lammpsio import read_log
 
     source = (REPO / "examples/oscillation/in.oscillation").read_text()
     marker = "run             ${nosc}"

@@ -70,7 +70,7 @@ def compressed_liquid(T, gamma, R):
 
 
 def analyse_drop(res):
-    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.vars.get("m", 12.0)),
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
          "status": res.status}
     if not res.ok:
         return d
@@ -102,8 +102,7 @@ def analyse_oscillation(res):
 
 
 def analyse_rotation(res):
-    v = res.job.vars
-    d = {"tag": res.job.tag, "h": float(v.get("h", 7.5)), "eta": float(v.get("eta", 5.0)),
+    d = {"tag": res.job.tag, "h": float(res.job.var("h")), "eta": float(res.job.var("eta")),
          "status": res.status}
     if not res.ok:
         return d

@@ -10,6 +10,10 @@ from pathlib import Path
 
 import numpy as np
 
+# printed by spam_analysis.lmprun before a `run` that continues the previous one (a long run
+# split at a checkpoint): read_log joins the two thermo blocks into one
+CONTINUED = "(lmprun: the run continues)"
+
 _NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^[-+]?(nan|inf)$", re.IGNORECASE)
 
 
@@ -41,6 +45,14 @@ class ThermoBlock(dict):
     def __repr__(self):
         return f"ThermoBlock({len(self.data)} rows, columns={self.columns})"
 
+    def extended(self, other):
+        """This block followed by other, a continuation of the same run: other's first row (its
+        set-up at the step where this block ended) is left out."""
+        rows = other.data[1:] if len(other.data) and len(self.data) and \
+            other.data[0, 0] == self.data[-1, 0] else other.data
+        loop = None if other.loop_time is None else (self.loop_time or 0.0) + other.loop_time
+        return ThermoBlock(self.columns, np.vstack([self.data, rows]), self.warnings + other.warnings, loop)
+
 
 def read_log(source):
     """All thermo blocks of a LAMMPS log (one per `run`/`minimize`) as a list of ThermoBlock.
@@ -48,11 +60,14 @@ def read_log(source):
     A block starts at a header line whose first word is "Step" and holds the following rows of
     numbers with as many fields as the header; WARNING lines inside it are kept aside; it ends
     at "Loop time of", or at the first other line that is not such a row (e.g. a run that
-    crashed, or a half-written last row)."""
+    crashed, or a half-written last row).  A block after the line CONTINUED is the rest of the
+    previous run (split by spam_analysis.lmprun) and is joined to it."""
     lines = _text(source).splitlines()
-    blocks, i = [], 0
+    blocks, i, continued = [], 0, False
     while i < len(lines):
         header = lines[i].split()
+        if lines[i].strip() == CONTINUED:
+            continued = bool(blocks)
         if not header or header[0] != "Step" or any(_NUMBER.match(t) for t in header):
             i += 1
             continue
@@ -70,7 +85,12 @@ def read_log(source):
                     loop_time = float(tokens[3])
                 break
             i += 1
-        blocks.append(ThermoBlock(header, rows, warnings, loop_time))
+        block = ThermoBlock(header, rows, warnings, loop_time)
+        if continued and blocks[-1].columns == block.columns:
+            blocks[-1] = blocks[-1].extended(block)
+        else:
+            blocks.append(block)
+        continued = False
     return blocks
 
 

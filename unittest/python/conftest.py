@@ -4,9 +4,7 @@ Tests drive LAMMPS two ways: in-process through the `lammps` Python module (fast
 arrays) and as the `lmp` binary under mpirun (for rank-count tests and error messages).
 """
 import os
-import re
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -15,6 +13,9 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "python"))    # spam_analysis, for the tests that use it
+from spam_analysis import lammpsrun  # noqa: E402  (runs lmp: binary, mpirun, environment)
+from spam_analysis.lammpsio import read_log  # noqa: E402
+
 BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))
 LMP = Path(os.environ.get("SPAM_LMP", BUILD / "lmp"))
 
@@ -94,17 +95,15 @@ def gather(lmp, name, ncols):
 def clean_env():
     """The environment without the variables Open MPI sets in this process once the lammps
     module has called MPI_Init; a child mpirun that sees them fails without a word."""
-    return {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+    return lammpsrun.clean_env()
 
 
 def run_lmp(script, tmp_path, nprocs=1, args=(), check=True):
     """Run build/lmp on `script` (text) with nprocs MPI ranks; returns the CompletedProcess."""
     infile = tmp_path / "in.test"
     infile.write_text(script)
-    cmd = [str(LMP), "-in", str(infile), "-log", str(tmp_path / "log.lammps"), *args]
-    if nprocs > 1:
-        cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "-np", str(nprocs), *cmd]
-    proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600, env=clean_env())
+    proc = lammpsrun.run_lmp(infile, tmp_path, nprocs, ["-log", tmp_path / "log.lammps", *args],
+                             capture_output=True, text=True, timeout=600)
     if check and proc.returncode != 0:
         raise AssertionError(f"lmp failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc
@@ -112,21 +111,7 @@ def run_lmp(script, tmp_path, nprocs=1, args=(), check=True):
 
 def thermo_table(logtext):
     """All thermo blocks of a LAMMPS log as a list of (columns, 2d array)."""
-    blocks = []
-    lines = logtext.splitlines()
-    i = 0
-    while i < len(lines):
-        if re.match(r"^\s*Step\s", lines[i]):
-            cols = lines[i].split()
-            rows = []
-            i += 1
-            while i < len(lines) and re.match(r"^\s*-?\d", lines[i]) and len(lines[i].split()) == len(cols):
-                rows.append([float(t) for t in lines[i].split()])
-                i += 1
-            blocks.append((cols, np.array(rows)))
-        else:
-            i += 1
-    return blocks
+    return [(block.columns, block.data) for block in read_log(logtext)]
 
 
 def pytest_configure(config):

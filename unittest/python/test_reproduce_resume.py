@@ -1,39 +1,49 @@
 """The reproduction driver reuses finished runs: a run is redone only when its input script, its
-variables, its rank count or the lmp binary changed, or when it did not finish; a finished run
-that is out of date is kept (renamed .stale-<time>), never deleted.  A stand-in for lmp (a shell
-script that counts its calls) keeps this test free of LAMMPS."""
-import os
+variables, its rank count, its checkpoint interval or the lmp binary changed, or when it did not
+finish; a finished run that is out of date is kept (renamed .stale-<time>), never deleted; an
+unfinished one with a checkpoint is resumed in its folder.  Jobs run several at a time, from
+the job description in OUT/jobs.json, with their progress from their logs.  A stand-in for
+spam_analysis.lmprun (a shell script that logs its calls) keeps this test free of LAMMPS."""
+import json
 import stat
 
 import pytest
 
 NEEDS_LAMMPS = False    # pure Python (conftest.py)
 
+FAKE = """#!/bin/sh
+echo "start $(basename $PWD)" >> ../calls
+sleep "${FAKE_SLEEP:-0}"
+echo "end $(basename $PWD)" >> ../calls
+echo 'Total wall time: 0:00:00'
+"""
+
 
 @pytest.fixture
 def driver(tmp_path, monkeypatch):
-    from spam_analysis import reproduce
+    from spam_analysis import reproduce, running
     fake = tmp_path / "bin" / "lmp"
     fake.parent.mkdir()
-    fake.write_text("#!/bin/sh\necho run >> ../calls\necho 'Total wall time: 0:00:00'\n")
+    fake.write_text(FAKE)
     fake.chmod(fake.stat().st_mode | stat.S_IEXEC)
-    monkeypatch.setenv("SPAM_LMP", str(fake))
-    job = reproduce.Job("drops_test", "drops", {"T": "0.6"})
+    monkeypatch.setenv("SPAM_LMP", str(fake))                   # the binary of the fingerprint
+    monkeypatch.setattr(running, "job_command", lambda job, nprocs, steps: [str(fake)])
+    job = reproduce.Job("drops_test", "drops", {"T": "0.6"}, steps=1000)
     runs = tmp_path / "runs"
     runs.mkdir()
 
-    def run(**v):
-        j = reproduce.Job(job.tag, job.example, dict(job.vars, **v))
-        return reproduce.run_job(j, runs / job.tag, log=lambda *_: None)
+    def run(checkpoint_steps=0, **v):
+        return reproduce.run_job(reproduce.with_vars(job, **v), runs / job.tag,
+                                 checkpoint_steps=checkpoint_steps, log=lambda *_: None)
 
     def calls():
         path = runs / "calls"
-        return len(path.read_text().splitlines()) if path.exists() else 0
-    return run, calls, runs, fake
+        return path.read_text().split("\n")[:-1] if path.exists() else []
+    return run, lambda: len([c for c in calls() if c.startswith("start")]), runs, fake, calls
 
 
 def test_a_finished_run_is_reused(driver):
-    run, calls, runs, _ = driver
+    run, calls, runs, _, _ = driver
     first = run()
     assert first.ok and not first.reused and calls() == 1
     second = run()
@@ -42,7 +52,7 @@ def test_a_finished_run_is_reused(driver):
 
 
 def test_changed_variables_rerun_and_keep_the_old_run(driver):
-    run, calls, runs, _ = driver
+    run, calls, runs, _, _ = driver
     run()
     again = run(T="0.7")
     assert not again.reused and calls() == 2
@@ -50,17 +60,83 @@ def test_changed_variables_rerun_and_keep_the_old_run(driver):
     assert len(stale) == 1 and (runs / stale[0] / "screen.txt").exists()
 
 
-def test_a_changed_binary_reruns(driver):
-    run, calls, _, fake = driver
+def test_a_changed_binary_or_checkpoint_interval_reruns(driver):
+    run, calls, _, fake, _ = driver
     run()
     fake.write_text(fake.read_text() + "# rebuilt\n")
     assert not run().reused and calls() == 2
+    assert not run(checkpoint_steps=500).reused and calls() == 3
 
 
 def test_an_unfinished_run_is_redone(driver):
-    run, calls, runs, _ = driver
+    run, calls, runs, _, _ = driver
     run()
     screen = runs / "drops_test" / "screen.txt"
     screen.write_text("Step Temp\n 100 0.6\n")          # killed mid-run: no total wall time
     assert not run().reused and calls() == 2
     assert not [p for p in runs.iterdir() if ".stale-" in p.name]
+
+
+def test_an_unfinished_run_with_a_checkpoint_is_resumed_in_its_folder(driver):
+    run, calls, runs, _, _ = driver
+    run()
+    folder = runs / "drops_test"
+    (folder / "screen.txt").write_text("Step Temp\n 100 0.6\n")
+    (folder / "checkpoint.json").write_text(json.dumps({"step": 400}))
+    (folder / "drops.dump").write_text("partial\n")
+    res = run()
+    assert res.resumed_from == 400 and not res.reused and calls() == 2
+    assert (folder / "drops.dump").read_text() == "partial\n"       # the folder was kept
+    assert (folder / "screen.txt").read_text().startswith("Step Temp\n 100 0.6\n")   # appended to
+
+
+def test_a_checkpoint_of_another_fingerprint_is_not_resumed(driver):
+    run, calls, runs, _, _ = driver
+    run()
+    folder = runs / "drops_test"
+    (folder / "screen.txt").write_text("Step Temp\n 100 0.6\n")
+    (folder / "checkpoint.json").write_text(json.dumps({"step": 400}))
+    res = run(T="0.7")
+    assert res.resumed_from is None and calls() == 2 and not (folder / "checkpoint.json").exists()
+
+
+def test_jobs_run_at_the_same_time(driver, monkeypatch):
+    from spam_analysis import reproduce
+    _, _, runs, _, calls = driver
+    monkeypatch.setenv("FAKE_SLEEP", "0.5")
+    jobs = [reproduce.Job(f"job{i}", "drops", {"T": "0.6"}) for i in range(3)]
+    results = reproduce.run_jobs([(j, runs / j.tag) for j in jobs], njobs=2, log=lambda *_: None)
+    assert [r.job.tag for r in results] == ["job0", "job1", "job2"] and all(r.ok for r in results)
+    order = [c.split()[0] for c in calls()]
+    assert order[:2] == ["start", "start"] and order.count("start") == 3
+
+
+def test_the_job_description_round_trips(tmp_path):
+    from spam_analysis import reproduce
+    plan = reproduce.Plan("quick", reproduce.selected("quick"), nprocs=2, checkpoint_steps=500)
+    plan.write(tmp_path)
+    again = reproduce.Plan.read(tmp_path)
+    assert again == plan and again.jobs[0].script == plan.jobs[0].script
+    assert {j.group for j in plan.jobs} == {"drops", "oscillation", "squeeze", "rotation"}
+    assert {j.group for j in reproduce.selected("full")} >= {"3d"}
+
+
+def test_default_jobs_fill_the_cores(monkeypatch):
+    from spam_analysis import running
+    monkeypatch.setattr(running.os, "sched_getaffinity", lambda pid: {0, 1})
+    assert [running.default_jobs(n) for n in (1, 2, 4)] == [2, 1, 1]
+
+
+def test_progress_from_the_log(tmp_path, monkeypatch):
+    """The percentage counts the steps of every thermo block (a stage restarts at step 0 after
+    reset_timestep); the ETA comes from the rate since the process started."""
+    from spam_analysis import reproduce, running
+    clock = iter([100.0, 110.0])
+    monkeypatch.setattr(running.time, "time", lambda: next(clock))
+    r = running.Running.__new__(running.Running)
+    r.job, r.dir, r.first = reproduce.Job("x", "drops", steps=1000), tmp_path, None
+    log = tmp_path / "log.lammps"
+    log.write_text("Step Temp\n0 1\n200 1\nLoop time of 1 on 1 procs for 200 steps\nStep Temp\n0 1\n100 1\n")
+    assert r.progress() == "x 30% ETA ?"
+    log.write_text(log.read_text() + "300 1\n")
+    assert r.progress() == "x 50% ETA 0:25"          # 200 steps in 10 s, 500 to go

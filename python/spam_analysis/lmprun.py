@@ -1,0 +1,384 @@
+"""Runs a LAMMPS input script so that, killed, it goes on from near where it stopped:
+
+    [mpirun -np N] python3 -m spam_analysis.lmprun SCRIPT [--var NAME VALUE]... [--log FILE]
+                                                   [--checkpoint-steps K]
+
+The script runs command by command through the `lammps` Python module, in the current folder,
+as `lmp -in SCRIPT -var ...` would run it.  At the end of each `run` command that another one
+follows, and every K steps of a run longer than K steps, it writes a checkpoint: a restart file
+(atoms, box, pair coefficients, fix spam/rk4's state), the text of every command so far with
+its variables substituted (the journal: `$(...)` values computed between stages, such as the
+squeeze's piston positions, are kept as they were), and the sizes of the log and dump files.
+Started again in the same folder, it resumes from the last checkpoint: read_restart, the
+journal replayed without what the restart file holds (box, atoms, runs, atom changes, static
+groups) and without fixes, computes and dumps removed since, the log and dumps truncated to
+their checkpoint sizes and appended to, then the rest of the script.
+
+Why a resumed run equals an uninterrupted one, bit for bit at a fixed rank count: a run longer
+than K steps is split into `run ... start S0 stop S1` segments at the multiples of K (rounded up
+to the thermo interval) whether or not it is ever interrupted, and checkpoints are written only
+between run commands, where LAMMPS's set-up (neighbour lists, atom sorting) starts afresh
+anyway; a resumed run goes through the same set-ups at the same steps.  Splitting changes the
+round-off of a run against an unsplit one, so K also enters the reproduction driver's
+fingerprint; runs of at most K steps are executed exactly as written.  `fix ave/time` (and
+the other ave/* fixes) keep their sums outside the restart file, so no checkpoint is written
+while one of them has begun to average (a run is then resumed from an earlier checkpoint), nor
+while a fix that this module does not know to be stateless exists.  read_log joins the thermo
+blocks of a split run (the CONTINUED line between them).
+
+Not supported (the script then runs without checkpoints): include, jump, label, next, loop,
+clear, and commands this module does not know.  Commands inside `if` are replayed as `if`.
+"""
+import argparse
+import fcntl
+import json
+import os
+import sys
+import time
+import traceback
+from pathlib import Path
+
+from .lammpsio import CONTINUED
+
+CHECKPOINT = "checkpoint.json"
+LOCK = ".lmprun.lock"
+
+# what the restart file holds: the box and the atoms (these commands fail or add atoms after
+# read_restart) and the effect of commands that change atoms or the step
+SYSTEM = {"units", "dimension", "atom_style", "atom_modify", "boundary", "create_box", "read_data",
+          "newton", "processors"}
+ATOM_CHANGES = {"create_atoms", "delete_atoms", "set", "velocity", "displace_atoms", "reset_timestep",
+                "reset_atoms", "change_box", "read_dump", "run", "minimize"}
+OUTPUT = {"print", "write_dump", "write_restart", "write_data", "write_coeff", "info", "shell", "echo"}
+# replayed: what a later command may use
+SETTINGS = {"variable", "compute", "fix", "dump", "dump_modify", "fix_modify", "compute_modify", "unfix",
+            "uncompute", "undump", "thermo", "thermo_style", "thermo_modify", "pair_style", "pair_coeff",
+            "pair_modify", "mass", "neighbor", "neigh_modify", "comm_modify", "timestep", "region",
+            "lattice", "if", "group", "run_style", "special_bonds"}
+KNOWN = SYSTEM | ATOM_CHANGES | OUTPUT | SETTINGS
+# fixes whose state is in the restart file or that have none
+STATELESS_FIXES = {"spam/rk4", "viscous", "addtorque", "addforce", "setforce", "aveforce", "wall/reflect",
+                   "enforce2d", "nve", "momentum", "recenter", "gravity"}
+# fixes that sum over windows of steps, not kept in the restart file
+AVERAGING_FIXES = {"ave/time", "ave/chunk", "ave/histo", "ave/atom", "ave/correlate"}
+DEFINE = {"fix": "fix", "compute": "compute", "dump": "dump"}
+REMOVE = {"unfix": "fix", "uncompute": "compute", "undump": "dump"}
+MODIFY = {"fix_modify": "fix", "compute_modify": "compute", "dump_modify": "dump"}
+
+
+# --- the script ----------------------------------------------------------------------------------
+
+def strip_comment(line):
+    """line without its # comment (a # inside quotes is text)"""
+    quote, i = None, 0
+    while i < len(line):
+        for q in ('"""', '"', "'"):
+            if line.startswith(q, i) and quote in (None, q):
+                quote = None if quote == q else q
+                i += len(q) - 1
+                break
+        else:
+            if line[i] == "#" and quote is None:
+                return line[:i]
+        i += 1
+    return line
+
+
+def commands(text):
+    """The commands of an input script as LAMMPS reads them: lines ending in & joined to the
+    next, triple-quoted text kept whole, comments and blank lines left out."""
+    out, pending = [], ""
+    for line in text.splitlines():
+        pending += line
+        if pending.count('"""') % 2:
+            pending += "\n"
+            continue
+        if pending.rstrip().endswith("&"):
+            pending = pending.rstrip()[:-1] + " "
+            continue
+        cmd = strip_comment(pending).strip()
+        pending = ""
+        if cmd:
+            out.append(cmd)
+    return out
+
+
+def unsupported(cmds):
+    """The commands that keep a script from being checkpointed (a set of names)."""
+    return {c.split()[0] for c in cmds} - KNOWN
+
+
+def dead_definitions(journal):
+    """Indices of journal commands about fixes, computes and dumps that no longer exist (defined,
+    then removed or redefined): their definitions, modifications and removals."""
+    dead, current = set(), {}
+    for k, cmd in enumerate(journal):
+        words = cmd.split()
+        kind = DEFINE.get(words[0]) or REMOVE.get(words[0]) or MODIFY.get(words[0])
+        if not kind or len(words) < 2:
+            continue
+        key = (kind, words[1])
+        if words[0] in MODIFY:
+            current.setdefault(key, []).append(k)
+            continue
+        dead.update(current.pop(key, []))
+        if words[0] in REMOVE:
+            dead.add(k)
+        else:
+            current[key] = [k]
+    return dead
+
+
+def replay(journal, step):
+    """The journal's commands that rebuild, after read_restart at step, what the restart file
+    does not hold; live dumps append to their files, from the step after."""
+    dead = dead_definitions(journal)
+    out = []
+    for k, cmd in enumerate(journal):
+        words = cmd.split()
+        if k in dead or words[0] in SYSTEM | ATOM_CHANGES | OUTPUT or words[0].startswith("thermo"):
+            continue
+        if words[0] == "group" and "dynamic" not in words[2:3]:
+            continue                      # static membership is in the restart file
+        out.append(cmd)
+        if words[0] == "dump" and "*" not in words[5]:
+            out.append(f"dump_modify {words[1]} append yes delay {step + 1}")
+    return out + thermo_settings(journal)
+
+
+def thermo_settings(journal):
+    """The journal's commands that make the thermo output as it is now: the last thermo, the
+    last thermo_style and the thermo_modify after it.  Replayed last: an earlier thermo_style
+    may name a fix that has been replaced since under the same ID."""
+    names = [cmd.split()[0] for cmd in journal]
+    style = max((k for k, name in enumerate(names) if name == "thermo_style"), default=-1)
+    every = max((k for k, name in enumerate(names) if name == "thermo"), default=-1)
+    return [cmd for k, (cmd, name) in enumerate(zip(journal, names))
+            if k == every or (k >= style and name in ("thermo_style", "thermo_modify"))]
+
+
+def first_window(step, nevery, nrepeat, nfreq, start=0):
+    """First step that a fix ave/* created at step samples (FixAveTime::nextvalid)."""
+    nvalid = (step // nfreq) * nfreq + nfreq
+    while nvalid < start:
+        nvalid += nfreq
+    if nvalid - nfreq == step and nrepeat == 1:
+        return step
+    nvalid -= (nrepeat - 1) * nevery
+    return nvalid + nfreq if nvalid < step else nvalid
+
+
+def fix_blocks_from(words, step):
+    """The first step at which a new fix (its command's words) holds state that a restart
+    file would lose: never (None) for a stateless one, its first sample for ave/*, now for
+    any other."""
+    style = words[3]
+    if style in STATELESS_FIXES:
+        return None
+    if style in AVERAGING_FIXES:
+        start = int(words[words.index("start") + 1]) if "start" in words else 0
+        return first_window(step, int(words[4]), int(words[5]), int(words[6]), start)
+    return step
+
+
+def segment_ends(start, stop, every):
+    """The steps at which a run from start to stop stops: the multiples of every in between
+    and stop."""
+    if every <= 0:
+        return [stop]
+    return list(range((start // every + 1) * every, stop, every)) + [stop]
+
+
+# --- running ---------------------------------------------------------------------------------
+
+class Runner:
+    """One script in the current folder, resumed from its checkpoint if there is one."""
+
+    def __init__(self, script, variables, logfile="log.lammps", every=0):
+        self.cmds = commands(Path(script).read_text())
+        self.vars, self.logfile, self.every = variables, logfile, every
+        self.can_checkpoint = every >= 0 and not unsupported(self.cmds)
+        self.journal, self.blocking, self.restarts = [], {}, 0
+        self.lmp = self.rank = None
+
+    # the state a checkpoint records, and the checkpoint itself
+
+    def files(self):
+        """The files a resumed run appends to: the log and the live dumps' files."""
+        live = [c.split() for k, c in enumerate(self.journal) if k not in dead_definitions(self.journal)]
+        return [self.logfile] + [w[5] for w in live if w[0] == "dump" and "*" not in w[5]]
+
+    def checkpoint(self, command, run=None):
+        """Write a checkpoint before script command number `command` (run: the start and stop
+        of the run it continues), if no fix holds state that a restart file would lose."""
+        step = self.step()
+        if not self.can_checkpoint or any(s is not None and s <= step for s in self.blocking.values()):
+            return
+        restart = f"checkpoint.{self.restarts % 2}.restart"
+        self.lmp.command(f"write_restart {restart}")
+        self.lmp.flush_buffers()
+        self.restarts += 1
+        if self.rank == 0:
+            state = {"command": command, "run": run, "step": step, "restart": restart,
+                     "journal": self.journal, "blocking": self.blocking, "restarts": self.restarts,
+                     "sizes": {f: os.path.getsize(f) for f in self.files() if os.path.exists(f)}}
+            Path(CHECKPOINT + ".tmp").write_text(json.dumps(state, indent=1) + "\n")
+            os.replace(CHECKPOINT + ".tmp", CHECKPOINT)
+
+    def step(self):
+        return int(self.lmp.extract_global("ntimestep"))
+
+    # LAMMPS
+
+    def open(self, log):
+        from lammps import lammps
+        args = ["-log", log, "-nocite"]
+        for name, value in self.vars:
+            args += ["-var", name, value]
+        self.lmp = lammps(cmdargs=args)
+        self.rank = self.lmp.extract_setting("world_rank")
+
+    def resume(self, state):
+        """Back to the checkpoint: files truncated, restart read, journal replayed."""
+        if self.rank == 0:
+            for name, size in state["sizes"].items():
+                if os.path.getsize(name) > size:
+                    os.truncate(name, size)
+        self.lmp.command(f"read_restart {state['restart']}")
+        for cmd in replay(state["journal"], state["step"]):
+            self.lmp.command(cmd)
+        self.lmp.command(f"log {self.logfile} append")
+        self.journal, self.blocking = state["journal"], state["blocking"]
+        self.restarts = state["restarts"]
+        if self.rank == 0:
+            print(f"lmprun: resumed from the checkpoint at step {state['step']}", flush=True)
+
+    def execute(self, first=0, run=None):
+        """The script from command number first (run: the run in progress there)."""
+        last_run = max((k for k, c in enumerate(self.cmds) if c.split()[0] == "run"), default=-1)
+        for k in range(first, len(self.cmds)):
+            text = self.lmp.expand(self.cmds[k])
+            words = text.split()
+            if words[0] == "run":
+                self.run(k, words, run)
+                run = None
+                if k < last_run:
+                    self.checkpoint(k + 1)
+                continue
+            self.lmp.command(self.cmds[k])
+            self.note(text)
+
+    def note(self, text):
+        """Keep an executed command in the journal; follow the fixes that block checkpoints."""
+        self.journal.append(text)
+        words = text.split()
+        if words[0] in ("fix", "unfix"):
+            self.blocking.pop(words[1], None)
+        if words[0] == "fix":
+            self.blocking[words[1]] = fix_blocks_from(words, self.step())
+
+    def thermo_every(self):
+        every = next((w[1] for w in map(str.split, reversed(self.journal)) if w[0] == "thermo"), "0")
+        return int(every) if every.isdigit() else 0
+
+    def run(self, k, words, run=None):
+        """Script command k, `run N`: in segments of self.every steps (rounded up to the thermo
+        interval) if it is longer, with a checkpoint after each; run: the start and stop of
+        this run when it is resumed."""
+        if run is None and (len(words) != 2 or int(words[1]) <= self.every or self.every <= 0):
+            self.lmp.command("thermo_modify flush yes")    # the driver shows the progress
+            self.lmp.command(" ".join(words))
+            return
+        start, stop = run or (self.step(), self.step() + int(words[1]))
+        unit = self.thermo_every()
+        every = -(-self.every // unit) * unit if unit else self.every
+        for end in segment_ends(self.step(), stop, every):
+            if self.step() > start:
+                self.lmp.command(f'print "{CONTINUED}"')
+            self.lmp.command("thermo_modify flush yes")
+            self.lmp.command(f"run {end - self.step()} start {start} stop {stop}")
+            if end < stop:
+                self.checkpoint(k, [start, stop])
+
+    def main(self):
+        """Run or resume; returns the exit status."""
+        if env_rank() == 0 and not lock():
+            print("ERROR: lmprun: another lmprun is running in this folder", flush=True)
+            return 1
+        state = usable_checkpoint()
+        self.open("none" if state else self.logfile)
+        try:
+            if state:
+                self.resume(state)
+                self.execute(state["command"], state["run"])
+            else:
+                self.execute()
+        except Exception as error:   # LAMMPS has printed its ERROR line
+            self.lmp.flush_buffers()
+            if type(error).__module__ != "lammps.core":
+                traceback.print_exc()
+            sys.stdout.flush()
+            if type(error).__name__ == "MPIAbortException":
+                os._exit(1)           # an error on one rank: mpirun stops the others
+            self.lmp.finalize()
+            return 1
+        self.lmp.finalize()
+        if self.rank == 0:
+            for name in Path(".").glob("checkpoint.*"):
+                name.unlink()
+        return 0
+
+
+def usable_checkpoint():
+    """The last checkpoint, if its restart file and the files it appends to are there."""
+    if not Path(CHECKPOINT).exists():
+        return None
+    state = json.loads(Path(CHECKPOINT).read_text())
+    if Path(state["restart"]).exists() and all(
+            os.path.exists(f) and os.path.getsize(f) >= size for f, size in state["sizes"].items()):
+        return state
+    print("lmprun: the checkpoint does not match the files here: starting again", flush=True)
+    return None
+
+
+def env_rank():
+    """This process's MPI rank, from the launcher's environment (before MPI is initialised)."""
+    for name in ("OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "SLURM_PROCID"):
+        if name in os.environ:
+            return int(os.environ[name])
+    return 0
+
+
+_lock = None
+
+
+def lock(wait=30.0):
+    """An exclusive lock on this folder for the life of the process (released when it dies),
+    waited for a while: the ranks of an mpirun that was killed take a moment to die."""
+    global _lock
+    _lock = open(LOCK, "w")
+    deadline = time.time() + wait
+    while True:
+        try:
+            fcntl.flock(_lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return True
+        except OSError:
+            if time.time() > deadline:
+                return False
+            time.sleep(0.2)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m spam_analysis.lmprun", description=__doc__.splitlines()[0])
+    ap.add_argument("script")
+    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
+    ap.add_argument("--log", default="log.lammps")
+    ap.add_argument("--checkpoint-steps", type=int, default=0,
+                    help="split runs longer than this into segments with a checkpoint after each "
+                         "(0: checkpoints only between run commands; -1: none)")
+    args = ap.parse_args(argv)
+    return Runner(args.script, [tuple(v) for v in args.var], args.log, args.checkpoint_steps).main()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

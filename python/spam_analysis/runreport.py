@@ -1,0 +1,199 @@
+"""The report of a reproduction: Figs. 1-11 drawn from the analysed runs, the rows of the table
+"paper vs this run", DIR/report.md (the table, the figures, the runs: reused, resumed or
+computed, with their timings) and DIR/results.json (the numbers of the table, for tests)."""
+import json
+import math
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .fits import fit_inverse_square
+from .report import PAPER, paper_table, row
+
+
+def draw_figures(out, a, log=print):
+    """Figs. 1-11 of the Analysis a as PNG files in out; returns {"fig1": path, ...}."""
+    drops, osc, squeeze, rot, n_h = a.drops, a.osc, a.squeeze, a.rot, a.n_h
+    from . import figures
+    figs = {}
+    # Fig. 1: the paper's temperatures where available
+    want = [0.2, 0.6, 0.87, 1.05]
+    panels, labels = [], []
+    for T in want:
+        cand = [d for d in drops if d["T_set"] == T and d["H"] == 10 and d["L"] != 50]
+        dd = min(cand, key=lambda d: d["state"] == "stopped", default=None)
+        if dd and "snapshot" in dd:
+            x, y, rho, step = dd["snapshot"]
+            panels.append((x, y, rho))
+            lab = f"T = {T:g}: {dd['state']}" + (f" ({dd['variant']})" if dd["variant"] else "")
+            if dd["state"] == "stopped":
+                lab += f" (step {step})"
+            labels.append(lab)
+    if panels:
+        figs["fig1"] = figures.fig1_drop_snapshots(out / "fig1.png", panels, labels, color_label="ρ")
+    d91 = next((d for d in drops if d["T_set"] == 0.91 and "profile" in d), None)
+    if d91:
+        p = d91["profile"]
+        figs["fig2"] = figures.fig2_temperature_profile(out / "fig2.png", p["r"], p["T"], d91["T_mean"])
+        figs["fig3"] = figures.fig3_density_profile(out / "fig3.png", p["r"], p["rho"], d91["R"])
+        figs["fig4"] = figures.fig4_pressure_profile(out / "fig4.png", p["r"], p["p"], d91.get("p_sat"))
+    good = [d for d in drops if d["state"] == "circular drop" and "rho_l" in d and d["H"] == 10
+            and not d["variant"]]
+    if osc.get("rho_l") is not None:
+        good_osc = {"T": osc["T"], "rho_l": osc["rho_l"], "rho_g": osc["rho_g"], "gamma": osc["gamma"]}
+    else:
+        good_osc = None
+    pts = sorted(good + ([good_osc] if good_osc else []), key=lambda d: d["T"])
+    if pts:
+        figs["fig5"] = figures.fig5_phase_diagram(out / "fig5.png", [d["T"] for d in pts],
+                                                  [d["rho_l"] for d in pts], [d["rho_g"] for d in pts])
+        figs["fig6"] = figures.fig6_surface_tension(out / "fig6.png", [d["T"] for d in pts],
+                                                    [d["gamma"] for d in pts],
+                                                    paper=([0.54], [PAPER["sec4_gamma"]["value"]]))
+    if "fit" in osc:
+        figs["fig7"] = figures.fig7_oscillation(out / "fig7.png", osc["t"], osc["x"], osc["y"],
+                                                osc["fit"].fit_x, osc["fit"].fit_y)
+    if squeeze.get("snapshots"):
+        sn = squeeze["snapshots"]
+        pick = np.unique(np.linspace(0, len(sn) - 1, min(8, len(sn))).round().astype(int))
+        dt = squeeze["dt"]
+        figs["fig8"] = figures.fig8_snapshot_sequence(out / "fig8.png",
+                                                      [sn[i][:3] for i in pick],
+                                                      [round(sn[i][3] * dt, 1) for i in pick])
+    okrot = [d for d in rot if "fit" in d]
+    n_scan = {d["N"]: (d["t"], d["L"]) for d in okrot if d["h"] == 15 and d["eta"] == 5}
+    if n_scan:
+        figs["fig9"] = figures.fig9_decay_vs_N(out / "fig9.png", dict(sorted(n_scan.items())),
+                                               {d["N"]: d["fit"] for d in okrot if d["h"] == 15 and d["eta"] == 5})
+    h_scan = sorted((d for d in okrot if d["N"] == n_h and d["eta"] == 5), key=lambda d: d["h"])
+    if h_scan:
+        figs["fig10"] = figures.fig10_decay_vs_h(out / "fig10.png", {d["h"]: (d["t"], d["L"]) for d in h_scan},
+                                                 {d["h"]: d["fit"] for d in h_scan})
+    if len(h_scan) >= 2:
+        pw = fit_inverse_square([d["h"] for d in h_scan], [d["tau"] for d in h_scan])
+        figs["fig11"] = figures.fig11_tau_vs_h(out / "fig11.png", [d["h"] for d in h_scan],
+                                               [d["tau"] for d in h_scan], c=pw.c,
+                                               tau_err=[d["tau_err"] for d in h_scan],
+                                               paper_c=PAPER["fig11_c"]["value"])
+    log(f"figures: {', '.join(sorted(figs, key=lambda k: int(k[3:])))}")
+    return figs
+
+
+
+
+def table_rows(a):
+    """The rows of the table "paper vs this run" from the Analysis a."""
+    drops, osc, squeeze, rot, S, n_h = a.drops, a.osc, a.squeeze, a.rot, a.summary, a.n_h
+    R = []
+    for d in sorted((d for d in drops if d["H"] == 10 and d["L"] != 50), key=lambda d: d["T_set"]):
+        if d["T_set"] in PAPER["fig1_T"]["value"]:
+            local = f" ({d['variant']})" if d["variant"] else ""
+            R.append((f"Fig. 1: drop at T = {d['T_set']:g}{local}", "stable circular drop", d["state"], "Fig. 1"))
+    for d in drops:
+        if d["L"] == 50 and d["H"] == 10:
+            R.append((f"Fig. 1 set-up: periodic L = 50, T = {d['T_set']:g}", "stable circular drop",
+                      d["state"], "Sec. III"))
+    for d in drops:
+        if d["H"] == 5:
+            run = ("stopped: " + re.sub(r"\(src/.*", "", d["error"]).replace("ERROR: ", "")[:70]
+                   if d["error"] else f"runs; gamma = {d.get('gamma', float('nan')):.3g} ({d['state']})")
+            R.append((f"H = h, T = {d['T_set']:g}" + (" (microcanonical)" if d["tag"].endswith("0.3") else ""),
+                      PAPER["fig1_Hh"]["value"], run, "Sec. III"))
+    for d in sorted(drops, key=lambda d: d["T_set"]):
+        if d["H"] == 10 and d["L"] != 50 and "rho_l" in d and "maxwell_rho_l" in d:
+            local = f", {d['variant']}" if d["variant"] else ""
+            R.append((f"Fig. 5: ρ_l at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_l"], d["rho_l"], "Fig. 5"))
+            R.append((f"Fig. 5: ρ_g at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_g"], d["rho_g"], "Fig. 5"))
+    for d in sorted(drops, key=lambda d: d["T_set"]):
+        if d["H"] == 10 and d["L"] != 50 and "gamma" in d and d["state"] == "circular drop":
+            local = f" ({d['variant']})" if d["variant"] else ""
+            R.append((f"Fig. 6: γ at T = {d['T']:.3f}{local}", None, d["gamma"], "Fig. 6"))
+    if "rho_l" in osc:
+        R += [row("sec4_T", osc["T"], "Sec. IV: drop-centre T"),
+              row("sec4_rho_l", osc["rho_l"], "Sec. IV: ρ_l"),
+              row("sec4_R", osc["R"], "Sec. IV: equimolar R"),
+              row("sec4_R_mass", osc["R"], "Sec. IV: R from the mass"),
+              row("sec4_p_g", osc["p_g"], "Sec. IV: p_g"),
+              row("sec4_dp", osc["p_l"] - osc["p_g"], "Sec. IV: p_l − p_g"),
+              row("sec4_gamma", osc["gamma"], "Sec. IV: γ (Laplace)")]
+    if "tau" in osc:
+        R += [row("fig7_tau", osc["tau"], "Fig. 7: period τ"),
+              row("fig7_gamma_tau", osc["gamma_tau"], "Fig. 7: γ_τ, Eq. (19)")]
+    if "aspect_release" in squeeze:
+        R.append(row("fig8_aspect", squeeze["aspect_release"], "Fig. 8: aspect ratio at release"))
+    base = [d for d in rot if "tau" in d and d["h"] == 15 and d["eta"] == 5]
+    for d in sorted(base, key=lambda d: d["N"]):
+        R.append(row("appendix_tau_h15", d["tau"], f"Fig. 9: τ at h = 15, N = {d['N']}"))
+    for d in sorted((d for d in rot if "tau" in d and d["N"] == n_h and d["eta"] == 5 and d["h"] != 15),
+                    key=lambda d: d["h"]):
+        R.append((f"Fig. 10: τ at h = {d['h']:g}, N = {n_h}", PAPER["fig11_c"]["value"] / d["h"] ** 2,
+                  d["tau"], "Fig. 11 (c/h²)"))
+    if "rotation_fit" in S:
+        R.append(row("appendix_c", S["rotation_fit"]["c"], f"Fig. 11: c of τ = c/h² (N = {n_h})"))
+        R.append(row("appendix_exponent", S["rotation_fit"]["exponent"], "Fig. 11: free exponent n of τ ∝ h^−n"))
+    if "rotation_eta_ratio" in S:
+        R.append(row("appendix_eta_ratio", S["rotation_eta_ratio"], "Appendix: τ(η = 2.5)/τ(η = 5)"))
+    return R + a.rows3d
+
+
+def jsonable(x):
+    if isinstance(x, dict):
+        return {k: jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, (np.floating, float)):
+        return None if not math.isfinite(float(x)) else float(x)
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, np.bool_):
+        return bool(x)
+    return x
+
+
+
+
+def runs_section(results):
+    """The runs: reused, resumed from a checkpoint or computed now, with their timings."""
+    reused = sum(r.reused for r in results)
+    resumed = sum(r.resumed_from is not None for r in results)
+    lines = ["## Runs", "", f"{reused} of {len(results)} runs reused (finished earlier with the same script, "
+             "variables, rank count, checkpoint interval and binary), "
+             f"{resumed} resumed from a checkpoint of an interrupted run, the others computed now.", "",
+             "| run | what | status | wall time (s) | LAMMPS loop time (s) | note |", "|---|---|---|---|---|---|"]
+    for r in results:
+        note = re.sub(r"\(src/.*", "", r.error).replace("|", "/")[:110]
+        wall = "reused" if r.reused else "—" if math.isnan(r.wall) else f"{r.wall:.1f}"
+        if r.resumed_from is not None:
+            wall += f" (resumed at step {r.resumed_from})"
+        lines.append(f"| {r.job.tag} | {r.job.what} | {r.status} | {wall} | {r.loop_time:.1f} | {note} |")
+    return lines
+
+
+def write_report(out, mode, nprocs, results, wall, log=print):
+    """Analyse results, draw the figures, write out/report.md and out/results.json; returns
+    (the report's text, the figures)."""
+    from .analysis import analyse
+    a = analyse(results, mode)
+    figs = draw_figures(out, a, log) if any(not r.job.tag.startswith("3d_") for r in results) else {}
+    lines = [f"# Nugent & Posch (2000) reproduced: {mode} mode", "",
+             f"{time.strftime('%Y-%m-%d %H:%M')}, "
+             + (f"{len(results)} LAMMPS runs on {nprocs} MPI rank(s), {wall:.0f} s wall time in total.  "
+                if wall is not None else f"{len(results)} earlier LAMMPS runs re-analysed (--analyse-only).  ")
+             + ("Quick mode: the paper's set-ups with N = 625 (drops) and N = 400 (rotation) "
+                "particles of rescaled mass, and short runs; see doc/reproduce.md for why its "
+                "numbers differ from the paper's." if mode == "quick" else
+                "Tiny mode: 100 particles and a few hundred steps per run, for tests; the numbers mean "
+                "nothing." if mode == "tiny" else "Full mode: the paper's parameters."),
+             "", "## Paper vs this run", "", paper_table(table_rows(a)),
+             "Deviations are (this run − paper)/paper.  Fig. 5 rows compare with the vdW coexistence "
+             "curve (Maxwell construction) at the measured drop-centre temperature, which is what the paper "
+             "reports its drops follow; Fig. 10 rows compare with the paper's fit c/h² (c = 107100).", "",
+             "## Figures", ""]
+    lines += [f"- [{k}]({Path(p).name})" for k, p in sorted(figs.items(), key=lambda kv: int(kv[0][3:]))]
+    lines += [""] + runs_section(results)
+    text = "\n".join(lines) + "\n"
+    (out / "report.md").write_text(text)
+    (out / "results.json").write_text(json.dumps(jsonable(a.summary), indent=1) + "\n")
+    return text, figs
