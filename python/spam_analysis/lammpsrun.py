@@ -75,10 +75,10 @@ def lmprun_command(script, variables, nprocs=1, checkpoint_steps=0, log="log.lam
     return mpirun(nprocs) + cmd
 
 
-def lmprun_env():
-    """clean_env() with this package and the `lammps` module of lmp_path() importable."""
+def lmprun_env(**extra):
+    """clean_env(**extra) with this package and the `lammps` module of lmp_path() importable."""
     path = [str(REPO / "python"), str(python_dir())] + [p for p in [os.environ.get("PYTHONPATH")] if p]
-    return clean_env(PYTHONPATH=os.pathsep.join(path))
+    return clean_env(PYTHONPATH=os.pathsep.join(path), **extra)
 
 
 # --- what the output says --------------------------------------------------------------------

@@ -4,15 +4,18 @@
                                                    [--checkpoint-steps K]
 
 The script runs command by command through the `lammps` Python module, in the current folder,
-as `lmp -in SCRIPT -var ...` would run it.  At the end of each `run` command that another one
-follows, and every K steps of a run longer than K steps, it writes a checkpoint: a restart file
+as `lmp -in SCRIPT -var ...` would run it.  Before each `run` command but the first (after the
+commands between two runs), and every K steps of a run longer than K steps, it writes a
+checkpoint: a restart file
 (atoms, box, pair coefficients, fix spam/rk4's state), the text of every command so far with
 its variables substituted (the journal: `$(...)` values computed between stages, such as the
 squeeze's piston positions, are kept as they were), and the sizes of the log and dump files.
 Started again in the same folder, it resumes from the last checkpoint: read_restart, the
 journal replayed without what the restart file holds (box, atoms, runs, atom changes, static
 groups) and without fixes, computes and dumps removed since, the log and dumps truncated to
-their checkpoint sizes and appended to, then the rest of the script.
+their checkpoint sizes and appended to, then the rest of the script.  (A checkpoint right
+after a run would not do: a `$(c_...)` between two runs needs computes that only a run makes
+current, and after read_restart none has run.)
 
 Why a resumed run equals an uninterrupted one, bit for bit at a fixed rank count: a run longer
 than K steps is split into `run ... start S0 stop S1` segments at the multiples of K (rounded up
@@ -28,11 +31,15 @@ blocks of a split run (the CONTINUED line between them).
 
 Not supported (the script then runs without checkpoints): include, jump, label, next, loop,
 clear, and commands this module does not know.  Commands inside `if` are replayed as `if`.
+
+For tests, SPAM_KILL_AFTER_CHECKPOINT=n kills this process's group (SIGKILL: with the driver
+and its other jobs, as a Ctrl-C or a power cut would) right after its n-th checkpoint.
 """
 import argparse
 import fcntl
 import json
 import os
+import signal
 import sys
 import time
 import traceback
@@ -48,7 +55,7 @@ LOCK = ".lmprun.lock"
 SYSTEM = {"units", "dimension", "atom_style", "atom_modify", "boundary", "create_box", "read_data",
           "newton", "processors"}
 ATOM_CHANGES = {"create_atoms", "delete_atoms", "set", "velocity", "displace_atoms", "reset_timestep",
-                "reset_atoms", "change_box", "read_dump", "run", "minimize"}
+                "reset_atoms", "read_dump", "run", "minimize"}
 OUTPUT = {"print", "write_dump", "write_restart", "write_data", "write_coeff", "info", "shell", "echo"}
 # replayed: what a later command may use
 SETTINGS = {"variable", "compute", "fix", "dump", "dump_modify", "fix_modify", "compute_modify", "unfix",
@@ -129,9 +136,10 @@ def dead_definitions(journal):
     return dead
 
 
-def replay(journal, step):
+def replay(journal, step, dumped=()):
     """The journal's commands that rebuild, after read_restart at step, what the restart file
-    does not hold; live dumps append to their files, from the step after."""
+    does not hold.  Live dumps append to their files; those in dumped, which wrote their
+    snapshot of this step at the end of the run before, from the step after."""
     dead = dead_definitions(journal)
     out = []
     for k, cmd in enumerate(journal):
@@ -142,8 +150,14 @@ def replay(journal, step):
             continue                      # static membership is in the restart file
         out.append(cmd)
         if words[0] == "dump" and "*" not in words[5]:
-            out.append(f"dump_modify {words[1]} append yes delay {step + 1}")
+            out.append(f"dump_modify {words[1]} append yes" + (f" delay {step + 1}" if words[1] in dumped else ""))
     return out + thermo_settings(journal)
+
+
+def live_dumps(journal):
+    """The words of the dump commands of the dumps that still exist."""
+    dead = dead_definitions(journal)
+    return [c.split() for k, c in enumerate(journal) if k not in dead and c.startswith("dump ")]
 
 
 def thermo_settings(journal):
@@ -155,6 +169,28 @@ def thermo_settings(journal):
     every = max((k for k, name in enumerate(names) if name == "thermo"), default=-1)
     return [cmd for k, (cmd, name) in enumerate(zip(journal, names))
             if k == every or (k >= style and name in ("thermo_style", "thermo_modify"))]
+
+
+def box_margin(journal, periodic):
+    """The change_box command that gives a box read from a restart file the shrink-wrap margin
+    of the box that create_box made ("" if the box is periodic; None if unknown: a box not made
+    by create_box from a block region).  LAMMPS sets the margin (1e-4 of the box) from the box
+    at create_box, but from the file's box at read_restart; another margin puts the atoms into
+    other neighbour bins, and the sums in another order.  The box is made periodic while its
+    size is set (each size sets the margin from the box, which a shrink-wrapped boundary has
+    just widened), then shrink-wrapped again."""
+    dims = [d for d, p in zip("xyz", periodic) if not p]
+    if not dims:
+        return ""
+    create = next((c.split() for c in journal if c.startswith("create_box ")), None)
+    region = create and next((c.split() for c in journal if c.split()[:3] == ["region", create[2], "block"]), None)
+    boundary = next((c for c in journal if c.startswith("boundary ")), None)
+    if not region or not boundary:
+        return None
+    units = region[region.index("units") + 1] if "units" in region else "lattice"
+    bounds = dict(zip("xyz", zip(region[3:9:2], region[4:9:2])))
+    sizes = " ".join(f"{d} final {' '.join(bounds[d])}" for d in dims)
+    return f"change_box all boundary p p p {sizes} {boundary} units {units}"
 
 
 def first_window(step, nevery, nrepeat, nfreq, start=0):
@@ -198,21 +234,22 @@ class Runner:
         self.cmds = commands(Path(script).read_text())
         self.vars, self.logfile, self.every = variables, logfile, every
         self.can_checkpoint = every >= 0 and not unsupported(self.cmds)
-        self.journal, self.blocking, self.restarts = [], {}, 0
+        self.journal, self.blocking, self.restarts, self.written = [], {}, 0, 0
+        self.dumped, self.dumped_at = set(), None     # the dumps at the end of the last run, its step
         self.lmp = self.rank = None
 
     # the state a checkpoint records, and the checkpoint itself
 
     def files(self):
         """The files a resumed run appends to: the log and the live dumps' files."""
-        live = [c.split() for k, c in enumerate(self.journal) if k not in dead_definitions(self.journal)]
-        return [self.logfile] + [w[5] for w in live if w[0] == "dump" and "*" not in w[5]]
+        return [self.logfile] + [w[5] for w in live_dumps(self.journal) if "*" not in w[5]]
 
     def checkpoint(self, command, run=None):
         """Write a checkpoint before script command number `command` (run: the start and stop
         of the run it continues), if no fix holds state that a restart file would lose."""
         step = self.step()
-        if not self.can_checkpoint or any(s is not None and s <= step for s in self.blocking.values()):
+        if not self.can_checkpoint or any(s is not None and s <= step for s in self.blocking.values()) \
+                or box_margin(self.journal, self.periodic()) is None:
             return
         restart = f"checkpoint.{self.restarts % 2}.restart"
         self.lmp.command(f"write_restart {restart}")
@@ -221,12 +258,19 @@ class Runner:
         if self.rank == 0:
             state = {"command": command, "run": run, "step": step, "restart": restart,
                      "journal": self.journal, "blocking": self.blocking, "restarts": self.restarts,
+                     "dumped": sorted(self.dumped) if self.dumped_at == step else [],
                      "sizes": {f: os.path.getsize(f) for f in self.files() if os.path.exists(f)}}
             Path(CHECKPOINT + ".tmp").write_text(json.dumps(state, indent=1) + "\n")
             os.replace(CHECKPOINT + ".tmp", CHECKPOINT)
+            self.written += 1
+            if self.written == int(os.environ.get("SPAM_KILL_AFTER_CHECKPOINT", 0)):
+                os.killpg(os.getpgrp(), signal.SIGKILL)    # for tests: as if killed right here
 
     def step(self):
         return int(self.lmp.extract_global("ntimestep"))
+
+    def periodic(self):
+        return self.lmp.extract_box()[5]
 
     # LAMMPS
 
@@ -245,33 +289,38 @@ class Runner:
                 if os.path.getsize(name) > size:
                     os.truncate(name, size)
         self.lmp.command(f"read_restart {state['restart']}")
-        for cmd in replay(state["journal"], state["step"]):
+        margin = box_margin(state["journal"], self.periodic())
+        for cmd in replay(state["journal"], state["step"], state["dumped"]) + [margin]:
             self.lmp.command(cmd)
         self.lmp.command(f"log {self.logfile} append")
         self.journal, self.blocking = state["journal"], state["blocking"]
-        self.restarts = state["restarts"]
+        self.restarts, self.dumped, self.dumped_at = state["restarts"], set(state["dumped"]), state["step"]
         if self.rank == 0:
             print(f"lmprun: resumed from the checkpoint at step {state['step']}", flush=True)
 
     def execute(self, first=0, run=None):
-        """The script from command number first (run: the run in progress there)."""
-        last_run = max((k for k, c in enumerate(self.cmds) if c.split()[0] == "run"), default=-1)
+        """The script from command number first (run: the run in progress there).  A
+        checkpoint before each run command but the first: after the commands between two
+        runs, whose `$(...)` may need computes that only a run makes current."""
+        first_run = next((k for k, c in enumerate(self.cmds) if c.split()[0] == "run"), None)
         for k in range(first, len(self.cmds)):
             text = self.lmp.expand(self.cmds[k])
             words = text.split()
-            if words[0] == "run":
-                self.run(k, words, run)
-                run = None
-                if k < last_run:
-                    self.checkpoint(k + 1)
+            if words[0] != "run":
+                self.lmp.command(self.cmds[k])
+                self.note(text)
                 continue
-            self.lmp.command(self.cmds[k])
-            self.note(text)
+            if first_run < k and first < k:       # (not again where it resumed)
+                self.checkpoint(k)
+            self.run(k, words, run)
+            run = None
 
     def note(self, text):
         """Keep an executed command in the journal; follow the fixes that block checkpoints."""
         self.journal.append(text)
         words = text.split()
+        if words[0] in ("dump", "undump"):
+            self.dumped.discard(words[1])
         if words[0] in ("fix", "unfix"):
             self.blocking.pop(words[1], None)
         if words[0] == "fix":
@@ -286,8 +335,7 @@ class Runner:
         interval) if it is longer, with a checkpoint after each; run: the start and stop of
         this run when it is resumed."""
         if run is None and (len(words) != 2 or int(words[1]) <= self.every or self.every <= 0):
-            self.lmp.command("thermo_modify flush yes")    # the driver shows the progress
-            self.lmp.command(" ".join(words))
+            self.lammps_run(" ".join(words))
             return
         start, stop = run or (self.step(), self.step() + int(words[1]))
         unit = self.thermo_every()
@@ -295,10 +343,15 @@ class Runner:
         for end in segment_ends(self.step(), stop, every):
             if self.step() > start:
                 self.lmp.command(f'print "{CONTINUED}"')
-            self.lmp.command("thermo_modify flush yes")
-            self.lmp.command(f"run {end - self.step()} start {start} stop {stop}")
+            self.lammps_run(f"run {end - self.step()} start {start} stop {stop}")
             if end < stop:
                 self.checkpoint(k, [start, stop])
+
+    def lammps_run(self, command):
+        """A run command, its thermo output flushed (the driver shows the progress)."""
+        self.lmp.command("thermo_modify flush yes")
+        self.lmp.command(command)
+        self.dumped, self.dumped_at = {w[1] for w in live_dumps(self.journal)}, self.step()
 
     def main(self):
         """Run or resume; returns the exit status."""

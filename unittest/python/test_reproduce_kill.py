@@ -1,0 +1,110 @@
+"""Killed and started again, a reproduction gives the same results as one run without a break.
+
+- Each job of the tiny mode (the five example scripts with 100 particles and a few hundred
+  steps, checkpoints every 100 steps) is killed after a checkpoint, resumed, killed again in
+  another stage (the squeeze also in the middle of its squeeze and in its release, after the
+  piston positions were computed), and finished: its thermo output, dumps and fix ave/time
+  files equal those of an uninterrupted run, bit for bit.
+- The driver, `reproduce tiny --jobs 2`, is killed twice with its whole process group (as a
+  Ctrl-C or a power cut would), once right after a checkpoint of one of its jobs and once at a
+  random moment (so that the jobs lose the steps since their checkpoints), and started a third
+  time: its results.json equals that of an uninterrupted `--jobs 1` run; it says which runs it
+  reused and which it resumed.
+"""
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from spam_analysis import jobs, lammpsrun
+from spam_analysis.lammpsio import read_log
+
+KILLS = (2, 2, 9)     # the n-th checkpoint of each attempt after which it is killed (9: the squeeze in its release)
+
+
+def lmprun(job, folder, kill_after=None):
+    env = lammpsrun.lmprun_env()
+    if kill_after:
+        env["SPAM_KILL_AFTER_CHECKPOINT"] = str(kill_after)
+    folder.mkdir(exist_ok=True)
+    with open(folder / "screen.txt", "a") as screen:
+        return subprocess.run(lammpsrun.lmprun_command(job.script, job.vars, 1, 100), cwd=folder, env=env,
+                              stdout=screen, stderr=subprocess.STDOUT, start_new_session=True,
+                              timeout=300).returncode
+
+
+def assert_same_outputs(a, b):
+    """The same files with the same contents; the logs with the same thermo output."""
+    names = {p.name for p in a.iterdir()} - {"screen.txt", ".lmprun.lock"}
+    assert names == {p.name for p in b.iterdir()} - {"screen.txt", ".lmprun.lock"}
+    for name in names - {"log.lammps"}:
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+    blocks = [read_log(folder / "log.lammps") for folder in (a, b)]
+    assert [x.columns for x in blocks[0]] == [x.columns for x in blocks[1]]
+    for x, y in zip(*blocks):
+        np.testing.assert_array_equal(x.data, y.data)
+
+
+@pytest.mark.parametrize("job", jobs.jobs("tiny"), ids=lambda j: j.tag)
+def test_a_job_resumed_twice_equals_one_run_through(job, tmp_path):
+    assert lmprun(job, tmp_path / "whole") == 0
+    codes = []
+    for n in KILLS:
+        codes.append(lmprun(job, tmp_path / "killed", n))
+        if codes[-1] == 0:
+            break
+    else:
+        codes.append(lmprun(job, tmp_path / "killed"))
+    assert codes[:2] == [-signal.SIGKILL] * 2 and codes[-1] == 0, codes
+    screen = (tmp_path / "killed" / "screen.txt").read_text()
+    assert screen.count("lmprun: resumed from the checkpoint at step") == len(codes) - 1
+    assert_same_outputs(tmp_path / "whole", tmp_path / "killed")
+
+
+def reproduce(out, *args, env=None):
+    """`reproduce tiny` in its own process group, with its output in out.txt."""
+    stdout = open(f"{out}.txt", "a")
+    return subprocess.Popen([sys.executable, "-m", "spam_analysis.reproduce", "tiny", "--out", str(out), *args],
+                            env=env or lammpsrun.lmprun_env(), stdout=stdout, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+
+
+def kill_after_a_new_checkpoint(proc, runs, delay):
+    """SIGKILL to proc's process group delay seconds after a job of it wrote a checkpoint."""
+    start = time.time()
+    while not any(p.stat().st_mtime > start for p in runs.glob("*/checkpoint.json")):
+        assert proc.poll() is None, "the reproduction ended before it could be killed"
+        time.sleep(0.05)
+    time.sleep(delay)
+    os.killpg(proc.pid, signal.SIGKILL)
+    return proc.wait()
+
+
+def test_a_reproduction_killed_twice_gives_the_same_results(tmp_path):
+    seed = random.randrange(10 ** 6)
+    rng = random.Random(seed)
+    whole = reproduce(tmp_path / "whole", "--jobs", "1")
+    assert whole.wait(timeout=600) == 0, (tmp_path / "whole.txt").read_text()[-3000:]
+
+    out = tmp_path / "killed"
+    first = reproduce(out, "--jobs", "2", env=lammpsrun.lmprun_env(SPAM_KILL_AFTER_CHECKPOINT=str(rng.randint(2, 5))))
+    assert first.wait(timeout=600) == -signal.SIGKILL, f"seed {seed}"
+    second = reproduce(out, "--jobs", "2")
+    (out / "runs").mkdir(exist_ok=True)
+    assert kill_after_a_new_checkpoint(second, out / "runs", rng.uniform(0.0, 0.5)) == -signal.SIGKILL
+    third = reproduce(out, "--jobs", "2")
+    assert third.wait(timeout=600) == 0, (tmp_path / "killed.txt").read_text()[-3000:]
+
+    log = (tmp_path / "killed.txt").read_text()
+    last = log[log.rindex("reproduce tiny:"):]
+    summary = dict(line.split(": ", 1) for line in last.splitlines()[-3:])
+    assert summary["resumed"] != "-", f"seed {seed}: {last[-2000:]}"
+    assert json.loads((out / "results.json").read_text()) == \
+        json.loads((tmp_path / "whole" / "results.json").read_text()), f"seed {seed}"
+    assert not list((out / "runs").glob("*/checkpoint*")), "checkpoints are removed when a run ends"
