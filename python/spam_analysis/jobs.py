@@ -96,7 +96,7 @@ FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
 
 # Tiny mode: 100 particles (the squeeze 196: fewer do not survive the pistons), a few hundred
 # steps per job
-TINY = {"drops": dict(N=100, nprep=300, nrun=500, nave=100, ndump=100),
+TINY = {"drops": dict(N=100, nprep=300, nrun=700, nave=300, ndump=100),
         "oscillation": dict(N=100, nprep=200, nrelax=200, nave=100, nosc=400),
         "squeeze": dict(N=196, nprep=200, nrelax=100, vwall=0.25, nhold=40, nfree=300, nsnap=100),
         "rotation": dict(N=100, nprep=200, nsettle=100, nspin=100, ndecay=500, nevery=10)}

@@ -262,6 +262,7 @@ class Runner:
                      "sizes": {f: os.path.getsize(f) for f in self.files() if os.path.exists(f)}}
             Path(CHECKPOINT + ".tmp").write_text(json.dumps(state, indent=1) + "\n")
             os.replace(CHECKPOINT + ".tmp", CHECKPOINT)
+            print(f"lmprun: checkpoint at step {step}", flush=True)
             self.written += 1
             if self.written == int(os.environ.get("SPAM_KILL_AFTER_CHECKPOINT", 0)):
                 os.killpg(os.getpgrp(), signal.SIGKILL)    # for tests: as if killed right here

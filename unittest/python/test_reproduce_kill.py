@@ -67,6 +67,17 @@ def test_a_job_resumed_twice_equals_one_run_through(job, tmp_path):
     assert_same_outputs(tmp_path / "whole", tmp_path / "killed")
 
 
+def test_no_checkpoint_while_fix_ave_time_averages(tmp_path):
+    """The tiny drop averages over its last 300 steps (fix ave/time from step 710 to 1000):
+    checkpoints every 200 steps (100 rounded up to the thermo interval) and before its second
+    run, none in that window."""
+    job = jobs.jobs("tiny")[0]
+    assert lmprun(job, tmp_path) == 0
+    screen = (tmp_path / "screen.txt").read_text()
+    steps = [int(line.split()[-1]) for line in screen.splitlines() if line.startswith("lmprun: checkpoint at step")]
+    assert steps == [200, 300, 400, 600]
+
+
 def reproduce(out, *args, env=None):
     """`reproduce tiny` in its own process group, with its output in out.txt."""
     stdout = open(f"{out}.txt", "a")
