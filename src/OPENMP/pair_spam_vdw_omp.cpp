@@ -61,6 +61,7 @@ PairSPAMVdwOMP::~PairSPAMVdwOMP()
 
 void PairSPAMVdwOMP::compute(int eflag, int vflag)
 {
+  if (setup_check) check_run_setup();
   ev_init(eflag, vflag);
   grow_arrays();
 

@@ -62,8 +62,9 @@ ComputeSPAMAtom::ComputeSPAMAtom(LAMMPS *lmp, int narg, char **arg) :
   if (fields.empty())
     for (int field = 0; field < NFIELDS; field++) fields.push_back(field);
   peratom_flag = 1;
-  size_peratom_cols = 0;
-  for (int field : fields) size_peratom_cols += field_columns(field, domain->dimension);
+  ncolumns = 0;
+  for (int field : fields) ncolumns += field_columns(field, domain->dimension);
+  size_peratom_cols = (ncolumns == 1) ? 0 : ncolumns;    // one column: a per-atom vector
 }
 
 /* ---------------------------------------------------------------------- */
@@ -90,8 +91,9 @@ void ComputeSPAMAtom::compute_peratom()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(values);
-    memory->create(values, nmax, size_peratom_cols, "spam/atom:values");
+    memory->create(values, nmax, ncolumns, "spam/atom:values");
     array_atom = values;
+    vector_atom = values[0];    // rows of one column are contiguous
   }
 
   const double *temperature = pair->temperature_array();
@@ -102,8 +104,8 @@ void ComputeSPAMAtom::compute_peratom()
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
     double *row = values[i];
-    for (int c = 0; c < size_peratom_cols; c++) row[c] = 0.0;
-    if (!(mask[i] & groupbit)) continue;
+    for (int c = 0; c < ncolumns; c++) row[c] = 0.0;
+    if (!(mask[i] & groupbit) || !pair->fluid_type(type[i])) continue;
     double *out = row;
     for (int field : fields) {
       if (field == FIELD_RHO) *out++ = atom->rho[i];
@@ -123,5 +125,5 @@ void ComputeSPAMAtom::compute_peratom()
 
 double ComputeSPAMAtom::memory_usage()
 {
-  return (double) nmax * size_peratom_cols * sizeof(double);
+  return (double) nmax * ncolumns * sizeof(double);
 }

@@ -37,6 +37,7 @@ class ComputeSPAMAtom : public Compute {
  private:
   class PairSPAMVdw *pair;
   int nmax;
+  int ncolumns;               // of all fields
   double **values;
   std::vector<int> fields;    // the fields of the columns, in output order
 };

@@ -23,6 +23,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "input.h"
 #include "integrate.h"
 #include "kspace.h"
 #include "memory.h"
@@ -30,6 +31,7 @@
 #include "neighbor.h"
 #include "pair_spam_vdw.h"
 #include "update.h"
+#include "variable.h"
 
 #include <cmath>
 #include <cstring>
@@ -47,6 +49,15 @@ const char *const STAGE_FIX_STYLES[] = {
 
 // the global vector, f_ID[1] ... f_ID[7]; L_x and L_y were appended for 3d
 enum { VEC_KINETIC, VEC_INTERNAL, VEC_TOTAL, VEC_LZ, VEC_TEMP, VEC_LX, VEC_LY, NVECTOR };
+
+// a value of the thermostat keyword: a number or an equal-style variable v_name
+bool is_value(const char *word)
+{
+  return utils::strmatch(word, "^v_") || utils::is_double(word);
+}
+
+constexpr bigint TIMESTEP_CHECK = 10;    // steps between checks of the stable time step
+constexpr double NO_LIMIT = 1.0e300;
 
 bool is_stage_fix(const Fix *fix, LAMMPS *lmp)
 {
@@ -76,8 +87,9 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
 
   temp_init = -1.0;
   temp_applied = 0;
+  timestep_warned = 0;
   thermostat = 0;
-  temp_target = temp_damp = 0.0;
+  temp_damp = start_value = stop_value = 0.0;
   nmax = 0;
 
   int iarg = 3;
@@ -89,20 +101,58 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, iarg + 1, "Fix spam/rk4 temp must be >= 0, got {}", temp_init);
       iarg += 2;
     } else if (strcmp(arg[iarg], "thermostat") == 0) {
-      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix spam/rk4 thermostat", error);
-      temp_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      temp_damp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (temp_target < 0.0)
-        error->all(FLERR, iarg + 1, "Fix spam/rk4 thermostat Ttarget must be >= 0, got {}",
-                   temp_target);
-      if (temp_damp <= 0.0)
-        error->all(FLERR, iarg + 2, "Fix spam/rk4 thermostat Tdamp must be > 0, got {}",
-                   temp_damp);
-      thermostat = 1;
-      iarg += 3;
+      iarg += parse_thermostat(narg, arg, iarg, "Fix spam/rk4");
     } else
       error->all(FLERR, iarg, "Unknown fix spam/rk4 keyword: {}", arg[iarg]);
   }
+}
+
+/* ----------------------------------------------------------------------
+   thermostat Tstart [Tstop] Tdamp at arg[iarg]: returns the words used
+------------------------------------------------------------------------- */
+
+int FixSPAMRK4::parse_thermostat(int narg, char **arg, int iarg, const char *command)
+{
+  int nvalues = 0;
+  while (iarg + 1 + nvalues < narg && is_value(arg[iarg + 1 + nvalues])) nvalues++;
+  if (nvalues < 2 || nvalues > 3)
+    error->all(FLERR, "{} thermostat needs Tstart [Tstop] Tdamp (2 or 3 values), got {}", command,
+               nvalues);
+  parse_target(arg[iarg + 1], temp_start, iarg + 1, command);
+  parse_target(arg[iarg + nvalues - 1], temp_stop, iarg + nvalues - 1, command);
+  temp_damp = utils::numeric(FLERR, arg[iarg + nvalues], false, lmp);
+  if (temp_damp <= 0.0)
+    error->all(FLERR, "{} thermostat Tdamp must be > 0, got {}", command, temp_damp);
+  thermostat = 1;
+  return 1 + nvalues;
+}
+
+void FixSPAMRK4::parse_target(const char *text, Target &target, int /*iarg*/, const char *command)
+{
+  target = Target();
+  if (utils::strmatch(text, "^v_")) {
+    target.variable = text + 2;
+    return;
+  }
+  target.value = utils::numeric(FLERR, text, false, lmp);
+  if (target.value < 0.0)
+    error->all(FLERR, "{} thermostat temperature must be >= 0, got {}", command, target.value);
+}
+
+/* ----------------------------------------------------------------------
+   fix_modify ID thermostat Tstart [Tstop] Tdamp | thermostat off
+------------------------------------------------------------------------- */
+
+int FixSPAMRK4::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "thermostat") != 0) return 0;
+  if (narg >= 2 && strcmp(arg[1], "off") == 0) {
+    thermostat = 0;
+    return 2;
+  }
+  const int used = parse_thermostat(narg, arg, 0, "Fix_modify spam/rk4");
+  if (update->whichflag) init();    // called from a run's python or between runs: resolve names
+  return used;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -160,6 +210,15 @@ void FixSPAMRK4::init()
                  ifix->id, ifix->style);
     stage_fixes.push_back(ifix);
   }
+
+  for (Target *target : {&temp_start, &temp_stop}) {
+    if (!thermostat || target->variable.empty()) continue;
+    target->ivariable = input->variable->find(target->variable.c_str());
+    if (target->ivariable < 0)
+      error->all(FLERR, "Fix spam/rk4 thermostat: variable {} does not exist", target->variable);
+    if (!input->variable->equalstyle(target->ivariable))
+      error->all(FLERR, "Fix spam/rk4 thermostat: variable {} is not equal-style", target->variable);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -171,11 +230,7 @@ void FixSPAMRK4::setup_pre_force(int /*vflag*/)
 {
   if (temp_init < 0.0 || temp_applied) return;
   pair->compute_densities();
-  double *esph = atom->esph;
-  const int *mask = atom->mask;
-  const int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) esph[i] = atom->mass[type[i]] * pair->internal_energy(i, temp_init);
+  pair->set_temperature(groupbit, temp_init);
   temp_applied = 1;
 }
 
@@ -183,7 +238,41 @@ void FixSPAMRK4::setup_pre_force(int /*vflag*/)
 
 void FixSPAMRK4::setup(int vflag)
 {
+  timestep_warned = 0;
+  check_timestep(true);
   post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   the stable time step of each mechanism from the state just evaluated:
+   printed at the start of each run, checked every TIMESTEP_CHECK steps;
+   a warning (once per run) when the time step exceeds it
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::check_timestep(bool report)
+{
+  const auto limits = pair->timestep_limits();
+  const double damp = thermostat ? temp_damp : NO_LIMIT;
+  const double named[] = {limits.acoustic, limits.viscous, limits.thermal, limits.force, damp};
+  const char *const names[] = {"sound", "viscosity", "heat conduction", "acceleration", "thermostat"};
+  int worst = 0;
+  for (int k = 1; k < 5; k++)
+    if (named[k] < named[worst]) worst = k;
+  auto shown = [](double dt) { return dt < NO_LIMIT ? fmt::format("{:.3g}", dt) : std::string("-"); };
+
+  if (report && comm->me == 0) {
+    std::string text = fmt::format("Fix spam/rk4 stable timestep estimate {} (", shown(named[worst]));
+    for (int k = 0; k < 5; k++) text += fmt::format("{}{} {}", k ? ", " : "", names[k], shown(named[k]));
+    utils::logmesg(lmp, text + fmt::format("); timestep {}\n", update->dt));
+  }
+  if (update->dt > named[worst] && !timestep_warned) {
+    timestep_warned = 1;
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix spam/rk4: timestep {} exceeds the stable estimate {} ({}) at step {}; "
+                     "the energy may drift and atoms may become unphysical",
+                     update->dt, shown(named[worst]), names[worst], update->ntimestep);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -217,11 +306,11 @@ void FixSPAMRK4::initial_integrate(int /*vflag*/)
   // track how far atoms get from where the neighbor list was built
   double maxdispsq = 0.0;
   stage(1.0 / 6.0, 0.5 * dt, maxdispsq);
-  evaluate_forces();
+  evaluate_forces(0.5 * dt);
   stage(2.0 / 6.0, 0.5 * dt, maxdispsq);
-  evaluate_forces();
+  evaluate_forces(0.5 * dt);
   stage(2.0 / 6.0, dt, maxdispsq);
-  evaluate_forces();
+  evaluate_forces(dt);
   stage(1.0 / 6.0, 0.0, maxdispsq);
 
   // final state y0 + dt sum(b_s k_s); also bound where the next step's stages can get:
@@ -246,9 +335,9 @@ void FixSPAMRK4::initial_integrate(int /*vflag*/)
   if (global[0] > halfskin * halfskin)
     error->all(FLERR,
                "Fix spam/rk4: an atom moved {:.6g} > skin/2 = {:.6g} from its position at the last "
-               "neighbor list build within step {}; increase the neighbor skin or reduce the "
-               "timestep",
-               sqrt(global[0]), halfskin, update->ntimestep);
+               "neighbor list build within step {}; if the timestep ({:.6g}) exceeds the stable "
+               "estimate printed at the start of the run, reduce it, else increase the skin",
+               sqrt(global[0]), halfskin, update->ntimestep, update->dt);
   if (global[1] > halfskin) next_reneighbor = update->ntimestep;
 }
 
@@ -290,10 +379,11 @@ void FixSPAMRK4::stage(double weight, double advance, double &maxdispsq)
 }
 
 /* ----------------------------------------------------------------------
-   forces at a stage state, as Verlet computes them, plus the stage fixes
+   forces at a stage state, a time advance after the start of the step, as
+   Verlet computes them, plus the stage fixes and the thermostat
 ------------------------------------------------------------------------- */
 
-void FixSPAMRK4::evaluate_forces()
+void FixSPAMRK4::evaluate_forces(double advance)
 {
   comm->forward_comm();
   update->integrate->force_clear();
@@ -301,23 +391,50 @@ void FixSPAMRK4::evaluate_forces()
   force->pair->compute(0, 0);
   if (force->newton) comm->reverse_comm();
   for (auto &ifix : stage_fixes) ifix->post_force(0);
-  add_thermostat();
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixSPAMRK4::post_force(int /*vflag*/)
-{
-  add_thermostat();
+  add_thermostat(advance - update->dt);
 }
 
 /* ----------------------------------------------------------------------
-   thermostat: d(m_i u_i)/dt += m_i k (T_target - T_i) / T_damp
+   the end of a step (or the set-up) is the start of the next one: the
+   variables of the thermostat are evaluated here, once per step
 ------------------------------------------------------------------------- */
 
-void FixSPAMRK4::add_thermostat()
+void FixSPAMRK4::post_force(int /*vflag*/)
+{
+  if (update->ntimestep % TIMESTEP_CHECK == 0) check_timestep(false);
+  evaluate_targets();
+  add_thermostat(0.0);
+}
+
+void FixSPAMRK4::evaluate_targets()
 {
   if (!thermostat) return;
+  if (temp_start.ivariable < 0 && temp_stop.ivariable < 0) return;
+  modify->clearstep_compute();
+  start_value = temp_start.ivariable < 0 ? 0.0 : input->variable->compute_equal(temp_start.ivariable);
+  stop_value = temp_stop.ivariable < 0 ? 0.0 : input->variable->compute_equal(temp_stop.ivariable);
+  modify->addstep_compute(update->ntimestep + 1);
+  for (double value : {start_value, stop_value})
+    if (!(value >= 0.0))
+      error->all(FLERR, "Fix spam/rk4 thermostat: variable target temperature {} at step {} must be >= 0",
+                 value, update->ntimestep);
+}
+
+/* ----------------------------------------------------------------------
+   thermostat: d(m_i u_i)/dt += m_i k (T_target - T_i) / T_damp, with the
+   target ramped from Tstart to Tstop over the run as in fix nvt, at the
+   time of the state: offset (<= 0) after the current step
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::add_thermostat(double offset)
+{
+  if (!thermostat) return;
+  const double tstart = temp_start.ivariable < 0 ? temp_start.value : start_value;
+  const double tstop = temp_stop.ivariable < 0 ? temp_stop.value : stop_value;
+  const bigint span = update->endstep - update->beginstep;
+  const double elapsed = (update->ntimestep - update->beginstep) + offset / update->dt;
+  const double target = span > 0 ? tstart + (elapsed / span) * (tstop - tstart) : tstart;
+
   const double *temperature = pair->temperature_array();
   const double kboltz = pair->boltzmann();
   double *desph = atom->desph;
@@ -325,7 +442,7 @@ void FixSPAMRK4::add_thermostat()
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit)
-      desph[i] += atom->mass[type[i]] * kboltz * (temp_target - temperature[i]) / temp_damp;
+      desph[i] += atom->mass[type[i]] * kboltz * (target - temperature[i]) / temp_damp;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -354,28 +471,26 @@ double FixSPAMRK4::compute_vector(int n)
     return angmom[n == VEC_LX ? 0 : (n == VEC_LY ? 1 : 2)];
   }
 
+  if (n == VEC_TEMP) return (pair && pair->temperature_array()) ? pair->mean_temperature(groupbit) : 0.0;
+
   double **v = atom->v;
   const double *esph = atom->esph;
   const int *mask = atom->mask;
   const int *type = atom->type;
-  const double *temperature = pair ? pair->temperature_array() : nullptr;
-  double local[4] = {0.0, 0.0, 0.0, 0.0};    // ke, u, m T, m
+  double local[2] = {0.0, 0.0};    // ke, m u
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double m = atom->mass[type[i]];
     local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     local[1] += esph[i];
-    if (temperature) local[2] += m * temperature[i];
-    local[3] += m;
   }
-  double global[4];
-  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
   global[0] *= force->mvv2e;
 
   if (n == VEC_KINETIC) return global[0];
   if (n == VEC_INTERNAL) return global[1];
-  if (n == VEC_TOTAL) return global[0] + global[1];
-  return global[3] > 0.0 ? global[2] / global[3] : 0.0;    // VEC_TEMP
+  return global[0] + global[1];    // VEC_TOTAL
 }
 
 /* ---------------------------------------------------------------------- */

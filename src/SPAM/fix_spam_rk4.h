@@ -22,6 +22,7 @@ FixStyle(spam/rk4,FixSPAMRK4);
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -36,6 +37,7 @@ class FixSPAMRK4 : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void post_force(int) override;
+  int modify_param(int, char **) override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -47,8 +49,15 @@ class FixSPAMRK4 : public Fix {
   std::vector<Fix *> thread_fixes;    // fix omp (package omp): clears the thread copies
   double temp_init;                  // temp keyword: initial temperature, < 0 if not given
   int temp_applied;                  // 1 once temp_init has been set (saved in restarts)
+  int timestep_warned;               // 1 once this run has warned about the time step
   int thermostat;                    // 1 if the thermostat keyword was given
-  double temp_target, temp_damp;
+  struct Target {                    // Tstart or Tstop: a number or an equal-style variable
+    double value = 0.0;
+    std::string variable;
+    int ivariable = -1;
+  } temp_start, temp_stop;
+  double temp_damp;
+  double start_value, stop_value;    // the variables' values at the start of this step
 
   int nmax;
   double **x0, **v0, *e0;            // state at the start of the step
@@ -56,8 +65,12 @@ class FixSPAMRK4 : public Fix {
 
   void grow_arrays();
   void stage(double weight, double advance, double &maxdispsq);
-  void evaluate_forces();
-  void add_thermostat();
+  void evaluate_forces(double advance);
+  int parse_thermostat(int narg, char **arg, int iarg, const char *command);
+  void parse_target(const char *text, Target &target, int iarg, const char *command);
+  void evaluate_targets();
+  void add_thermostat(double advance);
+  void check_timestep(bool report);
   double displacement_sq(int i, double **xhold) const;
 };
 

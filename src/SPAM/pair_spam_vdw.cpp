@@ -23,8 +23,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -48,6 +50,14 @@ enum RestartDouble { RD_CUT_H, RD_CUT_HLONG, RD_COEFF, NRESTART_DOUBLE = RD_COEF
 enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM };
 constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
 constexpr int MAXFLUX = 9;      // forward: P/rho^2 (6 in 3d), Q/rho^2 (3 in 3d)
+
+// the time step limits of RK4 for this kernel, measured on uniform fluids (doc, "Time step"):
+// dt < C h/c, C rho h^2/(eta + eta_v), C rho k h^2/kappa, C sqrt(h/|f/m|)
+constexpr double CFL_ACOUSTIC = 0.5;
+constexpr double CFL_VISCOUS = 0.35;
+constexpr double CFL_THERMAL = 0.3;
+constexpr double CFL_FORCE = 0.25;
+constexpr double BIG = 1.0e300;    // no limit
 
 // entries of the pressure tensor's upper triangle, stored by rows: ntensor(dim) of them,
 // (a, b) with a <= b at tensor_index(dim, a, b)
@@ -100,7 +110,8 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
 {
   single_enable = 0;
   restartinfo = 1;
-  one_coeff = 1;
+  one_coeff = 0;    // pair_coeff I J for a subset of types (with hybrid/overlay); one fluid
+  setup_check = 0;
   manybody_flag = 1;
   comm_forward = MAXFLUX;
   comm_reverse = MAXGRADIENT;
@@ -153,6 +164,7 @@ PairSPAMVdw::~PairSPAMVdw()
 
 void PairSPAMVdw::compute(int eflag, int vflag)
 {
+  if (setup_check) check_run_setup();
   ev_init(eflag, vflag);
   grow_arrays();
   Sums sums = atom_sums();
@@ -494,8 +506,134 @@ void PairSPAMVdw::check_state()
 
   error->all(FLERR,
              "Pair spam/vdw: atom {} is unphysical at step {}: T = {:.8g}, rho = {:.8g}, "
-             "rho*b = {:.8g} (needs T >= 0 and rho*b < 1)",
-             badall, update->ntimestep, state[0], state[1], state[1] * bmax);
+             "rho*b = {:.8g} (needs T >= 0 and rho*b < 1); a likely cause is a timestep "
+             "(now {:.6g}) above the stability limit printed at the start of the run",
+             badall, update->ntimestep, state[0], state[1], state[1] * bmax, update->dt);
+}
+
+/* ----------------------------------------------------------------------
+   at the first force evaluation of a run: every fluid atom must have an
+   internal energy (esph = 0 is the value of an atom no one has set, whose
+   T would be -ecoh/k, supercritical), and only fix spam/rk4 may integrate
+   fluid atoms (fix nve and the like leave out the energy equation)
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::check_run_setup()
+{
+  setup_check = 0;
+  const int *mask = atom->mask;
+  for (auto &ifix : modify->get_fix_list()) {
+    if (!ifix->time_integrate || utils::strmatch(ifix->style, "^spam/rk4")) continue;
+    int mine = 0;
+    for (int ii = 0; ii < list->inum && !mine; ii++) mine = mask[list->ilist[ii]] & ifix->groupbit;
+    int any = 0;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      error->all(FLERR,
+                 "Pair style spam/vdw: fix {} (style {}) integrates fluid atoms without their "
+                 "internal energy; integrate them with fix spam/rk4 (atoms without an "
+                 "integrator stay frozen)",
+                 ifix->id, ifix->style);
+  }
+
+  tagint unset = MAXTAGINT;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (atom->esph[i] == 0.0) unset = MIN(unset, atom->tag[i]);
+  }
+  tagint unset_all;
+  MPI_Allreduce(&unset, &unset_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (unset_all != MAXTAGINT)
+    error->all(FLERR,
+               "Pair style spam/vdw: atom {} has no internal energy (esph = 0), as have atoms "
+               "whose temperature no one set; set it with the spam_temp command or the temp "
+               "keyword of fix spam/rk4",
+               unset_all);
+}
+
+/* ----------------------------------------------------------------------
+   esph = m u(T) for the fluid atoms of a group, at the densities of the
+   last density pass (compute_densities() or a force evaluation)
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::set_temperature(int groupbit, double temp)
+{
+  double *esph = atom->esph;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (mask[i] & groupbit) {
+      esph[i] = atom->mass[type[i]] * internal_energy(i, temp);
+      temperature[i] = temp;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   mass-weighted mean T of the fluid atoms of a group (0 if it has none)
+------------------------------------------------------------------------- */
+
+double PairSPAMVdw::mean_temperature(int groupbit) const
+{
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  double local[2] = {0.0, 0.0}, global[2];
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const double m = atom->mass[type[i]];
+    local[0] += m * temperature[i];
+    local[1] += m;
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  return global[1] > 0.0 ? global[0] / global[1] : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the largest stable RK4 time step by each mechanism, from the state of
+   the last force evaluation (doc, "Time step"): sound at the adiabatic
+   speed of the range-h pressure, viscous and thermal diffusion, and the
+   acceleration (the cohesion and any other force) across h
+------------------------------------------------------------------------- */
+
+PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits() const
+{
+  double local[3] = {0.0, 0.0, -BIG};    // max c, max |a|, -min rho
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const double *fi = atom->f[i];
+    const double acc = sqrt(fi[0] * fi[0] + fi[1] * fi[1] + fi[2] * fi[2]) * force->ftm2v /
+        atom->mass[atom->type[i]];
+    local[0] = MAX(local[0], sound_speed(i));
+    local[1] = MAX(local[1], acc);
+    local[2] = MAX(local[2], -atom->rho[i]);
+  }
+  double global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);
+  const double rho_min = -global[2];
+  const double h = cut_h;
+  TimestepLimits limits;
+  limits.acoustic = global[0] > 0.0 ? CFL_ACOUSTIC * h / global[0] : BIG;
+  limits.viscous = eta + eta_v > 0.0 ? CFL_VISCOUS * rho_min * h * h / (eta + eta_v) : BIG;
+  limits.thermal = kappa > 0.0 ? CFL_THERMAL * rho_min * kboltz * h * h / kappa : BIG;
+  limits.force = global[1] > 0.0 ? CFL_FORCE * sqrt(h / global[1]) : BIG;
+  return limits;
+}
+
+/* ----------------------------------------------------------------------
+   adiabatic sound speed of the range-h pressure of owned atom i:
+   vdw c^2 = 2 k T/(1 - rho b)^2 (with k dT = p^h/rho^2 drho at constant
+   entropy), quadratic c^2 = 2 rho; the cohesion softens the fluid at long
+   wavelengths only, so it is left out
+------------------------------------------------------------------------- */
+
+double PairSPAMVdw::sound_speed(int i) const
+{
+  const double rhoi = atom->rho[i];
+  if (eos == EOS_QUADRATIC) return sqrt(2.0 * rhoi);
+  const double compress = 1.0 - rhoi * bvdw;
+  return sqrt(2.0 * kboltz * MAX(temperature[i], 0.0)) / compress;
 }
 
 /* ----------------------------------------------------------------------
@@ -855,15 +993,20 @@ void PairSPAMVdw::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff * * eos vdw a <a> b <b> | eos quadratic A <A>
+   pair_coeff I J eos vdw a <a> b <b> | eos quadratic A <A>
               [s <s>] [kB <k>] [eta <eta>] [eta_v <eta_v>] [kappa <kappa>]
               [caloric pair|local] [work symmetric|own]
+   I J is * * or, beside other styles of hybrid/overlay, the fluid's types:
+   all of them make one fluid with one set of parameters
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::coeff(int narg, char **arg)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "pair_coeff spam/vdw", error);
   if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
   int neos = -1;
   int ncaloric = CALORIC_PAIR;
@@ -923,13 +1066,42 @@ void PairSPAMVdw::coeff(int narg, char **arg)
       error->all(FLERR, "Pair_coeff spam/vdw keywords a and b belong to eos vdw");
   }
 
+  // type pairs this command does not cover keep their setting: they must agree with it
+  bool others = false;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      const bool covered = (i >= ilo && i <= ihi && j >= jlo && j <= jhi) ||
+          (j >= ilo && j <= ihi && i >= jlo && i <= jhi);
+      if (setflag[i][j] && !covered) others = true;
+    }
+  if (others && !same_fluid(neos, ncaloric, nwork, values))
+    error->all(FLERR,
+               "Pair_coeff spam/vdw {} {}: the parameters differ from those of an earlier "
+               "pair_coeff; all types of the fluid share one set (change them with * *)",
+               arg[0], arg[1]);
+
   eos = neos;
   caloric = ncaloric;
   work_split = nwork;
   for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = values[k];
 
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairSPAMVdw::same_fluid(int neos, int ncaloric, int nwork, const double *values) const
+{
+  if (neos != eos || ncaloric != caloric || nwork != work_split) return false;
+  for (int k = 0; k < NCOEFF; k++)
+    if (values[k] != this->*COEFF_MEMBERS[k]) return false;
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -952,6 +1124,19 @@ void PairSPAMVdw::init_style()
   if (strcmp(update->unit_style, "lj") != 0)
     error->all(FLERR, "Pair style spam/vdw requires units lj (reduced units), not {}",
                update->unit_style);
+
+  // the fluid's types: SPAM sums over all of them, so each pair of them must be spam/vdw
+  const int ntypes = atom->ntypes;
+  fluid.assign(ntypes + 1, 0);
+  for (int i = 1; i <= ntypes; i++) fluid[i] = setflag[i][i];
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i + 1; j <= ntypes; j++)
+      if (fluid[i] && fluid[j] && !setflag[i][j])
+        error->all(FLERR,
+                   "Pair style spam/vdw acts on types {} and {}, which make one fluid: "
+                   "pair_coeff {} {} spam/vdw is missing",
+                   i, j, i, j);
+  setup_check = 1;
   neighbor->add_request(this);
 }
 
@@ -960,7 +1145,10 @@ void PairSPAMVdw::init_style()
 double PairSPAMVdw::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
-    error->all(FLERR, "Pair style spam/vdw needs pair_coeff * * eos ... before the run");
+    error->all(FLERR,
+               "Pair style spam/vdw needs pair_coeff for types {} {} (pair_coeff * * eos ..., or "
+               "pair_style hybrid/overlay for types that are not fluid)",
+               i, j);
   return cut_H;
 }
 
@@ -969,9 +1157,27 @@ double PairSPAMVdw::init_one(int i, int j)
    integer and the floating-point fields, then the fields in the order of
    RestartInt and RestartDouble.  Version 1 (13 doubles, no header: h, H,
    eos, a, b, A, s, kB, eta, eta_v, kappa, caloric, work) is still read.
+   The record holds settings and coefficients alike: the one fluid has no
+   per-type coefficients.  Alone (pair_style spam/vdw) it makes all types
+   fluid; as a sub-style of hybrid the pair_coeff commands are re-issued.
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+}
+
+void PairSPAMVdw::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPAMVdw::write_restart_settings(FILE *fp)
 {
   const int header[4] = {RESTART_MAGIC, RESTART_VERSION, NRESTART_INT, NRESTART_DOUBLE};
   int ints[NRESTART_INT];
@@ -989,7 +1195,7 @@ void PairSPAMVdw::write_restart(FILE *fp)
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPAMVdw::read_restart(FILE *fp)
+void PairSPAMVdw::read_restart_settings(FILE *fp)
 {
   int ints[NRESTART_INT];
   double doubles[NRESTART_DOUBLE];
@@ -1009,10 +1215,6 @@ void PairSPAMVdw::read_restart(FILE *fp)
   cut_h = doubles[RD_CUT_H];
   cut_H = doubles[RD_CUT_HLONG];
   for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = doubles[RD_COEFF + k];
-
-  allocate();
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
 }
 
 /* ----------------------------------------------------------------------

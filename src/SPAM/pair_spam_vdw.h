@@ -45,6 +45,8 @@ class PairSPAMVdw : public Pair {
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
@@ -53,8 +55,15 @@ class PairSPAMVdw : public Pair {
   void *extract_peratom(const char *, int &) override;
   double memory_usage() override;
 
-  // used by fix spam/rk4 and compute spam/atom
+  // used by fix spam/rk4, the computes and the spam_temp command
   void compute_densities();
+  void set_temperature(int groupbit, double temp);
+  bool fluid_type(int itype) const { return itype < (int) fluid.size() && fluid[itype]; }
+  struct TimestepLimits {
+    double acoustic, viscous, thermal, force;
+  };
+  TimestepLimits timestep_limits() const;
+  double mean_temperature(int groupbit) const;
   double internal_energy(int i, double temp) const;
   double pressure(int i) const;
   double boltzmann() const { return kboltz; }
@@ -90,6 +99,8 @@ class PairSPAMVdw : public Pair {
                               // 2d (xx, xy, yy), 3d (xx, xy, xz, yy, yz, zz)
   double **qflux;             // Q_i / rho_i^2, Eq. (9)
   int comm_stage;             // which fields the pack/unpack functions move
+  std::vector<char> fluid;    // per type: 1 if the type is SPAM fluid (pair_coeff I I given)
+  int setup_check;            // 1 until the first force evaluation of a run has been checked
 
   // where a pass adds its per-atom sums: the atom arrays, or one thread's copies
   struct Sums {
@@ -136,6 +147,8 @@ class PairSPAMVdw : public Pair {
   void sum_ghost_contributions(int stage, int nvalues);
   void finish_densities();
   void check_state();
+  void check_run_setup();
+  double sound_speed(int i) const;
   void gradient_pass(int iifrom, int iito, Sums &sums);
   template <int DIM, int NEWTON_PAIR> void gradient_pass(int iifrom, int iito, Sums &sums);
   void flux_from_gradients();
@@ -152,6 +165,7 @@ class PairSPAMVdw : public Pair {
   void tally_internal_energy();
   void allocate();
   int read_restart_record(FILE *fp, int *ints, double *doubles);
+  bool same_fluid(int neos, int ncaloric, int nwork, const double *values) const;
   double thermal_energy(int i) const;
   double potential_energy(int i) const;
   double cold_energy(double rho) const;

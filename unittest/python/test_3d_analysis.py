@@ -175,6 +175,7 @@ def test_shape_of_a_rotating_box_of_atoms():
     c = x.mean(axis=0)
     lmp.numpy.extract_atom("v")[:n] = np.cross(OMEGA, x - c) + np.array([0.1, -0.2, 0.05])
     lmp.command("displace_atoms all move 12.0 12.0 12.0 units box")    # across the boundaries
+    lmp.command("spam_temp all 0.6")
     lmp.command("run 0")
     from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
     vec = np.array(lmp.numpy.extract_compute("shape", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR))

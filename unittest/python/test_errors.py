@@ -4,10 +4,13 @@ import re
 
 import pytest
 
-from conftest import run_lmp, system
+from conftest import VDW, run_lmp, system
 
 BASE = system()
 FIX = "fix int all spam/rk4 temp 0.54\n"
+# two types, half the square each, for the pair_coeff I J cases
+TWO_TYPES = system().replace("create_box      1 box", "create_box      2 box").replace(
+    "pair_coeff      * * " + VDW + "\n", "") + "set group all type/fraction 2 0.5 4817\n"
 
 
 def base_with(old, new):
@@ -45,17 +48,50 @@ CASES = {
     "quadratic with a": (base_with("eos vdw a 2.0 b 0.5", "eos quadratic A 1.0 a 2.0"),
                          r"keywords a and b belong to eos vdw"),
     "negative viscosity": (base_with("eta 1.0", "eta -1.0"), r"Pair_coeff spam/vdw eta must be >= 0, got -1"),
-    "pair_coeff types": (base_with("pair_coeff      * *", "pair_coeff      1 1"),
-                         r"Pair_coeff must start with \* \* for pair style spam/vdw"),
+    "pair_coeff types beyond ntypes": (base_with("pair_coeff      * *", "pair_coeff      1 2"),
+                                       r"Numeric index 2 is out of bounds \(1-1\)"),
+    "fluid types not all spam/vdw": (TWO_TYPES + "pair_coeff 1 1 " + VDW + "\npair_coeff 2 2 " + VDW + "\nrun 0",
+                                     r"acts on types 1 and 2, which make one fluid: pair_coeff 1 2 spam/vdw is missing"),
+    "fluid types with other parameters": (TWO_TYPES + "pair_coeff 1 1 " + VDW + "\npair_coeff 2 2 "
+                                          + VDW.replace("eta 1.0", "eta 2.0"),
+                                          r"Pair_coeff spam/vdw 2 2: the parameters differ from those of an earlier"),
+    "other type without pair_coeff": (TWO_TYPES + "pair_coeff 1 1 " + VDW + "\nrun 0", r"All pair coeffs are not set"),
     "fix keyword": (BASE + "fix int all spam/rk4 tmp 0.5\n", r"Unknown fix spam/rk4 keyword: tmp"),
     "fix temp value missing": (BASE + "fix int all spam/rk4 temp\n",
                                r"Illegal fix spam/rk4 temp command: missing argument"),
     "fix thermostat value missing": (BASE + "fix int all spam/rk4 thermostat 0.5\n",
-                                     r"Illegal fix spam/rk4 thermostat command: missing argument"),
+                                     r"Fix spam/rk4 thermostat needs Tstart \[Tstop\] Tdamp \(2 or 3 values\), got 1"),
+    "fix thermostat too many values": (BASE + "fix int all spam/rk4 thermostat 0.5 0.6 0.7 5.0\n",
+                                       r"thermostat needs Tstart \[Tstop\] Tdamp \(2 or 3 values\), got 4"),
     "fix thermostat Tdamp": (BASE + "fix int all spam/rk4 thermostat 0.5 0\n",
                              r"thermostat Tdamp must be > 0, got 0"),
+    "fix thermostat negative T": (BASE + "fix int all spam/rk4 thermostat 0.5 -0.1 5.0\n",
+                                  r"Fix spam/rk4 thermostat temperature must be >= 0, got -0.1"),
+    "fix thermostat unknown variable": (BASE + FIX.replace("\n", " thermostat v_Tt 5.0\n") + "run 0",
+                                        r"Fix spam/rk4 thermostat: variable Tt does not exist"),
+    "fix thermostat atom variable": (BASE + "variable Tt atom 0.5\n" + FIX.replace("\n", " thermostat v_Tt 5.0\n") + "run 0",
+                                     r"Fix spam/rk4 thermostat: variable Tt is not equal-style"),
+    "fix thermostat negative variable": (BASE + "variable Tt equal -0.5\n" + FIX.replace("\n", " thermostat v_Tt 5.0\n")
+                                         + "run 0", r"variable target temperature -0.5 at step 0 must be >= 0"),
+    "fix_modify thermostat": (BASE + FIX + "fix_modify int thermostat 0.5\n",
+                              r"Fix_modify spam/rk4 thermostat needs Tstart \[Tstop\] Tdamp \(2 or 3 values\), got 1"),
+    "fix_modify keyword": (BASE + FIX + "fix_modify int thermo 0.5\n",
+                           r"Fix int spam/rk4 does not support fix_modify thermo command"),
     "second integrator": (BASE + FIX + "fix nve all nve\nrun 1",
                           r"cannot be combined with time integrator fix nve \(style nve\)"),
+    "fix nve on fluid atoms": (BASE + "spam_temp all 0.54\nfix move all nve\nrun 1",
+                               r"fix move \(style nve\) integrates fluid atoms without their internal energy"),
+    "fluid atoms without energy": (BASE + "run 0", r"atom 1 has no internal energy \(esph = 0\)"),
+    "fluid atoms partly without energy": (BASE + "group rest id > 17\nspam_temp rest 0.5\nrun 0",
+                                          r"atom 1 has no internal energy"),
+    "spam_temp arguments": (BASE + "spam_temp all\n", r"Illegal spam_temp command: use spam_temp group-ID T"),
+    "spam_temp group": (BASE + "spam_temp drop 0.5\n", r"Spam_temp: could not find group ID drop"),
+    "spam_temp T": (BASE + "spam_temp all -1\n", r"Spam_temp: T must be >= 0, got -1"),
+    "spam_temp without spam pair": ("units lj\natom_style sph\nregion b block 0 5 0 5 0 5\ncreate_box 1 b\n"
+                                    "pair_style zero 1.0\npair_coeff * *\nspam_temp all 0.5\n",
+                                    r"Spam_temp requires pair_style spam/vdw"),
+    "compute spam/temp arguments": (BASE + "compute t all spam/temp 0.5\n",
+                                    r"Illegal compute spam/temp command: no arguments after the group"),
     "fix not possible in stages": (BASE + FIX + "fix lang all langevin 0.5 0.5 1.0 48279\nrun 1",
                                    r"cannot apply fix lang \(style langevin\) in its RK4 stages"),
     "neighbor every": (BASE + FIX + "neigh_modify every 2\nrun 1",
@@ -65,7 +101,7 @@ CASES = {
                               + FIX + "run 1", r"Fix spam/rk4 requires pair_style spam/vdw"),
     "compute field": (BASE + "compute s all spam/atom rho density\n",
                       r"Unknown compute spam/atom field: density \(use rho, temp, press, u, gradv or gradT\)"),
-    "negative temperature": (BASE + "set atom 17 sph/e -100.0\nrun 0",
+    "negative temperature": (BASE + "spam_temp all 0.54\nset atom 17 sph/e -100.0\nrun 0",
                              r"atom 17 is unphysical at step 0: T = -\d"),
     "rho b >= 1": (base_with("b 0.5", "b 1.5") + FIX + "run 0", r"unphysical at step 0: .*rho\*b = 1\.\d+"),
     "minimize": (BASE + FIX + "minimize 1e-6 1e-8 100 1000",
@@ -96,11 +132,12 @@ run 400
     proc = run_lmp(script, tmp_path, check=False)
     errors = [line for line in proc.stdout.splitlines() if line.startswith("ERROR")]
     assert proc.returncode != 0 and errors, proc.stdout[-2000:]
-    assert re.search(r"Pair spam/vdw: atom \d+ is unphysical at step [1-9]\d*: .*rho\*b = 1", errors[0]), errors[0]
+    assert re.search(r"Pair spam/vdw: atom \d+ is unphysical at step [1-9]\d*: .*rho\*b = 1.*; a likely cause is a "
+                     r"timestep \(now 0.05\) above the stability limit", errors[0]), errors[0]
 
 
 def test_error_on_four_ranks_names_the_same_atom(tmp_path):
-    proc = run_lmp(BASE + "set atom 17 sph/e -100.0\nrun 0\n", tmp_path, nprocs=4, check=False)
+    proc = run_lmp(BASE + "spam_temp all 0.54\nset atom 17 sph/e -100.0\nrun 0\n", tmp_path, nprocs=4, check=False)
     assert proc.returncode != 0
     assert re.search(r"atom 17 is unphysical at step 0", proc.stdout)
 

@@ -1,5 +1,5 @@
 """How fix spam/rk4 behaves inside LAMMPS: repeated runs, a changed timestep, other fixes in
-the RK4 stages, and pair spam/vdw under plain fix nve."""
+the RK4 stages, the thermostat.  (Plain fix nve on fluid atoms is refused: test_errors.py.)"""
 import numpy as np
 import pytest
 
@@ -77,16 +77,6 @@ def test_wall_reflect_keeps_particles_inside():
         "fix walls all wall/reflect xlo 8 xhi 32 ylo 8 yhi 32\n"
     state, _ = evolve(script, ["run 100"])
     assert state[:, :2].min() >= 8.0 and state[:, :2].max() <= 32.0
-
-
-def test_pair_style_runs_under_fix_nve_with_either_newton():
-    runs = {}
-    for newton in ("on", "off"):
-        runs[newton], _ = evolve(system(newton=newton) + START + "set group all sph/e 0.0\nfix nve all nve\n",
-                                 ["run 20"])
-    assert np.abs(runs["on"][:, 2:]).max() > 0.0
-    # newton on sums ghost contributions in another order: equal to round-off
-    np.testing.assert_allclose(runs["on"], runs["off"], rtol=1e-10, atol=1e-12)
 
 
 def test_thermostat_relaxes_each_particle_exponentially():

@@ -1,0 +1,73 @@
+"""The stable time step estimate of fix spam/rk4: printed at the start of each run from the
+formulas in doc/fix_spam_rk4.rst, checked during the run, and a WARNING when the time step
+exceeds it (the condensing drop of examples/drop at dt = 0.4 is the case that used to fail
+without a word)."""
+import re
+
+import numpy as np
+import pytest
+
+from conftest import REPO, run_lmp, system
+
+ESTIMATE = re.compile(r"Fix spam/rk4 stable timestep estimate (\S+) \(sound (\S+), viscosity (\S+), "
+                      r"heat conduction (\S+), acceleration (\S+), thermostat (\S+)\); timestep (\S+)")
+SETUP = system() + """
+fix             int all spam/rk4 temp 0.54
+velocity        all create 0.2 4928 dist gaussian loop geom
+compute         spam all spam/atom rho temp
+timestep        {dt}
+run             0
+write_dump      all custom state.dump id mass c_spam[1] c_spam[2] fx fy modify sort id format float %.17g
+"""
+
+
+def estimate(stdout):
+    match = ESTIMATE.search(stdout)
+    assert match, stdout[-2000:]
+    return [float(x) if x != "-" else np.inf for x in match.groups()]
+
+
+def test_estimate_follows_the_formulas(tmp_path):
+    """h = 3, a = 2, b = 0.5, k = 1, eta = 1, eta_v = 0.1, kappa = 5, from the state of run 0"""
+    out = run_lmp(SETUP.format(dt=0.05), tmp_path).stdout
+    dtmax, sound, viscous, thermal, accel, thermostat, dt = estimate(out)
+    _, mass, rho, temp, fx, fy = np.loadtxt(tmp_path / "state.dump", skiprows=9).T
+    h = 3.0
+    expected = {
+        "sound": 0.5 * h / np.max(np.sqrt(2.0 * temp) / (1.0 - 0.5 * rho)),
+        "viscosity": 0.35 * rho.min() * h * h / (1.0 + 0.1),
+        "heat conduction": 0.3 * rho.min() * h * h / 5.0,
+        "acceleration": 0.25 * np.sqrt(h / np.max(np.hypot(fx, fy) / mass)),
+    }
+    printed = dict(zip(expected, (sound, viscous, thermal, accel)))
+    for name, value in expected.items():
+        assert printed[name] == pytest.approx(value, rel=5e-3), name
+    assert dtmax == min(printed.values()) and thermostat == np.inf and dt == 0.05
+
+
+def test_warning_only_when_the_timestep_exceeds_the_estimate(tmp_path):
+    dtmax = estimate(run_lmp(SETUP.format(dt=0.05), tmp_path).stdout)[0]
+    below = run_lmp(SETUP.format(dt=0.9 * dtmax), tmp_path).stdout
+    above = run_lmp(SETUP.format(dt=1.1 * dtmax), tmp_path).stdout
+    assert "WARNING: Fix spam/rk4: timestep" not in below
+    assert re.search(r"WARNING: Fix spam/rk4: timestep \S+ exceeds the stable estimate \S+ "
+                     r"\((sound|viscosity|heat conduction|acceleration)\) at step 0", above), above[-2000:]
+
+
+def test_thermostat_time_limits_the_timestep(tmp_path):
+    out = run_lmp(SETUP.format(dt=0.05).replace("spam/rk4 temp 0.54", "spam/rk4 temp 0.54 thermostat 0.54 0.04"),
+                  tmp_path).stdout
+    assert estimate(out)[5] == 0.04
+    assert "exceeds the stable estimate 0.04 (thermostat)" in out
+
+
+def test_condensing_drop_at_a_too_large_timestep_warns_during_the_run(tmp_path):
+    """examples/drop at dt = 0.4: stable at the start (the square is at rho = 1.56), the
+    condensed liquid's sound speed is not; the check every 10 steps catches it at step 10"""
+    script = (REPO / "examples/drop/in.drop").read_text()
+    script = script.replace("timestep        0.05", "timestep        0.4").split("# the final drop")[0]
+    out = run_lmp(script, tmp_path, args=["-var", "nsteps", "20"]).stdout
+    first = estimate(out)[0]
+    assert first > 0.4
+    assert re.search(r"WARNING: Fix spam/rk4: timestep 0.4 exceeds the stable estimate \S+ \(sound\) at step 10",
+                     out), out[-2000:]
