@@ -32,8 +32,9 @@ blocks of a split run (the CONTINUED line between them).
 Not supported (the script then runs without checkpoints): include, jump, label, next, loop,
 clear, and commands this module does not know.  Commands inside `if` are replayed as `if`.
 
-For tests, SPAM_KILL_AFTER_CHECKPOINT=n kills this process's group (SIGKILL: with the driver
-and its other jobs, as a Ctrl-C or a power cut would) right after its n-th checkpoint.
+For tests, SPAM_KILL_AT_CHECKPOINT=n kills this process's group (SIGKILL: with the driver and
+its other jobs, as a Ctrl-C or a power cut would) when it is about to write its n-th
+checkpoint: what it wrote since the one before is to be undone by the resumed run.
 """
 import argparse
 import fcntl
@@ -234,7 +235,7 @@ class Runner:
         self.cmds = commands(Path(script).read_text())
         self.vars, self.logfile, self.every = variables, logfile, every
         self.can_checkpoint = every >= 0 and not unsupported(self.cmds)
-        self.journal, self.blocking, self.restarts, self.written = [], {}, 0, 0
+        self.journal, self.blocking, self.restarts, self.checkpoints = [], {}, 0, 0
         self.dumped, self.dumped_at = set(), None     # the dumps at the end of the last run, its step
         self.lmp = self.rank = None
 
@@ -251,6 +252,10 @@ class Runner:
         if not self.can_checkpoint or any(s is not None and s <= step for s in self.blocking.values()) \
                 or box_margin(self.journal, self.periodic()) is None:
             return
+        self.checkpoints += 1
+        if self.checkpoints == int(os.environ.get("SPAM_KILL_AT_CHECKPOINT", 0)):
+            self.lmp.flush_buffers()                   # for tests: as if killed just now
+            os.killpg(os.getpgrp(), signal.SIGKILL)
         restart = f"checkpoint.{self.restarts % 2}.restart"
         self.lmp.command(f"write_restart {restart}")
         self.lmp.flush_buffers()
@@ -263,9 +268,6 @@ class Runner:
             Path(CHECKPOINT + ".tmp").write_text(json.dumps(state, indent=1) + "\n")
             os.replace(CHECKPOINT + ".tmp", CHECKPOINT)
             print(f"lmprun: checkpoint at step {step}", flush=True)
-            self.written += 1
-            if self.written == int(os.environ.get("SPAM_KILL_AFTER_CHECKPOINT", 0)):
-                os.killpg(os.getpgrp(), signal.SIGKILL)    # for tests: as if killed right here
 
     def step(self):
         return int(self.lmp.extract_global("ntimestep"))
@@ -378,9 +380,14 @@ class Runner:
             return 1
         self.lmp.finalize()
         if self.rank == 0:
-            for name in Path(".").glob("checkpoint.*"):
-                name.unlink()
+            remove_checkpoints(Path("."))
         return 0
+
+
+def remove_checkpoints(folder):
+    """The checkpoint files of a run that has ended (left behind if it was killed just then)."""
+    for name in Path(folder).glob("checkpoint.*"):
+        name.unlink()
 
 
 def usable_checkpoint():

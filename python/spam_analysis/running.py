@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import lammpsrun
-from .lmprun import CHECKPOINT
+from .lmprun import CHECKPOINT, remove_checkpoints
 
 LMPRUN = Path(__file__).with_name("lmprun.py")
 
@@ -147,6 +147,7 @@ def start(job, rundir, nprocs, checkpoint_steps):
     stamp = rundir / "job.json"
     same = stamp.exists() and json.loads(stamp.read_text()) == fp
     if finished(rundir) and same:
+        remove_checkpoints(rundir)
         return result_of(job, rundir, 0.0, reused=True)
     checkpoint = rundir / CHECKPOINT
     if same and checkpoint.exists():

@@ -1,13 +1,14 @@
 """Killed and started again, a reproduction gives the same results as one run without a break.
 
 - Each job of the tiny mode (the five example scripts with 100 particles and a few hundred
-  steps, checkpoints every 100 steps) is killed after a checkpoint, resumed, killed again in
-  another stage (the squeeze also in the middle of its squeeze and in its release, after the
-  piston positions were computed), and finished: its thermo output, dumps and fix ave/time
-  files equal those of an uninterrupted run, bit for bit.
+  steps, checkpoints every 100 steps) is killed at a checkpoint (what it wrote since the one
+  before is lost), resumed, killed again in another stage (the squeeze also in the middle of
+  its squeeze, after the piston positions were computed, and before its release), and
+  finished: its thermo output, dumps and fix ave/time files equal those of an uninterrupted
+  run, bit for bit.
 - The driver, `reproduce tiny --jobs 2`, is killed twice with its whole process group (as a
-  Ctrl-C or a power cut would), once right after a checkpoint of one of its jobs and once at a
-  random moment (so that the jobs lose the steps since their checkpoints), and started a third
+  Ctrl-C or a power cut would), once at a checkpoint of one of its jobs and once at a random
+  moment, and started a third
   time: its results.json equals that of an uninterrupted `--jobs 1` run; it says which runs it
   reused and which it resumed.
 """
@@ -25,13 +26,13 @@ import pytest
 from spam_analysis import jobs, lammpsrun
 from spam_analysis.lammpsio import read_log
 
-KILLS = (2, 2, 9)     # the n-th checkpoint of each attempt after which it is killed (9: the squeeze in its release)
+KILLS = (2, 2, 11)    # each attempt is killed at its n-th checkpoint (11: the squeeze's release)
 
 
 def lmprun(job, folder, kill_after=None):
     env = lammpsrun.lmprun_env()
     if kill_after:
-        env["SPAM_KILL_AFTER_CHECKPOINT"] = str(kill_after)
+        env["SPAM_KILL_AT_CHECKPOINT"] = str(kill_after)
     folder.mkdir(exist_ok=True)
     with open(folder / "screen.txt", "a") as screen:
         return subprocess.run(lammpsrun.lmprun_command(job.script, job.vars, 1, 100), cwd=folder, env=env,
@@ -104,7 +105,7 @@ def test_a_reproduction_killed_twice_gives_the_same_results(tmp_path):
     assert whole.wait(timeout=600) == 0, (tmp_path / "whole.txt").read_text()[-3000:]
 
     out = tmp_path / "killed"
-    first = reproduce(out, "--jobs", "2", env=lammpsrun.lmprun_env(SPAM_KILL_AFTER_CHECKPOINT=str(rng.randint(2, 5))))
+    first = reproduce(out, "--jobs", "2", env=lammpsrun.lmprun_env(SPAM_KILL_AT_CHECKPOINT=str(rng.randint(2, 5))))
     assert first.wait(timeout=600) == -signal.SIGKILL, f"seed {seed}"
     second = reproduce(out, "--jobs", "2")
     (out / "runs").mkdir(exist_ok=True)
@@ -112,10 +113,11 @@ def test_a_reproduction_killed_twice_gives_the_same_results(tmp_path):
     third = reproduce(out, "--jobs", "2")
     assert third.wait(timeout=600) == 0, (tmp_path / "killed.txt").read_text()[-3000:]
 
-    log = (tmp_path / "killed.txt").read_text()
-    last = log[log.rindex("reproduce tiny:"):]
-    summary = dict(line.split(": ", 1) for line in last.splitlines()[-3:])
-    assert summary["resumed"] != "-", f"seed {seed}: {last[-2000:]}"
+    resumed = [p.parent.name for p in (out / "runs").glob("*/screen.txt") if "lmprun: resumed" in p.read_text()]
+    assert resumed, f"seed {seed}: no run was resumed"
+    log = (tmp_path / "killed.txt").read_text()      # the three attempts
+    summary = dict(line.split(": ", 1) for line in log.splitlines()[-3:])
+    assert set(summary) == {"reused", "resumed", "computed"} and summary["reused"] != "-"
     assert json.loads((out / "results.json").read_text()) == \
         json.loads((tmp_path / "whole" / "results.json").read_text()), f"seed {seed}"
     assert not list((out / "runs").glob("*/checkpoint*")), "checkpoints are removed when a run ends"
