@@ -4,18 +4,17 @@
                                                    [--checkpoint-steps K]
 
 The script runs command by command through the `lammps` Python module, in the current folder,
-as `lmp -in SCRIPT -var ...` would run it.  Before each `run` command but the first (after the
-commands between two runs), and every K steps of a run longer than K steps, it writes a
-checkpoint: a restart file
-(atoms, box, pair coefficients, fix spam/rk4's state), the text of every command so far with
-its variables substituted (the journal: `$(...)` values computed between stages, such as the
-squeeze's piston positions, are kept as they were), and the sizes of the log and dump files.
-Started again in the same folder, it resumes from the last checkpoint: read_restart, the
-journal replayed without what the restart file holds (box, atoms, runs, atom changes, static
-groups) and without fixes, computes and dumps removed since, the log and dumps truncated to
-their checkpoint sizes and appended to, then the rest of the script.  (A checkpoint right
-after a run would not do: a `$(c_...)` between two runs needs computes that only a run makes
-current, and after read_restart none has run.)
+as `lmp -in SCRIPT -var ...` would run it.  Before each `run` command but the first, and every
+K steps of a run longer than K steps, it writes a checkpoint: a restart file (atoms, box, pair
+coefficients, fix spam/rk4's state), the journal (every command so far with its variables
+substituted: `$(...)` values computed between stages, such as the squeeze's piston positions,
+are kept as they were) and the sizes of the log and dump files.  Started again in the same
+folder, it resumes from the last checkpoint: the log and dumps truncated to their checkpoint
+sizes, read_restart, the journal replayed without what the restart file holds (box, atoms,
+runs, atom changes, static groups) and without fixes, computes and dumps removed since, the
+box's shrink-wrap margin set as create_box set it, then the rest of the script.  (Not right
+after a run: a `$(c_...)` between two runs needs computes that a run has made current, and
+after read_restart none has run.)
 
 Why a resumed run equals an uninterrupted one, bit for bit at a fixed rank count: a run longer
 than K steps is split into `run ... start S0 stop S1` segments at the multiples of K (rounded up
@@ -30,7 +29,8 @@ while a fix that this module does not know to be stateless exists.  read_log joi
 blocks of a split run (the CONTINUED line between them).
 
 Not supported (the script then runs without checkpoints): include, jump, label, next, loop,
-clear, and commands this module does not know.  Commands inside `if` are replayed as `if`.
+clear, change_box, and commands this module does not know; shrink-wrapped boxes not made by
+create_box from a block region.  Commands inside `if` are replayed as `if`.
 
 For tests, SPAM_KILL_AT_CHECKPOINT=n kills this process's group (SIGKILL: with the driver and
 its other jobs, as a Ctrl-C or a power cut would) when it is about to write its n-th

@@ -79,6 +79,11 @@ def tasks(plan, out):
     return [(job, out / "runs" / job.tag) for job in plan.jobs]
 
 
+def earlier_results(plan, out):
+    """The Results of the runs already in out/runs (no LAMMPS run)."""
+    return [result_of(job, rundir, float("nan")) for job, rundir in tasks(plan, out)]
+
+
 def report(plan, out, results, wall):
     """Write and print the report; returns the exit status (1 if a run ended unexpectedly)."""
     text, figs = write_report(out, plan.mode, plan.nprocs, results, wall)
@@ -119,7 +124,7 @@ def report_only(argv):
     ap.add_argument("--out", default=".")
     out = Path(ap.parse_args(argv).out).resolve()
     plan = Plan.read(out)
-    return report(plan, out, [result_of(j, d, float("nan")) for j, d in tasks(plan, out)], None)
+    return report(plan, out, earlier_results(plan, out), None)
 
 
 def parser():
@@ -176,7 +181,7 @@ def main(argv=None):
               f"  snakemake -s {Path(__file__).resolve().parents[2] / 'workflow' / 'Snakefile'} -d {out} --cores N")
         return 0
     if args.analyse_only:
-        return report(plan, out, [result_of(j, d, float("nan")) for j, d in tasks(plan, out)], None)
+        return report(plan, out, earlier_results(plan, out), None)
 
     njobs = args.jobs or default_jobs(args.nprocs)
     print(f"reproduce {args.mode}: {len(plan.jobs)} runs on {args.nprocs} rank(s), {njobs} at a time, in {out}/runs")

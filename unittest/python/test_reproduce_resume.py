@@ -77,13 +77,20 @@ def test_an_unfinished_run_is_redone(driver):
     assert not [p for p in runs.iterdir() if ".stale-" in p.name]
 
 
-def test_an_unfinished_run_with_a_checkpoint_is_resumed_in_its_folder(driver):
-    run, calls, runs, _, _ = driver
+def killed_after_a_checkpoint(driver):
+    """The folder of a run killed after its checkpoint at step 400 (with a partial dump)."""
+    run, _, runs, _, _ = driver
     run()
     folder = runs / "drops_test"
     (folder / "screen.txt").write_text("Step Temp\n 100 0.6\n")
     (folder / "checkpoint.json").write_text(json.dumps({"step": 400}))
     (folder / "drops.dump").write_text("partial\n")
+    return folder
+
+
+def test_an_unfinished_run_with_a_checkpoint_is_resumed_in_its_folder(driver):
+    run, calls = driver[:2]
+    folder = killed_after_a_checkpoint(driver)
     res = run()
     assert res.resumed_from == 400 and not res.reused and calls() == 2
     assert (folder / "drops.dump").read_text() == "partial\n"       # the folder was kept
@@ -91,11 +98,8 @@ def test_an_unfinished_run_with_a_checkpoint_is_resumed_in_its_folder(driver):
 
 
 def test_a_checkpoint_of_another_fingerprint_is_not_resumed(driver):
-    run, calls, runs, _, _ = driver
-    run()
-    folder = runs / "drops_test"
-    (folder / "screen.txt").write_text("Step Temp\n 100 0.6\n")
-    (folder / "checkpoint.json").write_text(json.dumps({"step": 400}))
+    run, calls = driver[:2]
+    folder = killed_after_a_checkpoint(driver)
     res = run(T="0.7")
     assert res.resumed_from is None and calls() == 2 and not (folder / "checkpoint.json").exists()
 
