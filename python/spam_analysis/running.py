@@ -112,7 +112,7 @@ class Running:
             self.proc = subprocess.Popen(cmd, cwd=rundir, stdout=screen, stderr=subprocess.STDOUT,
                                          env=lammpsrun.lmprun_env())
         self.t0 = time.time()
-        self.first = None        # (time, steps) when this process first showed its progress
+        self.first = (self.t0, self.steps())     # where this process started (the ETA's rate)
 
     def steps(self):
         log = self.dir / "log.lammps"
@@ -121,8 +121,6 @@ class Running:
     def progress(self):
         """e.g. "drops_T0.6 45% ETA 0:32" (the ETA from the rate since this process started)"""
         now, steps = time.time(), self.steps()
-        if self.first is None:
-            self.first = (now, steps)
         total = max(self.job.steps, 1)
         eta = "?"
         if steps > self.first[1]:

@@ -135,12 +135,13 @@ def test_progress_from_the_log(tmp_path, monkeypatch):
     """The percentage counts the steps of every thermo block (a stage restarts at step 0 after
     reset_timestep); the ETA comes from the rate since the process started."""
     from spam_analysis import reproduce, running
-    clock = iter([100.0, 110.0])
+    clock = iter([100.0, 100.0, 110.0])
     monkeypatch.setattr(running.time, "time", lambda: next(clock))
     r = running.Running.__new__(running.Running)
-    r.job, r.dir, r.first = reproduce.Job("x", "drops", steps=1000), tmp_path, None
+    r.job, r.dir = reproduce.Job("x", "drops", steps=1000), tmp_path
     log = tmp_path / "log.lammps"
     log.write_text("Step Temp\n0 1\n200 1\nLoop time of 1 on 1 procs for 200 steps\nStep Temp\n0 1\n100 1\n")
+    r.first = (running.time.time(), r.steps())      # a resumed run: 300 steps done at its start
     assert r.progress() == "x 30% ETA ?"
     log.write_text(log.read_text() + "300 1\n")
     assert r.progress() == "x 50% ETA 0:25"          # 200 steps in 10 s, 500 to go
