@@ -56,7 +56,7 @@ LOCK = ".lmprun.lock"
 SYSTEM = {"units", "dimension", "atom_style", "atom_modify", "boundary", "create_box", "read_data",
           "newton", "processors"}
 ATOM_CHANGES = {"create_atoms", "delete_atoms", "set", "velocity", "displace_atoms", "reset_timestep",
-                "reset_atoms", "read_dump", "run", "minimize"}
+                "reset_atoms", "read_dump", "run", "minimize", "spam_temp"}
 OUTPUT = {"print", "write_dump", "write_restart", "write_data", "write_coeff", "info", "shell", "echo"}
 # replayed: what a later command may use
 SETTINGS = {"variable", "compute", "fix", "dump", "dump_modify", "fix_modify", "compute_modify", "unfix",
