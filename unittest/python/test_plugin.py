@@ -1,0 +1,57 @@
+"""SPAM as a plugin: `plugin load spamplugin.so` in a LAMMPS binary without SPAM compiled in
+(build/plain/lmp, LAMMPS 4Feb2025 with PLUGIN, SPH, OPENMP and EXTRA-FIX) makes every SPAM style
+available, and examples/drop (shortened) then prints the built-in build's thermo output.  Both
+binaries are built by tools/build-plugin.sh, which tools/setup.sh runs."""
+import subprocess
+
+import numpy as np
+
+from conftest import BUILD, LMP, REPO, thermo_table
+from spam_analysis import lammpsrun
+
+PLAIN = BUILD / "plain" / "lmp"
+PLUGIN = BUILD / "plugin" / "spamplugin.so"
+DROP = (REPO / "examples/drop/in.drop").read_text().split("# the final drop")[0]
+
+
+def run(binary, script, cwd, nprocs=1, args=(), check=True):
+    (cwd / "in.test").write_text(script)
+    cmd = lammpsrun.mpirun(nprocs) + [str(binary), "-in", "in.test", "-log", "log.lammps", "-nocite", *args]
+    proc = subprocess.run(cmd, cwd=cwd, env=lammpsrun.clean_env(), capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0 or not check, proc.stdout[-3000:] + proc.stderr[-2000:]
+    return proc
+
+
+def test_plain_binary_has_no_spam(tmp_path):
+    help_text = run(PLAIN, "", tmp_path, args=["-h"]).stdout
+    packages = help_text.split("Installed packages:")[1].split("List of individual style options")[0].split()
+    assert "PLUGIN" in packages and "SPH" in packages and "SPAM" not in packages
+    proc = run(PLAIN, DROP, tmp_path, check=False)
+    assert "Unrecognized pair style 'spam/vdw'" in proc.stdout
+
+
+def drop_thermo(binary, tmp_path, nprocs, prefix="", args=()):
+    run(binary, prefix + DROP, tmp_path, nprocs, ["-var", "nsteps", "200", *args])
+    return thermo_table((tmp_path / "log.lammps").read_text())[-1]
+
+
+def test_drop_with_the_plugin_prints_the_builtin_thermo(tmp_path):
+    for nprocs in (1, 2):
+        (tmp_path / f"builtin{nprocs}").mkdir()
+        (tmp_path / f"plugin{nprocs}").mkdir()
+        cols, want = drop_thermo(LMP, tmp_path / f"builtin{nprocs}", nprocs)
+        got_cols, got = drop_thermo(PLAIN, tmp_path / f"plugin{nprocs}", nprocs, f"plugin load {PLUGIN}\n")
+        assert got_cols == cols and len(got) == 3
+        np.testing.assert_allclose(got, want, rtol=1e-7, atol=1e-12)
+
+
+def test_plugin_provides_every_style_and_the_omp_variant(tmp_path):
+    out = run(PLAIN, f"plugin load {PLUGIN}\nplugin list\n", tmp_path).stdout
+    for kind, name in [("pair", "spam/vdw"), ("pair", "spam/vdw/omp"), ("fix", "spam/rk4"),
+                       ("compute", "spam/atom"), ("compute", "spam/radial"), ("compute", "spam/shape"),
+                       ("compute", "spam/temp"), ("command", "spam_temp")]:
+        assert f"{kind} style plugin {name}" in out, (kind, name, out[-2000:])
+    (tmp_path / "omp").mkdir()
+    cols, serial = drop_thermo(PLAIN, tmp_path, 1, f"plugin load {PLUGIN}\n")
+    _, threads = drop_thermo(PLAIN, tmp_path / "omp", 1, f"plugin load {PLUGIN}\n", ["-sf", "omp", "-pk", "omp", "2"])
+    np.testing.assert_allclose(threads, serial, rtol=1e-7, atol=1e-12)
