@@ -39,6 +39,15 @@ target_sources(lammps PRIVATE ${SPAM_OMP_SOURCES})
 target_include_directories(lammps PRIVATE "${SPAM_ROOT}/src/OPENMP")
 GenerateStyleHeaders("${CMAKE_CURRENT_BINARY_DIR}/lammps/styles")
 
+# lmp -h and LAMMPS::installed_packages list the packages from lmpinstalledpkgs.h, which
+# LAMMPS's cmake writes from its own package list; SPAM is added to it here, in sorted order
+set(SPAM_PKGS_HEADER "${CMAKE_CURRENT_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h")
+file(READ "${SPAM_PKGS_HEADER}" SPAM_PKGS)
+if(NOT SPAM_PKGS MATCHES "\"SPAM\"")
+  string(REPLACE "  \"SPH\",\n" "  \"SPAM\",\n  \"SPH\",\n" SPAM_PKGS "${SPAM_PKGS}")
+  file(WRITE "${SPAM_PKGS_HEADER}" "${SPAM_PKGS}")
+endif()
+
 # The LAMMPS Python module, usable in place: build/python/lammps with liblammps.so beside it.
 add_custom_target(spam-python ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory "${LAMMPS_TREE}/python/lammps" "${CMAKE_BINARY_DIR}/python/lammps"

@@ -22,6 +22,8 @@ OMP = "src/OPENMP/pair_spam_vdw_omp.cpp"
 RADIAL = "src/SPAM/compute_spam_radial.cpp"
 SHAPE = "src/SPAM/compute_spam_shape.cpp"
 CENTER = "src/SPAM/spam_center.cpp"
+TEMP = "src/SPAM/compute_spam_temp.cpp"
+SPAMTEMP = "src/SPAM/spam_temp.cpp"
 PY = "unittest/python/"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
@@ -190,6 +192,29 @@ MUTATIONS = [
     ("shape and radial: centre is the unwrapped centre of mass, not refined", CENTER,
      "for (int iter = 0; iter < MAXITER; iter++) {", "for (int iter = 0; iter < 0; iter++) {",
      [PY + "test_shape.py"]),
+    # issue 12: how users set and control the temperature, and the time step
+    ("thermostat ramp at the step's end in every stage", FIX, "add_thermostat(advance - update->dt);",
+     "add_thermostat(0.0);", [PY + "test_temperature_control.py::test_thermostat_ramps_the_target_over_the_run"]),
+    ("fix_modify thermostat off ignored", FIX, "    thermostat = 0;\n    return 2;", "    return 2;",
+     [PY + "test_temperature_control.py::test_fix_modify_changes_and_switches_off_the_thermostat"]),
+    ("compute spam/temp without its degrees of freedom", TEMP,
+     "dof = scalar > 0.0 ? twice_ke / (force->boltz * scalar) : 0.0;", "dof = 0.0;",
+     [PY + "test_temperature_control.py::test_compute_spam_temp_as_thermo_temp_keeps_ke_and_pressure"]),
+    ("spam_temp sets nothing", SPAMTEMP, "  pair->set_temperature(group->bitmask[igroup], temp);", "",
+     [PY + "test_temperature_control.py::test_spam_temp_sets_the_same_state_as_the_fix_temp_keyword"]),
+    ("atoms without internal energy let through", PAIR, "if (atom->esph[i] == 0.0) unset = MIN(unset, atom->tag[i]);",
+     "if (atom->esph[i] == -1.0) unset = MIN(unset, atom->tag[i]);", [PY + "test_errors.py"]),
+    ("fix nve on fluid atoms let through", PAIR, "    if (any)\n", "    if (any && false)\n", [PY + "test_errors.py"]),
+    ("sound speed without the factor 2", PAIR, "return sqrt(2.0 * kboltz * MAX(temperature[i], 0.0)) / compress;",
+     "return sqrt(kboltz * MAX(temperature[i], 0.0)) / compress;",
+     [PY + "test_timestep.py::test_estimate_follows_the_formulas"]),
+    ("timestep checked only at set-up", FIX, "  if (update->ntimestep % TIMESTEP_CHECK == 0) check_timestep(false);\n", "",
+     [PY + "test_timestep.py::test_condensing_drop_at_a_too_large_timestep_warns_during_the_run"]),
+    ("hybrid: fluid types without spam/vdw between them let through", PAIR,
+     "      if (fluid[i] && fluid[j] && !setflag[i][j])", "      if (fluid[i] && fluid[j] && !setflag[i][j] && false)",
+     [PY + "test_errors.py"]),
+    ("hybrid: a later pair_coeff may change the fluid's parameters", PAIR,
+     "  if (others && !same_fluid(neos, ncaloric, nwork, values))", "  if (false)", [PY + "test_errors.py"]),
 ]
 
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPAM set-up in one command (Debian 12, as root):
 #   installs the Debian packages, fetches LAMMPS 4Feb2025 from Debian's source package,
-#   builds LAMMPS with SPAM into build/ (incrementally, with ccache), then runs the drop example.
+#   builds LAMMPS with SPAM into build/ (incrementally, with ccache), the SPAM plugin and a LAMMPS
+#   without SPAM to test it (tools/build-plugin.sh), then runs the drop example.
 # Options:  --no-example   build only
 # Environment: LAMMPS_SOURCE_DIR=/path/to/lammps  use your own LAMMPS tree (4Feb2025 or newer)
 #              SPAM_BUILD=/path                    build folder (default: build/ in the repository)
@@ -14,7 +15,7 @@ run_example=1
 # 1. Debian packages (only the missing ones, so reruns need no network)
 packages=(build-essential cmake ccache libopenmpi-dev openmpi-bin libpng-dev libjpeg-dev
           zlib1g-dev xz-utils python3 python3-numpy python3-scipy python3-matplotlib
-          python3-pytest libgtest-dev valgrind)
+          python3-pytest libgtest-dev valgrind snakemake)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
@@ -44,6 +45,9 @@ cmake --build "$build" -j"$(nproc)"
 styles=$("$build/lmp" -h)
 grep -q "spam/vdw" <<< "$styles" || { echo "setup: build/lmp lacks spam/vdw" >&2; exit 1; }
 echo "setup: built $build/lmp with SPAM"
+
+# 3b. SPAM as a plugin, and a LAMMPS without SPAM to load it into (tested by test_plugin.py)
+LAMMPS_SOURCE_DIR="$lammps_src" SPAM_BUILD="$build" bash "$repo/tools/build-plugin.sh"
 
 # 4. the main job: a drop condensing from a square of particles
 if [ $run_example = 1 ]; then

@@ -20,6 +20,7 @@
 #include "pair_spam_vdw.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -37,6 +38,19 @@
 using namespace LAMMPS_NS;
 
 namespace {
+const char *const CITE_SPAM =
+    "pair_style spam/vdw: doi:10.1103/PhysRevE.62.4968\n\n"
+    "@Article{Nugent2000,\n"
+    " author = {S. Nugent and H. A. Posch},\n"
+    " title = {Liquid drops and surface tension with smoothed particle applied mechanics},\n"
+    " journal = {Phys.\\ Rev.\\ E},\n"
+    " year = 2000,\n"
+    " volume = 62,\n"
+    " number = 4,\n"
+    " pages = {4968--4975},\n"
+    " doi = {10.1103/PhysRevE.62.4968}\n"
+    "}\n\n";
+
 // the numeric pair_coeff keywords, in the order of PairSPAMVdw::Coeff
 const char *const COEFF_NAMES[] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "kappa"};
 
@@ -108,6 +122,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
     Pair(lmp), dim(2), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
     ptensor(nullptr), qflux(nullptr), short_first(nullptr), short_num(nullptr)
 {
+  if (lmp->citeme) lmp->citeme->add(CITE_SPAM);
   single_enable = 0;
   restartinfo = 1;
   one_coeff = 0;    // pair_coeff I J for a subset of types (with hybrid/overlay); one fluid

@@ -18,7 +18,7 @@ import pytest
 from conftest import REPO, run_lmp, thermo_table
 
 EXAMPLES = REPO / "examples"
-NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d")
+NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d", "wall")
 
 # the first stage shortened to 400 steps, the rest to a few steps
 SHORT = {
@@ -29,6 +29,7 @@ SHORT = {
     "drop3d": dict(nprep=200, nrun=100, nave=100, image="no"),
     "oscillation3d": dict(nprep=200, nrelax=100, nave=100, nosc=10),
     "rotation3d": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
+    "wall": dict(nprep=200, nrun=10),
 }
 NOISE = ("f_int[4]", "c_shape[6]", "c_shape[8]")   # L_z, L_z/I: zero up to round-off at first
 
