@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Install SPAM into a LAMMPS source tree (4Feb2025) as one of its packages, for both of its builds:
+#   bash tools/install-upstream.sh /path/to/lammps
+#   cmake -S /path/to/lammps/cmake -B build -D PKG_SPH=on -D PKG_SPAM=on [-D PKG_OPENMP=on] && cmake --build build
+#   cd /path/to/lammps/src && make yes-sph yes-spam [yes-openmp] && make mpi
+# It copies src/SPAM (and pair_spam_vdw_omp.* into src/OPENMP, where upstream keeps /omp styles)
+# and registers the package where LAMMPS lists its own: cmake/CMakeLists.txt (STANDARD_PACKAGES,
+# pkg_depends(SPAM SPH)), src/Makefile (PACKAGE) and src/Depend.sh (the /omp file follows SPAM;
+# SPAM follows SPH).  Running it again updates the files and registers nothing twice.
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+lammps=${1:?usage: install-upstream.sh /path/to/lammps}
+lammps=$(cd "$lammps" && pwd)
+[ -f "$lammps/src/version.h" ] && [ -f "$lammps/cmake/CMakeLists.txt" ] \
+  || { echo "install-upstream: $lammps is not a LAMMPS source tree" >&2; exit 1; }
+
+rm -rf "$lammps/src/SPAM"
+cp -r "$repo/src/SPAM" "$lammps/src/SPAM"
+cp "$repo"/src/OPENMP/pair_spam_vdw_omp.* "$lammps/src/OPENMP/"
+
+cmakelists=$lammps/cmake/CMakeLists.txt
+grep -q '^  SPAM$' "$cmakelists" || sed -i 's/^  SPH$/  SPAM\n  SPH/' "$cmakelists"
+grep -q '^pkg_depends(SPAM SPH)$' "$cmakelists" \
+  || sed -i '0,/^pkg_depends(/s//pkg_depends(SPAM SPH)\npkg_depends(/' "$cmakelists"
+
+makefile=$lammps/src/Makefile
+grep -q $'^\tspam \\\\$' "$makefile" || sed -i '0,/^\tsph \\$/s//\tspam \\\n\tsph \\/' "$makefile"
+depend=$lammps/src/Depend.sh
+grep -q 'test $1 = "SPAM"' "$depend" || printf '\nif (test $1 = "SPAM") then\n  depend OPENMP\nfi\n\nif (test $1 = "SPH") then\n  depend SPAM\n  depend OPENMP\nfi\n' >> "$depend"
+
+for f in "$cmakelists" "$makefile" "$depend"; do
+  grep -q SPAM "$f" || grep -q spam "$f" || { echo "install-upstream: could not register SPAM in $f" >&2; exit 1; }
+done
+echo "install-upstream: SPAM installed in $lammps (cmake -D PKG_SPAM=on, or make yes-spam)"
