@@ -118,8 +118,8 @@ int FixSPAMRK4::parse_thermostat(int narg, char **arg, int iarg, const char *com
   if (nvalues < 2 || nvalues > 3)
     error->all(FLERR, "{} thermostat needs Tstart [Tstop] Tdamp (2 or 3 values), got {}", command,
                nvalues);
-  parse_target(arg[iarg + 1], temp_start, iarg + 1, command);
-  parse_target(arg[iarg + nvalues - 1], temp_stop, iarg + nvalues - 1, command);
+  parse_target(arg[iarg + 1], temp_start, command);
+  parse_target(arg[iarg + nvalues - 1], temp_stop, command);
   temp_damp = utils::numeric(FLERR, arg[iarg + nvalues], false, lmp);
   if (temp_damp <= 0.0)
     error->all(FLERR, "{} thermostat Tdamp must be > 0, got {}", command, temp_damp);
@@ -127,7 +127,7 @@ int FixSPAMRK4::parse_thermostat(int narg, char **arg, int iarg, const char *com
   return 1 + nvalues;
 }
 
-void FixSPAMRK4::parse_target(const char *text, Target &target, int /*iarg*/, const char *command)
+void FixSPAMRK4::parse_target(const char *text, Target &target, const char *command)
 {
   target = Target();
   if (utils::strmatch(text, "^v_")) {
@@ -150,9 +150,7 @@ int FixSPAMRK4::modify_param(int narg, char **arg)
     thermostat = 0;
     return 2;
   }
-  const int used = parse_thermostat(narg, arg, 0, "Fix_modify spam/rk4");
-  if (update->whichflag) init();    // called from a run's python or between runs: resolve names
-  return used;
+  return parse_thermostat(narg, arg, 0, "Fix_modify spam/rk4");    // variables: found in init()
 }
 
 /* ---------------------------------------------------------------------- */

@@ -67,7 +67,7 @@ class FixSPAMRK4 : public Fix {
   void stage(double weight, double advance, double &maxdispsq);
   void evaluate_forces(double advance);
   int parse_thermostat(int narg, char **arg, int iarg, const char *command);
-  void parse_target(const char *text, Target &target, int iarg, const char *command);
+  void parse_target(const char *text, Target &target, const char *command);
   void evaluate_targets();
   void add_thermostat(double advance);
   void check_timestep(bool report);
