@@ -9,7 +9,6 @@ from pathlib import Path
 from conftest import BUILD, REPO
 
 
-
 def lammps_tree():
     """the LAMMPS tree build/ was configured with (tools/setup.sh: build/lammps-src, or
     LAMMPS_SOURCE_DIR, its top folder or its src/)"""
