@@ -65,7 +65,7 @@ SPAM = f"""
 pair_style      spam/vdw h {H_SHORT} H {H_LONG}
 pair_coeff      * * eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0
 """
-SPAM_FORCE = SPAM + "set group all sph/e 1.5\nfix int all nve\n"             # one evaluation per step
+SPAM_FORCE = SPAM + "set group all sph/e 1.5\n"    # no integrator (fix nve is refused): one evaluation per step
 SPAM_RK4 = SPAM + "fix int all spam/rk4 temp 1.5\n"                          # four per step
 PEER = """
 pair_style      hybrid/overlay sph/rhosum 1 sph/taitwater
@@ -150,7 +150,7 @@ def bench_peer(quick):
             for label, rho in (("rho = 1", 1.0), ("liquid, rho = 1.69", 1.69))]
     return table(PEER_HEADER, rows) + (
         f"\n\nserial, median of {reps} interleaved repetitions.  force: the time in pair spam/vdw "
-        "(LAMMPS's Pair timer) of a fix nve step, i.e. one force evaluation without neighbour-list "
+        "(LAMMPS's Pair timer) of a step without integrator, i.e. one force evaluation without neighbour-list "
         "builds; rk4 and peer: wall time of a whole step, neighbour-list builds included (the peer "
         "builds a full and a half list, spam one half list)")
 
