@@ -117,7 +117,9 @@ def test_a_reproduction_killed_twice_gives_the_same_results(tmp_path):
     assert resumed, f"seed {seed}: no run was resumed"
     log = (tmp_path / "killed.txt").read_text()      # the three attempts
     summary = dict(line.split(": ", 1) for line in log.splitlines()[-3:])
-    assert set(summary) == {"reused", "resumed", "computed"} and summary["reused"] != "-"
+    # which runs had finished before the third attempt depends on where the kills fell: the
+    # summary names all three kinds, but any of them may be empty ("-")
+    assert set(summary) == {"reused", "resumed", "computed"}
     assert json.loads((out / "results.json").read_text()) == \
         json.loads((tmp_path / "whole" / "results.json").read_text()), f"seed {seed}"
     assert not list((out / "runs").glob("*/checkpoint*")), "checkpoints are removed when a run ends"
