@@ -567,22 +567,26 @@ void PairSPAMVdw::check_run_setup()
 }
 
 /* ----------------------------------------------------------------------
-   esph = m u(T) for the fluid atoms of a group, at the densities of the
-   last density pass (compute_densities() or a force evaluation)
+   esph = m u(T) for the owned fluid atoms of a group, at the densities of
+   the last density pass (compute_densities() or a force evaluation);
+   returns how many were set
 ------------------------------------------------------------------------- */
 
-void PairSPAMVdw::set_temperature(int groupbit, double temp)
+int PairSPAMVdw::set_temperature(int groupbit, double temp)
 {
   double *esph = atom->esph;
   const int *mask = atom->mask;
   const int *type = atom->type;
+  int nset = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (mask[i] & groupbit) {
       esph[i] = atom->mass[type[i]] * internal_energy(i, temp);
       temperature[i] = temp;
+      nset++;
     }
   }
+  return nset;
 }
 
 /* ----------------------------------------------------------------------

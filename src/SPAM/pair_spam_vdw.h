@@ -57,7 +57,7 @@ class PairSPAMVdw : public Pair {
 
   // used by fix spam/rk4, the computes and the spam_temp command
   void compute_densities();
-  void set_temperature(int groupbit, double temp);
+  int set_temperature(int groupbit, double temp);
   bool fluid_type(int itype) const { return itype < (int) fluid.size() && fluid[itype]; }
   struct TimestepLimits {
     double acoustic, viscous, thermal, force;

@@ -57,12 +57,8 @@ void SPAMTemp::command(int narg, char **arg)
   neighbor->build(1);
 
   pair->compute_densities();
-  pair->set_temperature(group->bitmask[igroup], temp);
-
-  bigint nlocal_set = 0, nset = 0;
-  const int groupbit = group->bitmask[igroup];
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && pair->fluid_type(atom->type[i])) nlocal_set++;
+  const bigint nlocal_set = pair->set_temperature(group->bitmask[igroup], temp);
+  bigint nset = 0;
   MPI_Allreduce(&nlocal_set, &nset, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (comm->me == 0)
     utils::logmesg(lmp, "Spam_temp: T = {} for {} fluid atoms of group {}\n", temp, nset, arg[0]);
