@@ -6,7 +6,8 @@
 # It copies src/SPAM (and pair_spam_vdw_omp.* into src/OPENMP, where upstream keeps /omp styles)
 # and registers the package where LAMMPS lists its own: cmake/CMakeLists.txt (STANDARD_PACKAGES,
 # pkg_depends(SPAM SPH)), src/Makefile (PACKAGE) and src/Depend.sh (the /omp file follows SPAM;
-# SPAM follows SPH).  Running it again updates the files and registers nothing twice.
+# SPAM follows SPH), and SPAM's tests into unittest/force-styles.  Running it again updates the
+# files and registers nothing twice.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 lammps=${1:?usage: install-upstream.sh /path/to/lammps}
@@ -27,6 +28,15 @@ makefile=$lammps/src/Makefile
 grep -q $'^\tspam \\\\$' "$makefile" || sed -i '0,/^\tsph \\$/s//\tspam \\\n\tsph \\/' "$makefile"
 depend=$lammps/src/Depend.sh
 grep -q 'test $1 = "SPAM"' "$depend" || printf '\nif (test $1 = "SPAM") then\n  depend OPENMP\nfi\n\nif (test $1 = "SPH") then\n  depend SPAM\n  depend OPENMP\nfi\n' >> "$depend"
+
+# LAMMPS's force-style tests (cmake -D ENABLE_TESTING=on): SPAM's YAML files and their inputs,
+# and the harness hunk that runs SPAM styles with fix spam/rk4 instead of fix nve
+harness=$lammps/unittest/force-styles
+if [ -d "$harness/tests" ]; then
+  cp "$repo"/unittest/force-styles/tests/* "$harness/tests/"
+  grep -q 'spam/rk4' "$harness/test_pair_style.cpp" \
+    || patch -s -p1 -d "$lammps" < "$repo/unittest/force-styles/test_pair_style.patch"
+fi
 
 for f in "$cmakelists" "$makefile" "$depend"; do
   grep -q SPAM "$f" || grep -q spam "$f" || { echo "install-upstream: could not register SPAM in $f" >&2; exit 1; }

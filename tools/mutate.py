@@ -8,6 +8,7 @@ SURVIVED and the script exits 1.  Not part of tools/test.sh (it rebuilds several
     python3 tools/mutate.py            # all mutations
     python3 tools/mutate.py cohesion   # the ones whose name contains "cohesion"
     python3 tools/mutate.py radial     # compute spam/radial (and the drop centre it shares)
+    python3 tools/mutate.py harness    # LAMMPS's force-style harness (YAML tests)
 """
 import os
 import subprocess
@@ -216,6 +217,21 @@ MUTATIONS = [
      [PY + "test_errors.py"]),
     ("hybrid: a later pair_coeff may change the fluid's parameters", PAIR,
      "  if (others && !same_fluid(neos, ncaloric, nwork, values))", "  if (false)", [PY + "test_errors.py"]),
+    # LAMMPS's force-style harness (ctest AtomicPairStyle:spam_*, YAML in unittest/force-styles)
+    ("harness: 3d shear stress with 2/d = 1", PAIR,
+     "const double diagonal = p - eta_v * div + eta * (2.0 / DIM) * div;",
+     "const double diagonal = p - eta_v * div + eta * (2.0 / 2) * div;", ["harness"]),
+    ("harness: heat flux with the wrong sign (seen only after the run)", PAIR,
+     "for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa * gt[c] * rhosqinv;",
+     "for (int c = 0; c < DIM; c++) qflux[i][c] = kappa * gt[c] * rhosqinv;", ["harness"]),
+    ("harness: cohesive force a instead of 2a", PAIR,
+     "near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;",
+     "near_fcentral[k] = avdw * kH.dw_over_r(r) - s_h2 * wH;", ["harness"]),
+    ("harness: reaction forces not put on ghosts (newton off)", PAIR, SHORT_REACTION,
+     SHORT_REACTION.replace("NEWTON_PAIR || ", ""), ["harness"]),
+    ("harness: /omp thread copies summed over one thread too few", OMP,
+     "for (int t = 0; t < nthreads; t++) sum += copies[(bigint) t * stride + m];",
+     "for (int t = 1; t < nthreads; t++) sum += copies[(bigint) t * stride + m];", ["harness"]),
 ]
 
 
@@ -239,6 +255,8 @@ def main():
                 continue
             if tests == ["ctest"]:
                 red = run(["ctest", "--test-dir", "build"]) != 0
+            elif tests == ["harness"]:
+                red = run(["ctest", "--test-dir", "build", "-R", "PairStyle"]) != 0
             else:
                 red = run(["/usr/bin/python3", "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *tests]) != 0
             print(f"{'KILLED   ' if red else 'SURVIVED '} {name}")

@@ -23,7 +23,7 @@ SOURCE = lammps_tree()
 
 def tree_copy(tmp_path):
     tree = tmp_path / "lammps"
-    for part in ("cmake", "src"):
+    for part in ("cmake", "src", "unittest/force-styles"):
         shutil.copytree(SOURCE / part, tree / part, symlinks=True)
     for _ in range(2):    # twice: nothing is registered twice
         subprocess.run(["bash", str(REPO / "tools/install-upstream.sh"), str(tree)], check=True,
@@ -63,3 +63,14 @@ def test_legacy_make_installs_spam_with_sph_only(tmp_path):
     assert (src / "pair_spam_vdw.cpp").exists() and (src / "pair_spam_vdw_omp.cpp").exists()
     make(src.parent, "no-sph")
     assert not (src / "pair_spam_vdw.cpp").exists() and not (src / "pair_spam_vdw_omp.cpp").exists()
+
+
+def test_force_style_tests_join_lammps_harness(tmp_path):
+    """the YAML tests and their inputs land beside LAMMPS's own (whose CMake globs
+    atomic-pair-*.yaml), and test_pair_style.cpp gets the hunk once"""
+    harness = tree_copy(tmp_path) / "unittest/force-styles"
+    for name in ("atomic-pair-spam_vdw.yaml", "in.spam", "data.spam2d", "data.spam3d"):
+        assert (harness / "tests" / name).exists(), name
+    patched = (harness / "test_pair_style.cpp").read_text()
+    assert patched.count('command("fix 1 all spam/rk4");') == 1
+    assert patched.count('command("fix 1 all nve");') == 1
