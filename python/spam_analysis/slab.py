@@ -1,0 +1,175 @@
+"""The planar slab of examples/slab/in.slab: surface tension by the mechanical route.
+
+A liquid slab normal to y (2d) or z (3d) in a periodic box has two interfaces, so
+
+    gamma = (1/2) int_box (P_N - P_T) dn,
+
+and, with the box-averaged pressure tensor, gamma = (L_n / 2)(P_N - P_T) (Kirkwood-Buff).
+in.slab writes both ingredients:
+
+- slab.gamma (fix ave/time, scalar mode): block means of P_N, P_T, gamma and the mean T;
+- slab.stress (fix ave/chunk, norm none): per bin, the per-atom stress summed over the atoms of
+  the bin (units pressure x volume; LAMMPS's stress is minus the pressure);
+- slab.profile (fix ave/chunk, norm sample): per bin, the mass density and the mean rho_i and
+  T_i of the atoms in it.
+
+The two routes are the same number for the same samples (the per-atom stress sums to the
+global virial, and the bins tile the box), so their agreement checks the bookkeeping, not the
+physics.  The physics checks are that P_N is flat across the interfaces (mechanical
+equilibrium) and equals the vapour pressure, and that the bulk densities sit at coexistence.
+The time series get block averages and a drift estimate, because the slab equilibrates slowly.
+"""
+import re
+from collections import namedtuple
+from pathlib import Path
+
+import numpy as np
+
+from .lammpsio import _text, read_ave_time, read_ave_time_scalar
+
+BlockMean = namedtuple("BlockMean", "mean stderr n")
+Drift = namedtuple("Drift", "slope stderr")
+Bulk = namedtuple("Bulk", "rho_liquid rho_vapour liquid_mask vapour_mask edges")
+
+
+# ---------------------------------------------------------------- readers
+
+def read_gamma(source):
+    """slab.gamma as a dict column -> array (TimeStep, v_pnormal, v_ptangent, v_gamma, f_int[5])."""
+    return read_ave_time_scalar(source)
+
+
+def read_chunks(source):
+    """A fix ave/chunk file (slab.profile, slab.stress) as (steps, data, columns): data has
+    shape (nblocks, nbins, ncolumns), columns the names of the "# Chunk Coord1 ..." header."""
+    blocks = read_ave_time(source)
+    steps = np.array([step for step, _ in blocks], dtype=int)
+    data = np.array([rows for _, rows in blocks], dtype=float)
+    return steps, data, list(blocks.columns)
+
+
+def read_box(log):
+    """Box (lo, hi) as two arrays of 3 from the "Created orthogonal box" line of a log."""
+    m = re.search(r"Created orthogonal box = \(([^)]*)\) to \(([^)]*)\)", _text(log))
+    if m is None:
+        raise ValueError("no 'Created orthogonal box' line in the log")
+    return tuple(np.array(g.split(), dtype=float) for g in m.groups())
+
+
+# ---------------------------------------------------------------- the two routes
+
+def tangential(p_diag, dim):
+    """P_T from the diagonal (P_xx, P_yy[, P_zz]) along the last axis: the mean of the dim - 1
+    components in the plane of the interface (2d: P_xx; 3d: (P_xx + P_yy)/2)."""
+    p_diag = np.asarray(p_diag, dtype=float)
+    return p_diag[..., :dim - 1].mean(axis=-1)
+
+
+def gamma_from_tensor(p_normal, p_tangent, length):
+    """gamma = (L_n / 2)(P_N - P_T) from box averages; the 1/2: a slab has two interfaces."""
+    return 0.5 * length * (np.asarray(p_normal) - np.asarray(p_tangent))
+
+
+def pressure_profiles(stress_sums, cross_section, dbin, dim):
+    """P_N(n), P_T(n) from per-bin sums of the per-atom stress, shape (..., nbins, 3) with the
+    columns xx, yy, zz: pressure = -sum / bin volume, the bin volume being cross_section x dbin
+    (cross_section = L_x in 2d, L_x L_y in 3d; LAMMPS's 2d "volume" is an area).  Every bin gets
+    the same nominal volume, so that sum(P dbin) is exactly the box integral of the tensor."""
+    p = -np.asarray(stress_sums, dtype=float) / (cross_section * dbin)
+    return p[..., dim - 1], tangential(p, dim)
+
+
+def gamma_from_profile(p_normal, p_tangent, dbin):
+    """gamma = (1/2) sum_bins (P_N - P_T) dbin over the whole box (two interfaces)."""
+    return 0.5 * dbin * np.sum(np.asarray(p_normal) - np.asarray(p_tangent), axis=-1)
+
+
+# ---------------------------------------------------------------- time series
+
+def block_average(values, nblocks=None):
+    """Mean of a series of block means and its standard error std/sqrt(n).  With nblocks, the
+    series (dropping its first len % nblocks entries, the earliest) is first regrouped into that
+    many longer blocks: the error of correlated block means is underestimated, and grows towards
+    its true value as the blocks get longer."""
+    x = np.asarray(values, dtype=float)
+    if nblocks is not None:
+        k = len(x) // nblocks
+        x = x[len(x) - k * nblocks:].reshape(nblocks, k).mean(axis=1)
+    n = len(x)
+    err = x.std(ddof=1) / np.sqrt(n) if n > 1 else np.nan
+    return BlockMean(x.mean(), err, n)
+
+
+def drift(t, values):
+    """Least-squares slope of the block means against time, with its standard error: a slope
+    many errors from zero says the series is not stationary and its mean is not a result."""
+    t, x = np.asarray(t, dtype=float), np.asarray(values, dtype=float)
+    dt = t - t.mean()
+    sxx = np.sum(dt ** 2)
+    slope = np.sum(dt * (x - x.mean())) / sxx
+    resid = x - x.mean() - slope * dt
+    err = np.sqrt(np.sum(resid ** 2) / (len(x) - 2) / sxx) if len(x) > 2 else np.nan
+    return Drift(slope, err)
+
+
+# ---------------------------------------------------------------- profile checks
+
+def flatness(p_normal, p_ref):
+    """max |P_N - mean P_N| / p_ref: mechanical equilibrium of a planar slab needs a flat P_N
+    (d P_N / dn = 0); p_ref is the scale, e.g. p_sat."""
+    pn = np.asarray(p_normal, dtype=float)
+    return np.max(np.abs(pn - pn.mean())) / p_ref
+
+
+def bulk_densities(n, rho, margin):
+    """Liquid and vapour densities of a slab profile rho(n) (periodic, one slab).  The two
+    interfaces are where rho crosses (max + min)/2 (linear interpolation between bins); the
+    liquid bulk is the bins more than margin inside them, the vapour bulk those more than margin
+    outside (through the periodic boundary).  Returns Bulk(rho_liquid, rho_vapour, masks,
+    edges)."""
+    n, rho = np.asarray(n, dtype=float), np.asarray(rho, dtype=float)
+    mid = 0.5 * (rho.max() + rho.min())
+    up = rho > mid
+    i = np.flatnonzero(up[1:] != up[:-1])
+    if len(i) != 2:
+        raise ValueError(f"expected one slab (2 crossings of the mid density), found {len(i)}")
+    edges = n[i] + (mid - rho[i]) * (n[i + 1] - n[i]) / (rho[i + 1] - rho[i])
+    lo, hi = edges
+    if up[i[0] + 1]:       # liquid between the crossings
+        liquid = (n > lo + margin) & (n < hi - margin)
+        vapour = (n < lo - margin) | (n > hi + margin)
+    else:                  # liquid through the periodic boundary
+        vapour = (n > lo + margin) & (n < hi - margin)
+        liquid = (n < lo - margin) | (n > hi + margin)
+    if not liquid.any() or not vapour.any():
+        raise ValueError("margin leaves no bulk bins")
+    return Bulk(rho[liquid].mean(), rho[vapour].mean(), liquid, vapour, edges)
+
+
+# ---------------------------------------------------------------- one run
+
+Slab = namedtuple("Slab", "t gamma_blocks pn_blocks pt_blocks T_blocks gamma_tensor "
+                          "profile_steps n P_N P_T gamma_profile rho rho_i T_i count")
+
+
+def read_run(directory, dim=2, dt=0.1, log="log.lammps", gamma="slab.gamma",
+             profile="slab.profile", stress="slab.stress"):
+    """Everything of one in.slab run in `directory` as a Slab: the block series of slab.gamma
+    (t in time units from the start of stage 2), and per profile block the P_N, P_T profiles,
+    their gamma, and the density, rho_i and T_i profiles (arrays (nblocks, nbins))."""
+    d = Path(directory)
+    lo, hi = read_box(d / log)
+    side = hi - lo
+    cross = side[0] if dim == 2 else side[0] * side[1]
+    g = read_gamma(d / gamma)
+    steps, st, cols = read_chunks(d / stress)
+    n = st[0, :, cols.index("Coord1")]
+    dbin = n[1] - n[0]
+    S = st[..., [cols.index(f"c_stress[{k}]") for k in (1, 2, 3)]]
+    pn, pt = pressure_profiles(S, cross, dbin, dim)
+    psteps, pr, pcols = read_chunks(d / profile)
+    col = lambda name: pr[..., pcols.index(name)]  # noqa: E731
+    return Slab(g["TimeStep"] * dt, g["v_gamma"], g["v_pnormal"], g["v_ptangent"], g["f_int[5]"],
+                gamma_from_tensor(g["v_pnormal"], g["v_ptangent"], side[dim - 1]),
+                psteps, n, pn, pt, gamma_from_profile(pn, pt, dbin),
+                col("density/mass"), col("c_spam[1]"), col("c_spam[2]"), col("Ncount"))
