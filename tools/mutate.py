@@ -28,14 +28,14 @@ SPAMTEMP = "src/SPAM/spam_temp.cpp"
 PY = "unittest/python/"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
-COHESION_WORK = "        const double work = 0.5 * dot<DIM>(fij, dv);"
-COHESION_WORK_2A = ("        double ddv = 0.0;\n"
-                    "        for (int c = 0; c < DIM; c++) ddv += near_del[c][k] * dv[c];\n"
-                    "        const double work = 0.5 * (dot<DIM>(fij, dv) + mi * mj * two_a * kH.dw_over_r(near_r[k]) * ddv);")
+COHESION_WORK = "      const double work = 0.5 * dot<DIM>(fij, dv);"
+COHESION_WORK_2A = ("      double ddv = 0.0;\n"
+                    "      for (int c = 0; c < DIM; c++) ddv += near_del[c][k] * dv[c];\n"
+                    "      const double work = 0.5 * (dot<DIM>(fij, dv) + mi * mj * 2.0 * avdw * kernel_H.dw_over_r(near_r[k]) * ddv);")
 SHORT_WORK = "        work_i = work_j = 0.5 * fdotv;"
-SHORT_REACTION = "      if (NEWTON_PAIR || j < nlocal) {\n        for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];"
-LONG_TALLY = ("            del[c] = near_del[c][k];\n          }\n"
-              "          tally_pair(i, j, nlocal, NEWTON_PAIR, f3, del, sums.tid);\n")
+SHORT_REACTION = "      if (NEWTON_PAIR || j < at.nlocal) {\n        for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];"
+LONG_TALLY = ("          del[c] = near_del[c][k];\n        }\n"
+              "        tally_pair(i, j, at.nlocal, NEWTON_PAIR, f3, del, sums.tid);\n")
 
 MUTATIONS = [
     # name, file, original text, broken text, tests that must fail
@@ -57,7 +57,7 @@ MUTATIONS = [
      "const double s_h2 = 2.0 * sattr / (cut_h * cut_h);", [PY + "test_cohesion.py"]),
     ("cohesive energy share with the h-range density", PAIR,
      "near_coh[k] = a * wH + s_half * kH.omega(r);",
-     "near_coh[k] = a * kh.w(r) * (r < cut_h) + s_half * kH.omega(r);",
+     "near_coh[k] = a * kernel_h.w(r) * (r < cut_h) + s_half * kH.omega(r);",
      [PY + "test_cohesion.py"]),
     ("caloric local with half the cohesive energy", PAIR,
      "return (caloric == CALORIC_PAIR) ? ecoh[i] : -avdw * atom->rho[i];",
@@ -91,7 +91,7 @@ MUTATIONS = [
      "", [PY + "test_parallel.py::test_independent_of_ranks_and_newton"]),
     ("virial f.r left out with newton on", PAIR, "  if (vflag_fdotr) virial_fdotr_compute();\n", "",
      [PY + "test_virial.py"]),
-    ("long-range virial not tallied per pair", PAIR, LONG_TALLY, "            del[c] = near_del[c][k];\n          }\n",
+    ("long-range virial not tallied per pair", PAIR, LONG_TALLY, "          del[c] = near_del[c][k];\n        }\n",
      [PY + "test_virial.py"]),
     ("omp: thread copies of d(mu)/dt not added up", OMP, "    data_reduce_thr(atom->desph, nall, nthreads, 1, tid);\n",
      "", [PY + "test_omp.py"]),
@@ -112,7 +112,7 @@ MUTATIONS = [
     ("force fixes left out of the RK4 stages", FIX, "for (auto &ifix : stage_fixes) ifix->post_force(0);",
      "", [PY + "test_runs.py::test_addforce_acts_in_every_stage"]),
     ("thermostat left out of the RK4 stages", FIX,
-     "  for (auto &ifix : stage_fixes) ifix->post_force(0);\n  add_thermostat();",
+     "  for (auto &ifix : stage_fixes) ifix->post_force(0);\n  add_thermostat(advance - update->dt);",
      "  for (auto &ifix : stage_fixes) ifix->post_force(0);",
      [PY + "test_runs.py::test_thermostat_relaxes_each_particle_exponentially"]),
     ("timestep cached instead of read each step", FIX, "const double dt = update->dt;",

@@ -235,7 +235,8 @@ void PairSPAMVdw::compute_densities()
 }
 
 /* ----------------------------------------------------------------------
-   the arrays the serial passes sum into; how many atoms get sums (with
+   the arrays the serial passes sum into; what they read of the atoms besides
+   x and v; how many atoms get sums (with
    newton on, ghosts too); zeroing the sums of pass 1 or 2 for atoms
    first .. last-1 (forces and d(mu)/dt are cleared by LAMMPS or fix omp)
 ------------------------------------------------------------------------- */
@@ -243,6 +244,11 @@ void PairSPAMVdw::compute_densities()
 PairSPAMVdw::Sums PairSPAMVdw::atom_sums()
 {
   return Sums{atom->rho, ecoh, atom->desph, atom->f, gradient, 0};
+}
+
+PairSPAMVdw::PassAtoms PairSPAMVdw::pass_atoms() const
+{
+  return PassAtoms{list->ilist, atom->type, atom->mass, atom->nlocal};
 }
 
 int PairSPAMVdw::nsummed() const
@@ -263,15 +269,9 @@ void PairSPAMVdw::clear_sums(Sums &sums, int which, int first, int last)
 
 /* ----------------------------------------------------------------------
    pass 1 over the pairs closer than H, each once, for ilist[iifrom .. iito-1]:
-   rho_i = sum_j m_j w_h(r_ij)   (self term included)
-   ecoh_i = -sum_j m_j [a w_H(r_ij) + s/(2 h^2) omega_H(r_ij)], the share of
-   atom i in the potential energy of the two central H-range forces, so that
-   u_i = k T_i + u_cold(rho_i) + ecoh_i  (see doc/pair_spam_vdw.rst).
-   With forces: the central forces cohesion 2a m_i m_j grad w_H (Eq. 14) and
-   attraction -s/h^2 m_i m_j w_H r_ij (Eq. A4); each does work f_ij.(v_i - v_j)
-   on the kinetic energy, and half of its negative goes into the internal
-   energy of each partner, which conserves the total energy exactly.
-   The pairs closer than h are stored with grad_i w_h for passes 2 and 3.
+   the density (Eq. 3), the cohesive energies and, with forces, the central
+   H-range forces with their work (see h_range_terms() and add_central());
+   the pairs closer than h are stored with grad_i w_h for passes 2 and 3.
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums)
@@ -296,6 +296,75 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &
   }
 }
 
+/* ----------------------------------------------------------------------
+   the neighbours of atom i closer than H into the scratch arrays: those
+   closer than h to the front (slots 0 .. ninner-1), those between h and H to
+   the back (outer_first .. jnum), without branches, since which range a
+   neighbour is in is unpredictable; r_ij and del = x_i - x_j for each
+------------------------------------------------------------------------- */
+
+template <int DIM>
+PairSPAMVdw::NearSplit PairSPAMVdw::split_neighbours(const double *x, const double *xi,
+                                                     const int *jlist, int jnum,
+                                                     NearNeighbours &near) const
+{
+  const double cut_hsq = cut_h * cut_h;
+  const double cut_Hsq = cut_H * cut_H;
+  near.grow(jnum + 1);
+  int *near_j = near.j.data();
+  double *near_r = near.r.data();
+  double *near_del[DIM];
+  for (int c = 0; c < DIM; c++) near_del[c] = near.del[c].data();
+
+  int ninner = 0, nouter = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    double del[DIM];
+    for (int c = 0; c < DIM; c++) del[c] = xi[c] - x[3 * j + c];
+    const double rsq = dot<DIM>(del, del);
+    const int inner = rsq < cut_hsq;
+    const int k = inner ? ninner : jnum - nouter;    // slot jnum - nouter is free scratch
+    near_j[k] = j;
+    for (int c = 0; c < DIM; c++) near_del[c][k] = del[c];
+    near_r[k] = rsq;
+    ninner += inner;
+    nouter += !(rsq >= cut_Hsq) & !inner;    // NaN counts, so that it reaches check_state()
+  }
+  const NearSplit split{ninner, jnum + 1 - nouter, jnum + 1};
+  auto distances = [&](int kfrom, int kto) {
+    for (int k = kfrom; k < kto; k++) near_r[k] = sqrt(near_r[k]);
+  };
+  distances(0, split.ninner);
+  distances(split.outer_first, split.outer_last);
+  return split;
+}
+
+/* ----------------------------------------------------------------------
+   the H-range terms of scratch slots kfrom .. kto-1, in a loop the compiler
+   vectorises: coh = a w_H + s/(2 h^2) omega_H, the pair's share of the
+   potential energy of the two central forces (ecoh_i = -sum_j m_j coh_ij,
+   u_i = k T_i + u_cold(rho_i) + ecoh_i, see doc/pair_spam_vdw.rst), and the
+   central force per m_i m_j and r_ij: cohesion 2a grad w_H (Eq. 14) and
+   attraction -s/h^2 w_H r_ij (Eq. A4)
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::h_range_terms(NearNeighbours &near, int kfrom, int kto) const
+{
+  const SPAM::LucyKernel kH = kernel_H;
+  const double a = avdw;
+  const double two_a = 2.0 * avdw;
+  const double s_half = 0.5 * sattr / (cut_h * cut_h);
+  const double s_h2 = sattr / (cut_h * cut_h);
+  const double *near_r = near.r.data();
+  double *near_coh = near.coh.data(), *near_fcentral = near.fcentral.data();
+  for (int k = kfrom; k < kto; k++) {
+    const double r = near_r[k];
+    const double wH = kH.w(r);
+    near_coh[k] = a * wH + s_half * kH.omega(r);
+    near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;
+  }
+}
+
 template <int DIM, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
 {
@@ -306,130 +375,92 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
   double *_noalias const rho = sums.rho;
   double *_noalias const ecoh_sum = sums.ecoh;
   double *_noalias const desph = sums.desph;
-  const int *type = atom->type;
-  const double *mass = atom->mass;
-  const int *ilist = list->ilist;
-  const int nlocal = atom->nlocal;
+  const PassAtoms at = pass_atoms();
   ShortPairs &pairs = short_pairs[sums.tid];
   NearNeighbours &near = near_scratch[sums.tid];
 
-  // local copies: the compiler cannot keep members in registers across the stores below
-  const SPAM::LucyKernel kh = kernel_h, kH = kernel_H;
-  const double cut_hsq = cut_h * cut_h;
-  const double cut_Hsq = cut_H * cut_H;
-  const double a = avdw;
-  const double s_half = 0.5 * sattr / (cut_h * cut_h);
-  const double two_a = 2.0 * avdw;
-  const double s_h2 = sattr / (cut_h * cut_h);
+  // local copy: the compiler cannot keep members in registers across the stores below
+  const SPAM::LucyKernel kh = kernel_h;
   const double rho_self = kh.w(0.0);
-  const double coh_self = a * kH.w(0.0) + s_half * kH.omega(0.0);
+  const double coh_self = avdw * kernel_H.w(0.0) + 0.5 * sattr / (cut_h * cut_h) * kernel_H.omega(0.0);
 
   int npairs = 0;
   for (int ii = iifrom; ii < iito; ii++) {
-    const int i = ilist[ii];
+    const int i = at.ilist[ii];
     double xi[DIM], vi[DIM];
     for (int c = 0; c < DIM; c++) {
       xi[c] = x[3 * i + c];
       vi[c] = v[3 * i + c];
     }
-    const double mi = mass[type[i]];
-    const int *jlist = list->firstneigh[i];
+    const double mi = at.mass[at.type[i]];
     const int jnum = list->numneigh[i];
     if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
-    near.grow(jnum + 1);
-    int *near_j = near.j.data();
-    double *near_del[DIM];
+    const NearSplit split = split_neighbours<DIM>(x, xi, list->firstneigh[i], jnum, near);
+    h_range_terms(near, 0, split.ninner);
+    h_range_terms(near, split.outer_first, split.outer_last);
+    const int *near_j = near.j.data();
+    const double *near_r = near.r.data(), *near_coh = near.coh.data();
+    const double *near_fcentral = near.fcentral.data();
+    const double *near_del[DIM];
     for (int c = 0; c < DIM; c++) near_del[c] = near.del[c].data();
-    double *near_r = near.r.data(), *near_coh = near.coh.data();
-    double *near_fcentral = near.fcentral.data();
+
+    // Eq. (3): rho_i = sum_j m_j w_h(r_ij) over the pairs closer than h, self term included;
+    // they are stored with grad_i w_h for passes 2 and 3
     int *short_j = pairs.j + npairs;
     double *short_grad = pairs.grad + DIM * npairs;
-    int nshort = 0;
-
-    double rhoi = mi * rho_self, cohi = mi * coh_self;
-    double fi[DIM] = {}, dei = 0.0;
-
-    // the neighbours closer than h go to the front of the scratch arrays, those between h and H
-    // to the back, without branches (which range a neighbour is in is unpredictable); then
-    // their distances, their H-range terms in a loop the compiler vectorises, and the sums
-    int ninner = 0, nouter = 0;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double del[DIM];
-      for (int c = 0; c < DIM; c++) del[c] = xi[c] - x[3 * j + c];
-      const double rsq = dot<DIM>(del, del);
-      const int inner = rsq < cut_hsq;
-      const int k = inner ? ninner : jnum - nouter;    // slot jnum - nouter is free scratch
-      near_j[k] = j;
-      for (int c = 0; c < DIM; c++) near_del[c][k] = del[c];
-      near_r[k] = rsq;
-      ninner += inner;
-      nouter += !(rsq >= cut_Hsq) & !inner;    // NaN counts, so that it reaches check_state()
-    }
-    const int outer_first = jnum + 1 - nouter;
-
-    auto terms = [&](int kfrom, int kto) {
-      for (int k = kfrom; k < kto; k++) near_r[k] = sqrt(near_r[k]);
-      for (int k = kfrom; k < kto; k++) {
-        const double r = near_r[k];
-        const double wH = kH.w(r);
-        near_coh[k] = a * wH + s_half * kH.omega(r);
-        near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;
-      }
-    };
-    terms(0, ninner);
-    terms(outer_first, jnum + 1);
-
-    auto add_pair = [&](int k, bool inner) {
+    double rhoi = mi * rho_self;
+    for (int k = 0; k < split.ninner; k++) {
       const int j = near_j[k];
-      const double mj = mass[type[j]];
-      const bool j_sums = NEWTON_PAIR || j < nlocal;
+      const double r = near_r[k];
+      const double wh = kh.w(r);
+      rhoi += at.mass[at.type[j]] * wh;
+      if (NEWTON_PAIR || j < at.nlocal) rho[j] += mi * wh;
+      const double dw = kh.dw_over_r(r);
+      short_j[k] = j;
+      for (int c = 0; c < DIM; c++) short_grad[DIM * k + c] = dw * near_del[c][k];
+    }
 
-      const double coh = near_coh[k];
-      cohi += mj * coh;
-      if (j_sums) ecoh_sum[j] -= mi * coh;
+    // the H-range pairs: cohesive energies; with forces, the central forces, whose work
+    // f_ij.(v_i - v_j) on the kinetic energy comes half from the internal energy of each
+    // partner, which conserves the total energy exactly
+    double cohi = mi * coh_self;
+    double fi[DIM] = {}, dei = 0.0;
+    auto add_central = [&](int k) {
+      const int j = near_j[k];
+      const double mj = at.mass[at.type[j]];
+      const bool j_sums = NEWTON_PAIR || j < at.nlocal;
+      cohi += mj * near_coh[k];
+      if (j_sums) ecoh_sum[j] -= mi * near_coh[k];
+      if (!WITH_FORCES) return;
 
-      if (inner) {
-        const double r = near_r[k];
-        const double wh = kh.w(r);
-        rhoi += mj * wh;
-        if (j_sums) rho[j] += mi * wh;
-        const double dw = kh.dw_over_r(r);
-        short_j[nshort] = j;
-        for (int c = 0; c < DIM; c++) short_grad[DIM * nshort + c] = dw * near_del[c][k];
-        nshort++;
+      const double fcentral = mi * mj * near_fcentral[k];
+      double fij[DIM], dv[DIM];
+      for (int c = 0; c < DIM; c++) {
+        fij[c] = fcentral * near_del[c][k];
+        dv[c] = vi[c] - v[3 * j + c];
       }
-
-      if (WITH_FORCES) {
-        const double fcentral = mi * mj * near_fcentral[k];
-        double fij[DIM], dv[DIM];
+      const double work = 0.5 * dot<DIM>(fij, dv);
+      for (int c = 0; c < DIM; c++) fi[c] += fij[c];
+      dei -= work;
+      if (j_sums) {
+        for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];
+        desph[j] -= work;
+      }
+      if (EVFLAG) {
+        double f3[3] = {0.0, 0.0, 0.0}, del[3] = {0.0, 0.0, 0.0};
         for (int c = 0; c < DIM; c++) {
-          fij[c] = fcentral * near_del[c][k];
-          dv[c] = vi[c] - v[3 * j + c];
+          f3[c] = fij[c];
+          del[c] = near_del[c][k];
         }
-        const double work = 0.5 * dot<DIM>(fij, dv);
-        for (int c = 0; c < DIM; c++) fi[c] += fij[c];
-        dei -= work;
-        if (j_sums) {
-          for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];
-          desph[j] -= work;
-        }
-        if (EVFLAG) {
-          double f3[3] = {0.0, 0.0, 0.0}, del[3] = {0.0, 0.0, 0.0};
-          for (int c = 0; c < DIM; c++) {
-            f3[c] = fij[c];
-            del[c] = near_del[c][k];
-          }
-          tally_pair(i, j, nlocal, NEWTON_PAIR, f3, del, sums.tid);
-        }
+        tally_pair(i, j, at.nlocal, NEWTON_PAIR, f3, del, sums.tid);
       }
     };
-    for (int k = 0; k < ninner; k++) add_pair(k, true);
-    for (int k = outer_first; k <= jnum; k++) add_pair(k, false);
+    for (int k = 0; k < split.ninner; k++) add_central(k);
+    for (int k = split.outer_first; k < split.outer_last; k++) add_central(k);
 
     short_first[ii] = npairs;
-    short_num[ii] = nshort;
-    npairs += nshort;
+    short_num[ii] = split.ninner;
+    npairs += split.ninner;
     rho[i] += rhoi;
     ecoh_sum[i] -= cohi;
     if (WITH_FORCES) {
@@ -680,16 +711,13 @@ void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
   constexpr int NGRAD = DIM * (DIM + 1);
   const double *_noalias const v = atom->v[0];
   const double *rho = atom->rho;
-  const int *type = atom->type;
-  const double *mass = atom->mass;
-  const int *ilist = list->ilist;
-  const int nlocal = atom->nlocal;
+  const PassAtoms at = pass_atoms();
   double **grad = sums.gradient;
   const ShortPairs &pairs = short_pairs[sums.tid];
 
   for (int ii = iifrom; ii < iito; ii++) {
-    const int i = ilist[ii];
-    const double mi = mass[type[i]];
+    const int i = at.ilist[ii];
+    const double mi = at.mass[at.type[i]];
     double vi[DIM];
     for (int c = 0; c < DIM; c++) vi[c] = v[3 * i + c];
     const double ti = temperature[i];
@@ -710,9 +738,9 @@ void PairSPAMVdw::gradient_pass(int iifrom, int iito, Sums &sums)
       }
       for (int b = 0; b < DIM; b++) g[DIM * DIM + b] = dt * gw[b];
       const double scale = 2.0 / (rhoi + rho[j]);
-      const double ci = mass[type[j]] * scale;
+      const double ci = at.mass[at.type[j]] * scale;
       for (int c = 0; c < NGRAD; c++) gi[c] += ci * g[c];
-      if (NEWTON_PAIR || j < nlocal) {
+      if (NEWTON_PAIR || j < at.nlocal) {
         const double cj = mi * scale;
         for (int c = 0; c < NGRAD; c++) grad[j][c] += cj * g[c];
       }
@@ -809,15 +837,12 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
   const double *_noalias const v = atom->v[0];
   double *_noalias const f = sums.f[0];
   double *_noalias const desph = sums.desph;
-  const int *type = atom->type;
-  const double *mass = atom->mass;
-  const int *ilist = list->ilist;
-  const int nlocal = atom->nlocal;
+  const PassAtoms at = pass_atoms();
   const ShortPairs &pairs = short_pairs[sums.tid];
 
   for (int ii = iifrom; ii < iito; ii++) {
-    const int i = ilist[ii];
-    const double mi = mass[type[i]];
+    const int i = at.ilist[ii];
+    const double mi = at.mass[at.type[i]];
     double vi[DIM], pi[NT], qi[DIM];
     for (int c = 0; c < DIM; c++) {
       vi[c] = v[3 * i + c];
@@ -831,7 +856,7 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
     for (int k = 0; k < short_num[ii]; k++) {
       const int j = short_j[k];
       const double *gw = short_grad + DIM * k;
-      const double mimj = mi * mass[type[j]];
+      const double mimj = mi * at.mass[at.type[j]];
       const double *pj = ptensor[j];
       const double *qj = qflux[j];
       // f = -m_i m_j (P_i + P_j) / rho^2 . grad w; the heat likewise with Q
@@ -858,7 +883,7 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
       }
       for (int c = 0; c < DIM; c++) fi[c] += fij[c];
       dei += heat - work_i;
-      if (NEWTON_PAIR || j < nlocal) {
+      if (NEWTON_PAIR || j < at.nlocal) {
         for (int c = 0; c < DIM; c++) f[3 * j + c] -= fij[c];
         desph[j] -= heat + work_j;
       }
@@ -868,7 +893,7 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
           f3[c] = fij[c];
           del[c] = x[3 * i + c] - x[3 * j + c];
         }
-        tally_pair(i, j, nlocal, NEWTON_PAIR, f3, del, sums.tid);
+        tally_pair(i, j, at.nlocal, NEWTON_PAIR, f3, del, sums.tid);
       }
     }
 

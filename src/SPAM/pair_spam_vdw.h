@@ -134,6 +134,22 @@ class PairSPAMVdw : public Pair {
   };
   std::vector<NearNeighbours> near_scratch;
   int *short_first, *short_num;
+  // the scratch slots of atom i's neighbours: 0 .. ninner-1 closer than h, then between h and H
+  struct NearSplit {
+    int ninner, outer_first, outer_last;
+  };
+  template <int DIM>
+  NearSplit split_neighbours(const double *x, const double *xi, const int *jlist, int jnum,
+                             NearNeighbours &near) const;
+  void h_range_terms(NearNeighbours &near, int kfrom, int kto) const;
+
+  // what every pass reads of the atoms besides x and v
+  struct PassAtoms {
+    const int *ilist, *type;
+    const double *mass;
+    int nlocal;
+  };
+  PassAtoms pass_atoms() const;
 
   virtual void grow_arrays();
   void grow_short_pairs(ShortPairs &pairs, bigint npairs);
