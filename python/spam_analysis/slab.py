@@ -49,10 +49,14 @@ def read_chunks(source):
 
 
 def read_box(log):
-    """Box (lo, hi) as two arrays of 3 from the "Created orthogonal box" line of a log."""
-    m = re.search(r"Created orthogonal box = \(([^)]*)\) to \(([^)]*)\)", _text(log))
+    """Box (lo, hi) as two arrays of 3 from a log: in.slab's "slab box lo... to hi..." line (17
+    digits), else LAMMPS's "Created orthogonal box" line, whose 7 digits limit the agreement of
+    the two routes to ~1e-9."""
+    text = _text(log)
+    m = re.search(r"^slab box (\S+ \S+ \S+) to (\S+ \S+ \S+)\s*$", text, re.MULTILINE) or \
+        re.search(r"Created orthogonal box = \(([^)]*)\) to \(([^)]*)\)", text)
     if m is None:
-        raise ValueError("no 'Created orthogonal box' line in the log")
+        raise ValueError("no box in the log")
     return tuple(np.array(g.split(), dtype=float) for g in m.groups())
 
 
