@@ -88,6 +88,25 @@ def gamma_from_profile(p_normal, p_tangent, dbin):
     return 0.5 * dbin * np.sum(np.asarray(p_normal) - np.asarray(p_tangent), axis=-1)
 
 
+def gamma_excess(n, p_normal, p_tangent, dbin, bulk):
+    """gamma with the bulk anisotropies removed: (1/2) int [(P_N - P_T) - D(n)] dn, where D is
+    the mean of P_N - P_T over the liquid bulk bins on the liquid side of the dividing surfaces
+    (bulk.edges, the mid-density crossings) and over the vapour bulk bins on the vapour side.
+
+    A fluid has D = 0 and this is gamma_from_profile.  SPAM particles at rest do not anneal: the
+    liquid keeps the arrangement it was strained into, and a strained arrangement of particles
+    carries an anisotropic stress (the SPH sums depend on it) that is not interfacial; with it,
+    (L_n/2)(P_N - P_T) grows with the width of the slab."""
+    n, pn, pt = (np.asarray(v, dtype=float) for v in (n, p_normal, p_tangent))
+    diff = pn - pt
+    d_l, d_v = diff[bulk.liquid_mask].mean(), diff[bulk.vapour_mask].mean()
+    lo, hi = bulk.edges
+    length = len(n) * dbin
+    liquid_inside = bulk.liquid_mask[(n > lo) & (n < hi)].any()
+    w_l = (hi - lo) if liquid_inside else length - (hi - lo)
+    return 0.5 * (dbin * np.sum(diff) - w_l * d_l - (length - w_l) * d_v)
+
+
 # ---------------------------------------------------------------- time series
 
 def block_average(values, nblocks=None):

@@ -159,3 +159,22 @@ def test_two_routes_agree_on_the_same_samples(slab_run):
     lo, hi = slab.read_box(slab_run / "log.lammps")
     mass = run.rho.sum(axis=1) * 2.0 * (hi - lo)[0]
     assert mass == pytest.approx(run.count.sum(axis=1), rel=1e-10)
+
+
+@pytest.mark.parametrize("shift", [0.0, 70.0])
+def test_gamma_excess_removes_bulk_anisotropies(shift):
+    """Two interfaces of known gamma plus a uniform P_N - P_T of 0.005 in the liquid and -0.002
+    in the vapour, which meet at the dividing surfaces |n| = 24 (a bin edge)."""
+    n = (np.arange(70) - 35 + 0.5) * 2.0                # bin centres -69, -67, ..., 69
+    signed = ((n - shift) + 70) % 140 - 70
+    d = np.abs(signed)
+    rho = 0.07 + 0.5 * (1.45 - 0.07) * (1 - np.tanh((d - 24.0) / 2.0))
+    b = slab.bulk_densities(n, rho, margin=10)
+    assert sorted(np.abs(((b.edges - shift) + 70) % 140 - 70)) == pytest.approx([24, 24], abs=1e-8)
+    pn = np.full(70, 0.05)
+    pt = pn - np.where(d < 24.0, 0.005, -0.002)
+    for centre in (24.0, -24.0):                         # 1.3 per interface, in 2 bins each
+        pt[np.abs(signed - centre) < 2.0] -= 1.3 / 4.0
+    assert slab.gamma_excess(n, pn, pt, 2.0, b) == pytest.approx(1.3, rel=1e-8)
+    assert slab.gamma_from_profile(pn, pt, 2.0) == \
+        pytest.approx(1.3 + 0.5 * (48 * 0.005 - 92 * 0.002), rel=1e-12)
