@@ -49,6 +49,8 @@ MUTATIONS = [
     ("fit: damping rate doubled in the model", FITS, "return c + A * np.exp(-rate * t) * np.cos(omega * t + phi)",
      "return c + A * np.exp(-2 * rate * t) * np.cos(omega * t + phi)"),
     ("fit: period error not converted from omega", FITS, '"tau": sig[3] * tau / omega', '"tau": sig[3]'),
+    ("fit: the control run added instead of subtracted", FITS,
+     "return np.asarray(L, float) - np.interp(", "return np.asarray(L, float) + np.interp("),
     ("fit xy: mean is the x period", FITS, "tau = 0.5 * (fx.tau + fy.tau)", "tau = fx.tau"),
     ("exponential: drift sign", FITS, "drift = (rates[1] - rates[0]) / (-slope)", "drift = (rates[0] - rates[1]) / (-slope)"),
     ("exponential: residual from the log-linear tau", FITS,

@@ -1,7 +1,8 @@
 """Fits for the paper's time series and scaling laws.
 
 - damped oscillation of the drop extents (Fig. 7):  x(t) = c + A exp(-t/t_d) cos(2 pi t/tau + phi)
-- exponential decay of the angular momentum (Figs. 9, 10):  L(t) = L0 exp(-t/tau)
+- exponential decay of the angular momentum (Figs. 9, 10):  L(t) = L0 exp(-t/tau), also after
+  subtracting an unspun control run
 - inverse-square scaling of the decay time (Fig. 11):  tau = c / h^2
 
 Uncertainties are one standard deviation from the fit covariance, scaled by the scatter of the
@@ -169,6 +170,16 @@ def fit_exponential(t, L):
     drift = (rates[1] - rates[0]) / (-slope)
     return ExponentialFit(float(tau), float(np.sqrt(pcov[1, 1])), float(L0), float(tau_ll),
                           float(np.sqrt(cov[0, 0]) * tau_ll ** 2), float(resid), float(drift), n)
+
+
+def subtract_control(t, L, t_control, L_control):
+    """L(t) minus the control run's L_control (the same preparation, not spun up), interpolated
+    to the times t.  Until the spin-up both runs are the same history, and at small spin the
+    dynamics is close to linear in it, so the difference is the spin's own response: what is
+    left of the flows of the preparation, whose torque does not scale with the spin, cancels
+    (doc/reproduce.md, "tau(omega)")."""
+    t = np.asarray(t, float)
+    return np.asarray(L, float) - np.interp(t, np.asarray(t_control, float), np.asarray(L_control, float))
 
 
 # --- power law -----------------------------------------------------------------------------------

@@ -413,6 +413,19 @@ def test_exponential_fit_recovers_tau_and_detects_non_exponential_decay():
     assert not fast.is_exponential() and fast.rate_drift > 0.5
 
 
+def test_control_subtraction_removes_a_torque_that_does_not_scale_with_the_spin():
+    """a spun drop = the unspun control history + the spin's own exponential: the raw fit is
+    biased by the control's drift (more at small spin), the subtracted one is exact"""
+    t = np.linspace(0, 1500, 601)
+    t_control = np.linspace(-10, 1510, 305)            # other sampling times: interpolated
+    control = 0.3 * t_control + 40 * np.sin(t_control / 90)   # L of the flows of the preparation
+    spun = 1700 * np.exp(-t / 1000) + np.interp(t, t_control, control)
+    raw = fits.fit_exponential(t, spun)
+    own = fits.fit_exponential(t, fits.subtract_control(t, spun, t_control, control))
+    assert own.tau == pytest.approx(1000, rel=1e-4) and own.L0 == pytest.approx(1700, rel=1e-4)
+    assert raw.tau > 1100                               # the bias the subtraction removes
+
+
 def test_inverse_square_fit():
     h = np.array([5.0, 7.5, 10.0, 12.5, 15.0])
     exact = fits.fit_inverse_square(h, 107100 / h ** 2)
