@@ -1,7 +1,8 @@
 """spam_analysis.slab and examples/slab/in.slab: the surface tension of a planar slab by the
 mechanical route, gamma = (1/2) int (P_N - P_T) dn = (L_n/2)(P_N - P_T).
 
-- exact synthetic cases of the analysis: a stress profile with a known int (P_N - P_T), the
+- exact synthetic cases of the analysis: a stress profile with a known int (P_N - P_T) (also
+  with bulk anisotropies, for gamma_excess), the
   sign and volume of pressure = -sum(stress)/bin volume in 2d and 3d, both routes on the same
   profile, block averages and their regrouping, the drift slope and its error, flatness, bulk
   densities of a tanh slab (also one through the periodic boundary)
