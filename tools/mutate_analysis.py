@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Break python/spam_analysis on purpose and check that unittest/python/test_analysis.py goes red.
+"""Break python/spam_analysis on purpose and check that its tests go red (test_analysis.py, or
+the test file a mutation names, e.g. test_slab.py).
 
 Each mutation edits one place of the package, runs the analysis tests (pure Python, a few
 seconds, no LAMMPS) and restores the file.  A mutation that leaves the tests green is reported
@@ -17,6 +18,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 PKG = "python/spam_analysis/"
 VDW, IO, FITS, REPORT = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "report.py"
+SLAB = PKG + "slab.py"
 TEST = "unittest/python/test_analysis.py"
 
 MUTATIONS = [
@@ -59,6 +61,17 @@ MUTATIONS = [
     ("report: deviation sign", REPORT, "return 100.0 * (float(run) - float(paper))", "return 100.0 * (float(paper) - float(run))"),
     ("report: R = 21.7 recorded as the printed radius", REPORT, '"sec4_R": {"value": 22.2', '"sec4_R": {"value": 21.7'),
     ("report: missing shown as 0", REPORT, '        return "—"\n    if isinstance(v, bool)', '        return "0"\n    if isinstance(v, bool)'),
+    # the planar slab (a name ending in .py: the test file that must fail)
+    ("slab: tensor route without the 1/2 of two interfaces", SLAB,
+     "return 0.5 * length * (np.asarray(p_normal)", "return length * (np.asarray(p_normal)", "unittest/python/test_slab.py"),
+    ("slab: pressure = +stress / volume", SLAB, "p = -np.asarray(stress_sums, dtype=float)",
+     "p = np.asarray(stress_sums, dtype=float)", "unittest/python/test_slab.py"),
+    ("slab: 3d P_T from P_xx alone", SLAB, "return p_diag[..., :dim - 1].mean(axis=-1)",
+     "return p_diag[..., 0]", "unittest/python/test_slab.py"),
+    ("slab: excess with the vapour's anisotropy over the liquid's width", SLAB,
+     "- w_l * d_l - (length - w_l) * d_v)", "- w_l * d_l - w_l * d_v)", "unittest/python/test_slab.py"),
+    ("slab: drift error without the degrees of freedom", SLAB, "/ (len(x) - 2) / sxx)", "/ len(x) / sxx)",
+     "unittest/python/test_slab.py"),
 ]
 
 
@@ -68,7 +81,7 @@ def main(filters):
                PYTHONDONTWRITEBYTECODE="1")
     shutil.rmtree(REPO / PKG / "__pycache__", ignore_errors=True)
     survived = []
-    for name, rel, old, new in MUTATIONS:
+    for name, rel, old, new, *tests in MUTATIONS:
         if filters and not any(f in name for f in filters):
             continue
         path = REPO / rel
@@ -79,7 +92,7 @@ def main(filters):
             continue
         try:
             path.write_text(text.replace(old, new))
-            proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", TEST],
+            proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *(tests or [TEST])],
                                   cwd=REPO, env=env, capture_output=True, text=True)
         finally:
             path.write_text(text)
