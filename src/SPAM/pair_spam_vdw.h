@@ -134,7 +134,8 @@ class PairSPAMVdw : public Pair {
   };
   std::vector<NearNeighbours> near_scratch;
   int *short_first, *short_num;
-  // the scratch slots of atom i's neighbours: 0 .. ninner-1 closer than h, then between h and H
+  // the scratch slots of atom i's neighbours: 0 .. ninner-1 closer than h, outer_first ..
+  // outer_last-1 between h and H
   struct NearSplit {
     int ninner, outer_first, outer_last;
   };
