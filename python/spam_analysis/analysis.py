@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import analysis3d, vdw
+from . import analysis3d, analysis_slab, vdw
 from .fits import fit_exponential, fit_inverse_square, fit_period_xy
 from .jobs import script_defaults
 from .lammpsio import read_ave_time, read_ave_time_scalar, read_dump, read_log
@@ -176,7 +176,7 @@ class Analysis:
     rot: list
     n_h: int
     summary: dict
-    rows3d: list
+    group_rows: list
 
 
 def analyse(results, mode):
@@ -189,4 +189,5 @@ def analyse(results, mode):
     rot = [analyse_rotation(r) for t, r in by.items() if t.startswith("rotation")]
     S = summarise(drops, osc, squeeze, rot, n_h)
     S["3d"], rows3d = analysis3d.analyse({t: r for t, r in by.items() if t.startswith("3d_")})
-    return Analysis(drops, osc, squeeze, rot, n_h, S, rows3d)
+    S["slab"], rows_slab = analysis_slab.analyse({t: r for t, r in by.items() if t.startswith("slab")})
+    return Analysis(drops, osc, squeeze, rot, n_h, S, rows3d + rows_slab)

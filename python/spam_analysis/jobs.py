@@ -12,13 +12,13 @@ import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from . import analysis3d, vdw
+from . import analysis3d, analysis_slab, vdw
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLES = REPO / "examples"
 MODES = ("quick", "full", "tiny")
-GROUPS = ("drops", "oscillation", "squeeze", "rotation", "3d")
-QUICK_GROUPS = GROUPS[:4]    # quick mode runs the 3d group only when asked (--only 3d)
+GROUPS = ("drops", "oscillation", "squeeze", "rotation", "3d", "slab")
+QUICK_GROUPS = GROUPS[:4] + ("slab",)    # quick mode runs the 3d group only when asked (--only 3d)
 JOBS_FILE = "jobs.json"
 
 
@@ -33,7 +33,7 @@ STAGES = {"drops": ("nprep", "nrun"), "oscillation": ("nprep", "nrelax", "nosc")
           "squeeze": ("nprep", "nrelax", "nfree", "nhold"),
           "rotation": ("nprep", "nsettle", "nspin", "ndecay"), "drop3d": ("nprep", "nrun"),
           "oscillation3d": ("nprep", "nrelax", "nosc"),
-          "rotation3d": ("nprep", "nsettle", "nspin", "ndecay")}
+          "rotation3d": ("nprep", "nsettle", "nspin", "ndecay"), "slab": ("nprep", "nrun")}
 
 
 @dataclass
@@ -177,6 +177,7 @@ def jobs(mode):
         add(f"rotation_N{N_h}_h15_eta{eta:g}", "rotation", f"rotation N = {N_h}, h = 15, eta = {eta:g}",
             N=N_h, h=15, eta=eta, **decay(15, eta))
     analysis3d.jobs(mode, add)
+    analysis_slab.jobs(mode, add)
     return J
 
 

@@ -6,8 +6,9 @@
     python3 -m spam_analysis.reproduce run-one TAG --out DIR   # one job of DIR/jobs.json
     python3 -m spam_analysis.reproduce report --out DIR        # analyse the jobs of DIR/jobs.json
 
-runs the input scripts examples/{drops,oscillation,squeeze,rotation}/in.* (and, in full mode or
-with --only 3d, examples/{drop3d,oscillation3d,rotation3d}: module analysis3d) with the LAMMPS
+runs the input scripts examples/{drops,oscillation,squeeze,rotation}/in.*, the planar slab
+examples/slab/in.slab (module analysis_slab: its gamma_excess against the mean-field theory) and,
+in full mode or with --only 3d, examples/{drop3d,oscillation3d,rotation3d} (module analysis3d) with the LAMMPS
 of build/ (N ranks per job, J jobs at a time; default J = cores / N), each in DIR/runs/<tag>/;
 reads their logs, dumps and fix ave/time files with spam_analysis.lammpsio; fits; draws
 DIR/fig1.png ... DIR/fig11.png; and writes DIR/report.md (the table "paper vs this run", the
@@ -26,7 +27,7 @@ parameters (N = 2500 etc.) with Delta t = 0.1 (the squeeze 0.2, the rotation at 
 (tests).
 
 Modules: jobs (the job list, jobs.json), running (reuse, resume, parallel jobs, progress),
-lmprun (one LAMMPS run with checkpoints), analysis and analysis3d (the numbers), runreport
+lmprun (one LAMMPS run with checkpoints), analysis, analysis3d and analysis_slab (the numbers), runreport
 (figures, report.md, results.json).
 Environment: SPAM_LMP, SPAM_BUILD, SPAM_MPIRUN (spam_analysis.lammpsrun).
 """
@@ -57,7 +58,8 @@ def estimate(job_list, out, nprocs, nsteps=200, log=print):
              "rotation": dict(nprep=nsteps, nsettle=0, nspin=10, ndecay=10),
              "drop3d": dict(nprep=nsteps, nrun=100, nave=100),
              "oscillation3d": dict(nprep=nsteps, nrelax=100, nave=100, nosc=0),
-             "rotation3d": dict(nprep=nsteps, nsettle=0, nspin=10, ndecay=10)}
+             "rotation3d": dict(nprep=nsteps, nsettle=0, nspin=10, ndecay=10),
+             "slab": dict(nprep=nsteps, nrun=100, nblock=100, nprofile=100)}
     rows, total = [], 0.0
     for job in job_list:
         v = dict(short[job.example])

@@ -135,7 +135,7 @@ def table_rows(a):
         R.append(row("appendix_exponent", S["rotation_fit"]["exponent"], "Fig. 11: free exponent n of τ ∝ h^−n"))
     if "rotation_eta_ratio" in S:
         R.append(row("appendix_eta_ratio", S["rotation_eta_ratio"], "Appendix: τ(η = 2.5)/τ(η = 5)"))
-    return R + a.rows3d
+    return R + a.group_rows
 
 
 def jsonable(x):

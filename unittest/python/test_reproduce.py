@@ -86,6 +86,18 @@ def test_surface_tension(quick):
     assert g["drops_T0.87"] > 0
 
 
+def test_slab_against_the_mean_field(quick):
+    """the slab group: gamma_excess at T = 0.8 near the mean field of the model (2.146; the
+    runs of doc/slab.md give 2.07-2.12), P_N near p_sat: a factor 2 in either route fails"""
+    out, S, _ = quick
+    d = S["slab"]["slab_T0.8"]
+    assert d["gamma_theory"] == pytest.approx(2.146, rel=1e-3)
+    assert d["gamma_excess"] == pytest.approx(d["gamma_theory"], rel=0.08)
+    assert d["p_normal"] == pytest.approx(d["p_sat"], rel=0.1)
+    assert d["rho_l"] == pytest.approx(1.4573, rel=0.03)
+    assert "slab: γ_excess at T = 0.8" in (out / "report.md").read_text()
+
+
 def test_oscillation_period(quick):
     _, S, _ = quick
     o = S["oscillation"]

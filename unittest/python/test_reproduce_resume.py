@@ -121,7 +121,7 @@ def test_the_job_description_round_trips(tmp_path):
     plan.write(tmp_path)
     again = reproduce.Plan.read(tmp_path)
     assert again == plan and again.jobs[0].script == plan.jobs[0].script
-    assert {j.group for j in plan.jobs} == {"drops", "oscillation", "squeeze", "rotation"}
+    assert {j.group for j in plan.jobs} == {"drops", "oscillation", "squeeze", "rotation", "slab"}
     assert {j.group for j in reproduce.selected("full")} >= {"3d"}
 
 

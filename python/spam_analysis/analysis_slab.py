@@ -1,0 +1,74 @@
+"""The slab group of the reproduction driver: planar slabs (examples/slab/in.slab, 2d) and
+their mechanical surface tension against the mean-field theory of the model (doc/slab.md).
+
+What each run is compared with:
+- gamma_excess, the interfacial part of (1/2) int (P_N - P_T) dn with each bulk phase's own
+  anisotropy removed (the frozen paired arrangement carries one), from the last profile block,
+  against theory.surface_tension(T, h = 5, H = 10, dim = 2);
+- the normal pressure P_N (the global P_yy, the same on every plane) against p_sat(T).
+The raw (L_y/2)(P_yy - P_xx) is reported beside them, without a reference: it depends on the
+box and the history (doc/slab.md).  In the small box L_x = 10 (2 or 3 h along the interface).
+"""
+from . import vdw
+from .slab import block_average, bulk_densities, gamma_excess, read_run
+
+QUICK_T = (0.8,)
+FULL_T = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
+# stage 2 to t = 400 (quick; past the settling of the bulk anisotropy at t ~ 300 for gamma_excess)
+# or t = 800 (full), profiles in blocks of t = 200; a single run command each, below lmprun's
+# checkpoint interval (the ave/* fixes' sums are not in restart files)
+QUICK_STEPS = dict(nprep=1000, nrun=4000, nprofile=2000)
+FULL_STEPS = dict(nprep=1000, nrun=8000, nprofile=2000)
+WIDE_T = 1.0    # from here the interfaces are 14-17 wide: a longer box, a wider slab
+WIDE = dict(Lnormal=240, width=100)
+
+
+def bulk_margin(T):
+    """distance of the bulk bins from the dividing surfaces: past the interface's tails"""
+    return 25.0 if T >= WIDE_T else 15.0
+
+
+def jobs(mode, add):
+    """Adds the slab jobs with add(tag, example, what, **vars)."""
+    full = mode == "full"
+    for T in (FULL_T if full else QUICK_T):
+        coex = vdw.coexistence(T)
+        add(f"slab_T{T:g}", "slab", f"2d slab at T = {T:g}, L_x = 10", T=T, Lx=10,
+            rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas),
+            **(FULL_STEPS if full else QUICK_STEPS), **(WIDE if T >= WIDE_T else {}))
+
+
+def analyse_slab(res):
+    T = float(res.job.vars["T"])
+    d = {"tag": res.job.tag, "T_set": T, "status": res.status}
+    if not res.ok:
+        return d
+    run = read_run(res.dir, dim=2, dt=float(res.job.var("dt")))
+    bulk = bulk_densities(run.n, run.rho[-1], bulk_margin(T))
+    d["gamma_excess"] = float(gamma_excess(run.n, run.P_N[-1], run.P_T[-1], run.n[1] - run.n[0], bulk))
+    late = run.t > 0.5 * run.t[-1]    # the second half of stage 2
+    d["gamma_raw"] = float(block_average(run.gamma_blocks[late]).mean)
+    d["p_normal"] = float(block_average(run.pn_blocks[late]).mean)
+    d["p_sat"] = float(vdw.coexistence(T).p_sat)
+    d["rho_l"], d["rho_g"] = float(bulk.rho_liquid), float(bulk.rho_vapour)
+    from .theory import surface_tension
+    d["gamma_theory"] = float(surface_tension(T, h=5.0, H=10.0, dim=2))
+    return d
+
+
+def analyse(by_tag):
+    """All slab results from {tag: Result}: (summary dict for results.json, report rows)."""
+    slabs = sorted((analyse_slab(r) for t, r in by_tag.items() if t.startswith("slab")),
+                   key=lambda d: d["T_set"])
+    S = {d["tag"]: {k: v for k, v in d.items() if k != "tag"} for d in slabs}
+    rows = []
+    for d in slabs:
+        if "gamma_excess" not in d:
+            continue
+        T = d["T_set"]
+        rows.append((f"slab: γ_excess at T = {T:g} (mean-field planar γ, doc/theory.md)",
+                     d["gamma_theory"], d["gamma_excess"], "slab"))
+        rows.append((f"slab: P_N at T = {T:g} (p_sat)", d["p_sat"], d["p_normal"], "slab"))
+        rows.append((f"slab: raw (L_y/2)(P_yy − P_xx) at T = {T:g} (not a tension: doc/slab.md)",
+                     None, d["gamma_raw"], "slab"))
+    return S, rows
