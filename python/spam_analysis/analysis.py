@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import analysis3d, analysis_slab, vdw
+from . import analysis3d, analysis_fig6, analysis_slab, vdw
 from .fits import fit_exponential, fit_inverse_square, fit_period_xy
 from .jobs import script_defaults
 from .lammpsio import read_ave_time, read_ave_time_scalar, read_dump, read_log
@@ -190,4 +190,6 @@ def analyse(results, mode):
     S = summarise(drops, osc, squeeze, rot, n_h)
     S["3d"], rows3d = analysis3d.analyse({t: r for t, r in by.items() if t.startswith("3d_")})
     S["slab"], rows_slab = analysis_slab.analyse({t: r for t, r in by.items() if t.startswith("slab")})
-    return Analysis(drops, osc, squeeze, rot, n_h, S, rows3d + rows_slab)
+    S["fig6"], rows_fig6 = analysis_fig6.analyse({t: r for t, r in by.items() if t.startswith("fig6_")},
+                                                 S["slab"])
+    return Analysis(drops, osc, squeeze, rot, n_h, S, rows3d + rows_slab + rows_fig6)

@@ -9,6 +9,8 @@ What each run is compared with:
 The raw (L_y/2)(P_yy - P_xx) is reported beside them, without a reference: it depends on the
 box and the history (doc/slab.md).  In the small box L_x = 10 (2 or 3 h along the interface).
 """
+import numpy as np
+
 from . import vdw
 from .slab import block_average, bulk_densities, gamma_excess, read_run
 
@@ -45,7 +47,15 @@ def analyse_slab(res):
         return d
     run = read_run(res.dir, dim=2, dt=float(res.job.var("dt")))
     bulk = bulk_densities(run.n, run.rho[-1], bulk_margin(T))
-    d["gamma_excess"] = float(gamma_excess(run.n, run.P_N[-1], run.P_T[-1], run.n[1] - run.n[0], bulk))
+    excess = lambda b: float(gamma_excess(run.n, run.P_N[b], run.P_T[b], run.n[1] - run.n[0], bulk))  # noqa: E731
+    d["gamma_excess"] = excess(-1)
+    # its uncertainty: the spread (std) of the profile blocks of the second half of stage 2
+    # (two in full mode, the last block one of them)
+    late_blocks = np.flatnonzero(run.profile_steps > 0.5 * run.profile_steps[-1])
+    d["gamma_excess_blocks"] = [excess(b) for b in late_blocks]
+    d["gamma_excess_err"] = float(np.std(d["gamma_excess_blocks"], ddof=1)) \
+        if late_blocks.size > 1 else float("nan")
+    d["profile"] = {"n": run.n, "rho": run.rho[-1]}
     late = run.t > 0.5 * run.t[-1]    # the second half of stage 2
     d["gamma_raw"] = float(block_average(run.gamma_blocks[late]).mean)
     d["p_normal"] = float(block_average(run.pn_blocks[late]).mean)

@@ -117,21 +117,43 @@ def fig5_phase_diagram(path, T_sim, rho_liquid, rho_vapour, a=vdw.A, b=vdw.B, k=
     return _save(fig, path)
 
 
-def fig6_surface_tension(path, T, gamma, rel_err=0.15, paper=None, Tc=None):
-    """Fig. 6: gamma(T) with +-rel_err error bars; paper = (T, gamma) points to overlay;
-    T is plotted as T/T_c if Tc is given."""
+def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None):
+    """Fig. 6: gamma(T).  series: (label, T, gamma, err) tuples, err the measured uncertainty
+    of each point (None: no error bar, e.g. one history each); theory = (T, gamma) drawn as a
+    line; paper = (T, gamma) points to overlay; T is plotted as T/T_c if Tc is given."""
     scale = 1.0 if Tc is None else 1.0 / Tc
-    gamma = np.asarray(gamma, float)
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    ax.errorbar(np.asarray(T) * scale, gamma, yerr=rel_err * np.abs(gamma), fmt="o",
-                capsize=3, label=f"this run (±{rel_err:.0%})")
+    if theory is not None:
+        ax.plot(np.asarray(theory[0]) * scale, theory[1], "-", color="gray", lw=1.5,
+                label="mean-field theory (planar)")
+    for (label, T, gamma, err), mk in zip(series, "osD^v"):
+        ax.errorbar(np.asarray(T) * scale, gamma, yerr=None if err is None else np.asarray(err, float),
+                    fmt=mk, ms=5, capsize=3, label=label)
     if paper is not None:
         ax.plot(np.asarray(paper[0]) * scale, paper[1], "kx", ms=8, label="paper")
+    ax.axhline(0.0, color="k", lw=0.5)
     ax.set_xlabel("T" if Tc is None else r"$T/T_c$")
     ax.set_ylabel(r"$\gamma$")
-    ax.set_ylim(bottom=0)
-    ax.legend()
-    ax.set_title("Fig. 6: surface tension (Laplace)")
+    ax.legend(fontsize=8)
+    ax.set_title("Fig. 6: surface tension")
+    return _save(fig, path)
+
+
+def fig2b_planar_profile(path, profiles):
+    """The planar interface's Fig. 2: density profiles rho(n) of slabs beside the theory's;
+    profiles = [(label, n, rho, n_theory, rho_theory)], each with its equimolar surface at n = 0
+    and the liquid at n < 0."""
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    lo, hi = 0.0, 0.0
+    for (label, n, rho, nt, rt), c in zip(profiles, plt.rcParams["axes.prop_cycle"].by_key()["color"]):
+        ax.plot(n, rho, "o", ms=3, color=c, label=f"slab, {label}")
+        ax.plot(nt, rt, "-", lw=1.2, color=c, label=f"theory, {label}")
+        lo, hi = min(lo, np.min(n)), max(hi, np.max(n))
+    ax.set_xlim(lo, hi)
+    ax.set_xlabel("distance from the equimolar surface")
+    ax.set_ylabel(r"$\rho$")
+    ax.legend(fontsize=7)
+    ax.set_title("Planar interface: slab against mean-field theory")
     return _save(fig, path)
 
 

@@ -12,12 +12,12 @@ import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from . import analysis3d, analysis_slab, vdw
+from . import analysis3d, analysis_fig6, analysis_slab, vdw
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLES = REPO / "examples"
 MODES = ("quick", "full", "tiny")
-GROUPS = ("drops", "oscillation", "squeeze", "rotation", "3d", "slab")
+GROUPS = ("drops", "oscillation", "squeeze", "rotation", "3d", "slab", "fig6")
 QUICK_GROUPS = GROUPS[:4] + ("slab",)    # quick mode runs the 3d group only when asked (--only 3d)
 JOBS_FILE = "jobs.json"
 
@@ -51,6 +51,8 @@ class Job:
 
     @property
     def group(self):
+        if self.tag.startswith("fig6_"):    # analysis_fig6: drops and oscillations of Fig. 6
+            return "fig6"
         return "3d" if self.example.endswith("3d") else self.example
 
     def var(self, name):
@@ -178,6 +180,7 @@ def jobs(mode):
             N=N_h, h=15, eta=eta, **decay(15, eta))
     analysis3d.jobs(mode, add)
     analysis_slab.jobs(mode, add)
+    analysis_fig6.jobs(mode, add)
     return J
 
 

@@ -13,6 +13,12 @@ from .fits import fit_inverse_square
 from .report import PAPER, paper_table, row
 
 
+def figure_order(key):
+    """fig2 < fig2b < fig3 ..."""
+    m = re.match(r"fig(\d+)(.*)", key)
+    return int(m.group(1)), m.group(2)
+
+
 def draw_figures(out, a, log=print):
     """Figs. 1-11 of the Analysis a as PNG files in out; returns {"fig1": path, ...}."""
     drops, osc, squeeze, rot, n_h = a.drops, a.osc, a.squeeze, a.rot, a.n_h
@@ -49,9 +55,7 @@ def draw_figures(out, a, log=print):
     if pts:
         figs["fig5"] = figures.fig5_phase_diagram(out / "fig5.png", [d["T"] for d in pts],
                                                   [d["rho_l"] for d in pts], [d["rho_g"] for d in pts])
-        figs["fig6"] = figures.fig6_surface_tension(out / "fig6.png", [d["T"] for d in pts],
-                                                    [d["gamma"] for d in pts],
-                                                    paper=([0.54], [PAPER["sec4_gamma"]["value"]]))
+    figs.update(surface_tension_figures(out, a, pts))
     if "fit" in osc:
         figs["fig7"] = figures.fig7_oscillation(out / "fig7.png", osc["t"], osc["x"], osc["y"],
                                                 osc["fit"].fit_x, osc["fit"].fit_y)
@@ -77,10 +81,67 @@ def draw_figures(out, a, log=print):
                                                [d["tau"] for d in h_scan], c=pw.c,
                                                tau_err=[d["tau_err"] for d in h_scan],
                                                paper_c=PAPER["fig11_c"]["value"])
-    log(f"figures: {', '.join(sorted(figs, key=lambda k: int(k[3:])))}")
+    log(f"figures: {', '.join(sorted(figs, key=figure_order))}")
     return figs
 
 
+
+
+def surface_tension_figures(out, a, drop_points):
+    """Fig. 6 and the planar profiles (fig2b).  With the fig6 group: its drops (mean and
+    standard error over the histories), oscillations and the slabs; without it, the drops
+    group's points (one history each: no error bar).  The theory curve when the slab or fig6
+    groups ran."""
+    from . import figures
+    from .analysis_fig6 import theory_gamma
+    from .theory import planar_interface
+    F6, slabs = a.summary.get("fig6", {}), a.summary.get("slab", {})
+    drops = {k: d for k, d in F6.get("drops", {}).items() if "gamma" in d}
+    series = []
+    if drops:
+        series.append(("drops, vapour at coexistence (± s.e. over histories)",
+                       [d["T"] for d in drops.values()], [d["gamma"] for d in drops.values()],
+                       [d["gamma_err"] for d in drops.values()]))
+    elif drop_points:
+        series.append(("drops (one history each)", [d["T"] for d in drop_points],
+                       [d["gamma"] for d in drop_points], None))
+    osc = F6.get("oscillation", {})
+    if osc:
+        series.append(("oscillation γ_τ (± fit error)", [o["T"] for o in osc.values()],
+                       [o["gamma_tau"] for o in osc.values()], [o["gamma_tau_err"] for o in osc.values()]))
+    slab = sorted((d for d in slabs.values() if "gamma_excess" in d), key=lambda d: d["T_set"])
+    if slab:
+        series.append(("slab γ_excess (± spread of blocks)", [d["T_set"] for d in slab],
+                       [d["gamma_excess"] for d in slab], [d.get("gamma_excess_err", 0.0) for d in slab]))
+    figs = {}
+    if not series:
+        return figs
+    theory = None
+    if slab or drops:
+        Ts = sorted({round(t, 3) for _, T, _, _ in series for t in T if t < 1.18} | {1.1, 1.15})
+        theory = (Ts, [theory_gamma(t)[0] for t in Ts])
+    figs["fig6"] = figures.fig6_surface_tension(out / "fig6.png", series, theory,
+                                                paper=([0.54], [PAPER["sec4_gamma"]["value"]]))
+    with_profile = [d for d in slab if "profile" in d]
+    if with_profile:
+        curves = []
+        for d in with_profile[::max(1, len(with_profile) // 3)]:
+            it = planar_interface(d["T_set"], h=5.0, H=10.0, dim=2)
+            n, rho = equimolar_half(np.asarray(d["profile"]["n"]), np.asarray(d["profile"]["rho"]),
+                                    d["rho_l"], d["rho_g"])
+            curves.append((f"T = {d['T_set']:g}", n, rho, it.y, it.rho))
+        figs["fig2b"] = figures.fig2b_planar_profile(out / "fig2b.png", curves)
+    return figs
+
+
+def equimolar_half(n, rho, rho_l, rho_g):
+    """The upper interface of a slab centred near n = 0, shifted so that its equimolar surface
+    is at 0 (the slab's centre is the centre of its excess mass)."""
+    ex = rho - rho_g
+    c = float(np.sum(n * ex) / np.sum(ex))
+    half = 0.5 * float(np.sum(ex)) * (n[1] - n[0]) / (rho_l - rho_g)
+    up = n > c
+    return n[up] - c - half, rho[up]
 
 
 def table_rows(a):
@@ -141,6 +202,8 @@ def table_rows(a):
 def jsonable(x):
     if isinstance(x, dict):
         return {k: jsonable(v) for k, v in x.items()}
+    if isinstance(x, np.ndarray):
+        return jsonable(x.tolist())
     if isinstance(x, (list, tuple)):
         return [jsonable(v) for v in x]
     if isinstance(x, (np.floating, float)):
@@ -191,7 +254,7 @@ def write_report(out, mode, nprocs, results, wall, log=print):
              "curve (Maxwell construction) at the measured drop-centre temperature, which is what the paper "
              "reports its drops follow; Fig. 10 rows compare with the paper's fit c/h² (c = 107100).", "",
              "## Figures", ""]
-    lines += [f"- [{k}]({Path(p).name})" for k, p in sorted(figs.items(), key=lambda kv: int(kv[0][3:]))]
+    lines += [f"- [{k}]({Path(p).name})" for k, p in sorted(figs.items(), key=lambda kv: figure_order(kv[0]))]
     lines += [""] + runs_section(results)
     text = "\n".join(lines) + "\n"
     (out / "report.md").write_text(text)

@@ -475,7 +475,10 @@ def test_all_figures(tmp_path):
         figures.fig4_pressure_profile(tmp_path / "f4.png", r, 0.1 - 0.05 * np.sin(r / 3), p_tie=0.0937),
         figures.fig5_phase_diagram(tmp_path / "f5.png", [0.6, 0.8, 0.91], [1.63, 1.46, 1.34],
                                    [0.02, 0.07, 0.13]),
-        figures.fig6_surface_tension(tmp_path / "f6.png", [0.54, 0.8, 1.0], [4.2, 2.5, 1.0],
+        figures.fig6_surface_tension(tmp_path / "f6.png",
+                                     [("drops", [0.54, 0.8, 1.0], [4.2, 2.5, 1.0], [0.1, 0.05, 0.2]),
+                                      ("slab", [0.8], [2.1], None)],
+                                     theory=([0.5, 1.0, 1.15], [4.5, 0.76, 0.07]),
                                      paper=([0.54], [4.2]), Tc=TC),
         figures.fig7_oscillation(tmp_path / "f7.png", t, xe, ye, px.fit_x, px.fit_y),
         figures.fig8_snapshot_sequence(tmp_path / "f8.png", [(x, y * s) for s in (1, 0.8, 0.6)],
@@ -489,6 +492,44 @@ def test_all_figures(tmp_path):
     assert [p.name for p in paths] == [f"f{i}.png" for i in range(1, 12)]
     for p in paths:
         _check_png(p)
+
+
+def test_fig2b_planar_profile(tmp_path):
+    from spam_analysis import figures
+    n = np.linspace(-30, 30, 31)
+    rho = 0.8 - 0.7 * np.tanh(n / 5)
+    _check_png(figures.fig2b_planar_profile(tmp_path / "f2b.png", [("T = 0.8", n, rho, n, rho)]))
+
+
+# --- Fig. 6 of the reproduction (analysis_fig6) ---------------------------------------------------
+
+def _drop(T, gamma, state="circular drop", R=21.0):
+    c = vdw.coexistence(T)
+    return {"T_set": T, "T": T, "state": state, "gamma": gamma, "R": R, "rho_l": c.rho_liquid,
+            "rho_g": c.rho_gas, "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
+
+
+def test_fig6_drops_mean_and_standard_error_over_histories():
+    """Non-circular drops are left out; the error is std/sqrt(n) of the histories."""
+    from spam_analysis import analysis_fig6
+    S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 2.4),
+                                       _drop(0.8, 9.0, state="not circular")])["0.8"]
+    assert (S["histories"], S["circular"]) == (4, 3)
+    assert S["gamma"] == pytest.approx(2.2)
+    assert S["gamma_err"] == pytest.approx(0.2 / math.sqrt(3))
+    assert S["maxwell_rho_g"] == pytest.approx(vdw.coexistence(0.8).rho_gas)
+    # the theory at the drop's radius: Tolman's first order, gamma (1 - delta/R) in 2d
+    assert S["gamma_theory_R"] == pytest.approx(S["gamma_theory"] * (1 - S["delta"] / 21.0), rel=1e-12)
+    assert S["gamma_theory"] == pytest.approx(2.146, abs=0.002)      # doc/theory.md
+
+
+def test_fig6_rows_compare_drops_with_the_slab():
+    from spam_analysis import analysis_fig6
+    S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2)])
+    slab = {"slab_T0.8": {"T_set": 0.8, "gamma_excess": 2.1}}
+    rows = analysis_fig6.rows({"drops": S, "oscillation": {}}, slab)
+    vs_slab = [r for r in rows if "slab" in r[0]]
+    assert len(vs_slab) == 1 and vs_slab[0][1:3] == (2.1, pytest.approx(2.1))
 
 
 # --- paper table ---------------------------------------------------------------------------------

@@ -133,3 +133,32 @@ def test_reference_rotation_momentary_decay_time():
     t, L, tau_now = (column(block, c) for c in ("Time", "c_shape[6]", "v_tau_now"))
     dLdt = (L[2:] - L[:-2]) / (t[2:] - t[:-2])
     np.testing.assert_allclose(-L[1:-1] / dLdt, tau_now[1:-1], rtol=0.01)
+
+
+def test_drops_vapour_seeded_at_a_given_density(tmp_path):
+    """-var rhog seeds the box around the square with round(rhog (L^2 - side^2)/m) vapour atoms,
+    none inside the square and none closer than half a lattice spacing to another atom; the
+    seed picks the gas (issue 11: Fig. 6 with the vapour at coexistence)."""
+    from spam_analysis.lammpsio import read_dump
+    N, L, rhog, side = 400, 60.0, 0.1, 40.0            # side = sqrt(2500 / rho0)
+    positions = []
+    for seed in (4928, 777):
+        run = tmp_path / str(seed)
+        run.mkdir()
+        fresh("drops", run, 1, N=N, L=L, rhog=rhog, seed=seed, nprep=0, nrun=10, nave=10, ndump=10)
+        snap = read_dump(run / "drops.dump")[0]
+        x, y, ids = snap["x"], snap["y"], snap["id"]
+        vap = ids > N
+        assert len(ids) == N + round(rhog * (L * L - side * side) / (2500.0 / N))
+        assert np.all(np.maximum(np.abs(x[vap]), np.abs(y[vap])) >= 0.5 * side - 1e-9)
+        d = np.hypot(x[vap, None] - x[None, :], y[vap, None] - y[None, :])
+        d[d == 0] = np.inf
+        assert d.min() >= 0.5 * side / np.sqrt(N) - 1e-9
+        positions.append(np.sort(x[vap]))
+    assert not np.allclose(positions[0], positions[1])
+
+
+def test_drops_without_vapour_by_default(tmp_path):
+    fresh("drops", tmp_path, 1, N=100, nprep=0, nrun=10, nave=10, ndump=10)
+    from spam_analysis.lammpsio import read_dump
+    assert len(read_dump(tmp_path / "drops.dump")[0]["id"]) == 100

@@ -122,7 +122,20 @@ def test_the_job_description_round_trips(tmp_path):
     again = reproduce.Plan.read(tmp_path)
     assert again == plan and again.jobs[0].script == plan.jobs[0].script
     assert {j.group for j in plan.jobs} == {"drops", "oscillation", "squeeze", "rotation", "slab"}
-    assert {j.group for j in reproduce.selected("full")} >= {"3d"}
+    assert {j.group for j in reproduce.selected("full")} >= {"3d", "fig6"}
+
+
+def test_fig6_jobs_are_independent_histories_in_vapour_at_coexistence():
+    """Full mode's fig6 group: three vapour seeds per temperature, each with the Maxwell rho_g."""
+    from spam_analysis import reproduce, vdw
+    drops = [j for j in reproduce.selected("full", {"fig6"}) if j.example == "drops"]
+    by_T = {}
+    for j in drops:
+        by_T.setdefault(float(j.vars["T"]), []).append(j)
+        assert float(j.vars["rhog"]) == vdw.coexistence(float(j.vars["T"])).rho_gas
+    assert sorted(by_T) == [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05]
+    assert all(len({j.vars["seed"] for j in js}) == 3 for js in by_T.values())
+    assert not reproduce.selected("quick", {"fig6"})
 
 
 def test_default_jobs_fill_the_cores(monkeypatch):

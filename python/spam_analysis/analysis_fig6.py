@@ -1,0 +1,116 @@
+"""The fig6 group of the reproduction driver: Fig. 6 redone (issue 11).  Drops with their vapour
+seeded at the coexistence density, three independent histories (vapour seeds) per temperature,
+and oscillating drops at three temperatures, against the slab (analysis_slab) and the
+mean-field theory of the model (theory.surface_tension, with Tolman's curvature correction).
+"""
+import numpy as np
+
+from . import vdw
+
+FULL_T = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
+SEEDS = (4928, 1234, 777)
+OSC_T = (0.6, 0.7, 0.8)
+DT = 0.1
+# t = 300 thermostatted, 600 microcanonical, the last 300 averaged (in steps of DT)
+DROP_STEPS = dict(nprep=3000, nrun=6000, nave=3000, ndump=1500)
+
+
+def jobs(mode, add):
+    """Adds the fig6 jobs (full mode only) with add(tag, example, what, **vars)."""
+    if mode != "full":
+        return
+    for T in FULL_T:
+        rhog = vdw.coexistence(T).rho_gas
+        for seed in SEEDS:
+            add(f"fig6_drop_T{T:g}_s{seed}", "drops",
+                f"drop at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
+                T=T, N=2500, dt=DT, rhog=repr(float(rhog)), seed=seed, **DROP_STEPS)
+    from .jobs import full_vars
+    for T in OSC_T:
+        add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
+            T=T, **full_vars("oscillation"))
+
+
+def theory_gamma(T, R=None):
+    """The mean-field planar gamma of the model at T (h = 5, H = 10, 2d) and, for a drop of
+    equimolar radius R, Tolman's gamma(R) = gamma (1 - delta/R) with the theory's delta."""
+    from . import theory
+    it = theory.planar_interface(T, h=5.0, H=10.0, dim=2)
+    delta = theory.tolman_length(it).delta
+    g_R = None if R is None else float(theory.gamma_of_radius(it.gamma, delta, R, dim=2))
+    return float(it.gamma), float(delta), g_R
+
+
+def mean_and_error(values):
+    """The mean over independent histories and its standard error (std / sqrt(n); 0 for one)."""
+    v = np.asarray(values, float)
+    err = float(v.std(ddof=1) / np.sqrt(v.size)) if v.size > 1 else float("nan")
+    return float(v.mean()), err
+
+
+def summarise_drops(drops):
+    """Per temperature: the circular drops' Laplace gamma (mean +- standard error over the
+    histories), R, the drop-centre T, rho_g and p_g against coexistence, and the theory."""
+    out = {}
+    for T in sorted({d["T_set"] for d in drops}):
+        ds = [d for d in drops if d["T_set"] == T]
+        ok = [d for d in ds if d.get("state") == "circular drop" and "gamma" in d]
+        s = {"histories": len(ds), "circular": len(ok),
+             "gammas": [d["gamma"] for d in ok], "states": [d.get("state") for d in ds]}
+        if ok:
+            s["gamma"], s["gamma_err"] = mean_and_error(s["gammas"])
+            for k in ("R", "T", "rho_l", "rho_g", "p_l", "p_g"):
+                s[k] = float(np.mean([d[k] for d in ok]))
+            c = vdw.coexistence(T)
+            s["maxwell_rho_g"], s["p_sat"] = float(c.rho_gas), float(c.p_sat)
+            s["gamma_theory"], s["delta"], s["gamma_theory_R"] = theory_gamma(T, s["R"])
+        out[f"{T:g}"] = s
+    return out
+
+
+def summarise_oscillations(oscs):
+    out = {}
+    for d in oscs:
+        if "gamma_tau" not in d:
+            continue
+        out[f"{d['T_set']:g}"] = {k: d[k] for k in ("T", "R", "rho_l", "gamma", "tau", "tau_err",
+                                                     "gamma_tau", "tau_rayleigh")}
+        # gamma_tau ~ 1/tau^2: its relative error is twice the period's
+        out[f"{d['T_set']:g}"]["gamma_tau_err"] = 2.0 * d["gamma_tau"] * d["tau_err"] / d["tau"]
+    return out
+
+
+def analyse(by_tag, slab_summary=None):
+    """The fig6 results from {tag: Result} and the slab group's summary (analysis_slab):
+    (summary for results.json, report rows)."""
+    from .analysis import analyse_drop, analyse_oscillation
+    ran = {t: r for t, r in by_tag.items() if (r.dir / "log.lammps").exists()}
+    drops = [analyse_drop(r) for t, r in ran.items() if t.startswith("fig6_drop")]
+    oscs = [dict(analyse_oscillation(r), T_set=float(r.job.vars["T"]))
+            for t, r in ran.items() if t.startswith("fig6_osc")]
+    S = {"drops": summarise_drops(drops), "oscillation": summarise_oscillations(oscs)}
+    return S, rows(S, slab_summary)
+
+
+def rows(S, slab_summary=None):
+    """The report rows: per T the drops' Laplace gamma against the slab's gamma_excess (when the
+    slab group ran) and against the theory at the drops' radius, their vapour against
+    coexistence; gamma_tau against the oscillating drop's own Laplace gamma."""
+    slab = {f"{d['T_set']:g}": d for d in (slab_summary or {}).values() if "gamma_excess" in d}
+    R = []
+    for key, s in S["drops"].items():
+        if "gamma" not in s:
+            R.append((f"Fig. 6: drops at T = {key}", "circular drops", ", ".join(map(str, s["states"])), "fig6"))
+            continue
+        n = f"{s['circular']} histories, ±{s['gamma_err']:.2g}"
+        if key in slab:
+            R.append((f"Fig. 6: drops' Laplace γ at T = {key} ({n}) vs the slab's γ_excess",
+                      slab[key]["gamma_excess"], s["gamma"], "fig6"))
+        R.append((f"Fig. 6: drops' Laplace γ at T = {key} vs the mean field at R = {s['R']:.1f} "
+                  f"(Tolman δ = {s['delta']:.2f})", s["gamma_theory_R"], s["gamma"], "fig6"))
+        R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell)", s["maxwell_rho_g"], s["rho_g"], "fig6"))
+        R.append((f"Fig. 6: drops' p_g at T = {key} (p_sat)", s["p_sat"], s["p_g"], "fig6"))
+    for key, o in S["oscillation"].items():
+        R.append((f"Fig. 6: γ_τ of the l = 2 oscillation at T = {key} (its Laplace γ)",
+                  o["gamma"], o["gamma_tau"], "fig6"))
+    return R
