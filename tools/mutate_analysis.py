@@ -18,7 +18,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 PKG = "python/spam_analysis/"
 VDW, IO, FITS, REPORT = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "report.py"
-SLAB = PKG + "slab.py"
+SLAB, FIG6 = PKG + "slab.py", PKG + "analysis_fig6.py"
 TEST = "unittest/python/test_analysis.py"
 
 MUTATIONS = [
@@ -61,6 +61,16 @@ MUTATIONS = [
     ("report: deviation sign", REPORT, "return 100.0 * (float(run) - float(paper))", "return 100.0 * (float(paper) - float(run))"),
     ("report: R = 21.7 recorded as the printed radius", REPORT, '"sec4_R": {"value": 22.2', '"sec4_R": {"value": 21.7'),
     ("report: missing shown as 0", REPORT, '        return "—"\n    if isinstance(v, bool)', '        return "0"\n    if isinstance(v, bool)'),
+    # Fig. 6 of the reproduction (analysis_fig6)
+    ("fig6: error of the mean without 1/sqrt(n)", FIG6, "v.std(ddof=1) / np.sqrt(v.size)", "v.std(ddof=1)"),
+    ("fig6: non-circular drops averaged in", FIG6, 'if d.get("state") == "circular drop" and "gamma" in d]',
+     'if "gamma" in d]'),
+    ("fig6: Tolman correction at R left out", FIG6, "theory.gamma_of_radius(it.gamma, delta, R, dim=2)",
+     "it.gamma"),
+    ("fig6: drops compared with the slab at the wrong scale", FIG6, "slab[s[\"T_set\"]][\"gamma_excess\"], s[\"gamma_h5\"]",
+     "slab[s[\"T_set\"]][\"gamma_excess\"], s[\"gamma_theory\"]"),
+    ("fig6: similarity scale h/5 instead of 5/h", FIG6, 's["gamma_h5"], s["gamma_h5_err"], s["R_h5"] = (5.0 / h',
+     's["gamma_h5"], s["gamma_h5_err"], s["R_h5"] = (h / 5.0'),
     # the planar slab (a name ending in .py: the test file that must fail)
     ("slab: tensor route without the 1/2 of two interfaces", SLAB,
      "return 0.5 * length * (np.asarray(p_normal)", "return length * (np.asarray(p_normal)", "unittest/python/test_slab.py"),

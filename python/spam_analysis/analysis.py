@@ -26,7 +26,7 @@ def analyse_drop(res):
     """Numbers of one drops run: averages of drops.laplace, the profile, the last snapshot
     and its classification (drop / bridged to its periodic images / stopped)."""
     d = {"tag": res.job.tag, "T_set": float(res.job.var("T")), "L": float(res.job.var("L")),
-         "H": float(res.job.var("H")), "variant": variant(res.job), "status": res.status, "error": res.error}
+         "h": float(res.job.var("h")), "H": float(res.job.var("H")), "variant": variant(res.job), "status": res.status, "error": res.error}
     snaps = read_dump(res.dir / "drops.dump") if (res.dir / "drops.dump").exists() else []
     if snaps:
         s = snaps[-1]

@@ -10,6 +10,9 @@ from . import vdw
 FULL_T = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
 SEEDS = (4928, 1234, 777)
 OSC_T = (0.6, 0.7, 0.8)
+BIG_T = (1.0, 1.05)
+BIG = dict(N=10000, h=2.5, H=5.0)
+BIG_STEPS = dict(nprep=4000, nrun=8000, nave=4000, ndump=4000)
 DT = 0.1
 # t = 300 thermostatted, 600 microcanonical, the last 300 averaged (in steps of DT)
 DROP_STEPS = dict(nprep=3000, nrun=6000, nave=3000, ndump=1500)
@@ -25,37 +28,53 @@ def jobs(mode, add):
             add(f"fig6_drop_T{T:g}_s{seed}", "drops",
                 f"drop at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
                 T=T, N=2500, dt=DT, rhog=repr(float(rhog)), seed=seed, **DROP_STEPS)
+    # near T_c the drop (R = 16-18) is hardly larger than its interface: the same drop in units
+    # of h twice as large, by similarity (h and H halved, m = 2500/N quartered; rho, T and p
+    # unchanged, lengths and times halved, gamma halved as the theory's gamma ~ H).  The
+    # script's kappa is not halved, so the heat-conduction limit of dt (~ h^2/kappa) is a
+    # quarter: dt = DT/4.  The stages are 2/3 as long as the small drops' (in units of h/2:
+    # t = 200 + 400, the last 200 averaged), at 4.7 times the particles and 4 times the steps
+    # per time.
+    for T in BIG_T:
+        rhog = vdw.coexistence(T).rho_gas
+        add(f"fig6_bigdrop_T{T:g}_s{SEEDS[0]}", "drops",
+            f"drop at T = {T:g} with R/h doubled (h = {BIG['h']:g}), vapour at rho_g = {rhog:.4f}",
+            T=T, dt=DT / 4, rhog=repr(float(rhog)), seed=SEEDS[0], **BIG,
+            **BIG_STEPS)
     from .jobs import full_vars
     for T in OSC_T:
         add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
             T=T, **full_vars("oscillation"))
 
 
-def theory_gamma(T, R=None):
-    """The mean-field planar gamma of the model at T (h = 5, H = 10, 2d) and, for a drop of
-    equimolar radius R, Tolman's gamma(R) = gamma (1 - delta/R) with the theory's delta."""
+def theory_gamma(T, R=None, h=5.0):
+    """The mean-field planar gamma of the model at T (2d, H = 2h) and, for a drop of equimolar
+    radius R, Tolman's gamma(R) = gamma (1 - delta/R) with the theory's delta: (gamma, delta,
+    gamma(R) or None)."""
     from . import theory
-    it = theory.planar_interface(T, h=5.0, H=10.0, dim=2)
+    it = theory.planar_interface(T, h=h, H=2.0 * h, dim=2)
     delta = theory.tolman_length(it).delta
     g_R = None if R is None else float(theory.gamma_of_radius(it.gamma, delta, R, dim=2))
     return float(it.gamma), float(delta), g_R
 
 
 def mean_and_error(values):
-    """The mean over independent histories and its standard error (std / sqrt(n); 0 for one)."""
+    """The mean over independent histories and its standard error (std / sqrt(n); NaN for one)."""
     v = np.asarray(values, float)
     err = float(v.std(ddof=1) / np.sqrt(v.size)) if v.size > 1 else float("nan")
     return float(v.mean()), err
 
 
 def summarise_drops(drops):
-    """Per temperature: the circular drops' Laplace gamma (mean +- standard error over the
-    histories), R, the drop-centre T, rho_g and p_g against coexistence, and the theory."""
+    """Per temperature and smoothing length h: the circular drops' Laplace gamma (mean and
+    standard error over the histories), R, the drop-centre T, rho_g and p_g against
+    coexistence, the theory at the drops' radius, and gamma_h5 = gamma 5/h, the same drop's
+    gamma in the units of h = 5 (similarity; R_h5 likewise)."""
     out = {}
-    for T in sorted({d["T_set"] for d in drops}):
-        ds = [d for d in drops if d["T_set"] == T]
+    for T, h in sorted({(d["T_set"], d.get("h", 5.0)) for d in drops}):
+        ds = [d for d in drops if d["T_set"] == T and d.get("h", 5.0) == h]
         ok = [d for d in ds if d.get("state") == "circular drop" and "gamma" in d]
-        s = {"histories": len(ds), "circular": len(ok),
+        s = {"T_set": T, "h": h, "histories": len(ds), "circular": len(ok),
              "gammas": [d["gamma"] for d in ok], "states": [d.get("state") for d in ds]}
         if ok:
             s["gamma"], s["gamma_err"] = mean_and_error(s["gammas"])
@@ -63,8 +82,10 @@ def summarise_drops(drops):
                 s[k] = float(np.mean([d[k] for d in ok]))
             c = vdw.coexistence(T)
             s["maxwell_rho_g"], s["p_sat"] = float(c.rho_gas), float(c.p_sat)
-            s["gamma_theory"], s["delta"], s["gamma_theory_R"] = theory_gamma(T, s["R"])
-        out[f"{T:g}"] = s
+            s["gamma_theory"], s["delta"], s["gamma_theory_R"] = theory_gamma(T, s["R"], h)
+            s["gamma_h5"], s["gamma_h5_err"], s["R_h5"] = (5.0 / h * s["gamma"], 5.0 / h * s["gamma_err"],
+                                                         5.0 / h * s["R"])
+        out[f"{T:g}" if h == 5.0 else f"{T:g}, h = {h:g}"] = s
     return out
 
 
@@ -94,20 +115,22 @@ def analyse(by_tag, slab_summary=None):
 
 def rows(S, slab_summary=None):
     """The report rows: per T the drops' Laplace gamma against the slab's gamma_excess (when the
-    slab group ran) and against the theory at the drops' radius, their vapour against
-    coexistence; gamma_tau against the oscillating drop's own Laplace gamma."""
-    slab = {f"{d['T_set']:g}": d for d in (slab_summary or {}).values() if "gamma_excess" in d}
+    slab group ran; drops of another h in the units of h = 5) and against the theory at the
+    drops' radius, their vapour against coexistence; gamma_tau against the oscillating drop's
+    own Laplace gamma."""
+    slab = {d["T_set"]: d for d in (slab_summary or {}).values() if "gamma_excess" in d}
     R = []
     for key, s in S["drops"].items():
         if "gamma" not in s:
             R.append((f"Fig. 6: drops at T = {key}", "circular drops", ", ".join(map(str, s["states"])), "fig6"))
             continue
-        n = f"{s['circular']} histories, ±{s['gamma_err']:.2g}"
-        if key in slab:
-            R.append((f"Fig. 6: drops' Laplace γ at T = {key} ({n}) vs the slab's γ_excess",
-                      slab[key]["gamma_excess"], s["gamma"], "fig6"))
-        R.append((f"Fig. 6: drops' Laplace γ at T = {key} vs the mean field at R = {s['R']:.1f} "
-                  f"(Tolman δ = {s['delta']:.2f})", s["gamma_theory_R"], s["gamma"], "fig6"))
+        what = (f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, {s['circular']} "
+                f"histor{'ies' if s['circular'] > 1 else 'y'}, ±{s['gamma_err']:.2g})")
+        if s["T_set"] in slab:
+            R.append((f"Fig. 6: {what}, in units of h = 5, vs the slab's γ_excess",
+                      slab[s["T_set"]]["gamma_excess"], s["gamma_h5"], "fig6"))
+        R.append((f"Fig. 6: {what} vs the mean field at R (Tolman δ = {s['delta']:.2f})",
+                  s["gamma_theory_R"], s["gamma"], "fig6"))
         R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell)", s["maxwell_rho_g"], s["rho_g"], "fig6"))
         R.append((f"Fig. 6: drops' p_g at T = {key} (p_sat)", s["p_sat"], s["p_g"], "fig6"))
     for key, o in S["oscillation"].items():

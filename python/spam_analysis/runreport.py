@@ -85,24 +85,23 @@ def draw_figures(out, a, log=print):
     return figs
 
 
-
-
 def surface_tension_figures(out, a, drop_points):
     """Fig. 6 and the planar profiles (fig2b).  With the fig6 group: its drops (mean and
     standard error over the histories), oscillations and the slabs; without it, the drops
     group's points (one history each: no error bar).  The theory curve when the slab or fig6
     groups ran."""
     from . import figures
-    from .analysis_fig6 import theory_gamma
-    from .theory import planar_interface
+    from .theory import planar_interface, surface_tension
     F6, slabs = a.summary.get("fig6", {}), a.summary.get("slab", {})
-    drops = {k: d for k, d in F6.get("drops", {}).items() if "gamma" in d}
+    drops = [d for d in F6.get("drops", {}).values() if "gamma" in d]
     series = []
-    if drops:
-        series.append(("drops, vapour at coexistence (± s.e. over histories)",
-                       [d["T"] for d in drops.values()], [d["gamma"] for d in drops.values()],
-                       [d["gamma_err"] for d in drops.values()]))
-    elif drop_points:
+    for h in sorted({d["h"] for d in drops}, reverse=True):
+        dh = [d for d in drops if d["h"] == h]
+        label = "drops in vapour at coexistence (± s.e. over histories)" if h == 5.0 else \
+            f"drops with R/h × {5.0 / h:g} (h = {h:g}; γ × {5.0 / h:g})"
+        series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
+                       [0.0 if math.isnan(d["gamma_h5_err"]) else d["gamma_h5_err"] for d in dh]))
+    if not drops and drop_points:
         series.append(("drops (one history each)", [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
     osc = F6.get("oscillation", {})
@@ -119,7 +118,7 @@ def surface_tension_figures(out, a, drop_points):
     theory = None
     if slab or drops:
         Ts = sorted({round(t, 3) for _, T, _, _ in series for t in T if t < 1.18} | {1.1, 1.15})
-        theory = (Ts, [theory_gamma(t)[0] for t in Ts])
+        theory = (Ts, [surface_tension(t, h=5.0, H=10.0, dim=2) for t in Ts])
     figs["fig6"] = figures.fig6_surface_tension(out / "fig6.png", series, theory,
                                                 paper=([0.54], [PAPER["sec4_gamma"]["value"]]))
     with_profile = [d for d in slab if "profile" in d]

@@ -523,6 +523,15 @@ def test_fig6_drops_mean_and_standard_error_over_histories():
     assert S["gamma_theory"] == pytest.approx(2.146, abs=0.002)      # doc/theory.md
 
 
+def test_fig6_drops_of_half_the_h_in_units_of_h_5():
+    """A drop with h, H halved is the drop twice as large in units of h (similarity): its gamma,
+    like the theory's (gamma ~ H at fixed h/H), doubles in the units of h = 5."""
+    from spam_analysis import analysis_fig6
+    S = analysis_fig6.summarise_drops([dict(_drop(0.8, 1.05, R=10.5), h=2.5)])["0.8, h = 2.5"]
+    assert (S["gamma_h5"], S["R_h5"]) == (pytest.approx(2.1), pytest.approx(21.0))
+    assert 2 * S["gamma_theory"] == pytest.approx(analysis_fig6.theory_gamma(0.8)[0], rel=1e-3)
+
+
 def test_fig6_rows_compare_drops_with_the_slab():
     from spam_analysis import analysis_fig6
     S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2)])
