@@ -78,6 +78,10 @@ def summarise_drops(drops):
              "gammas": [d["gamma"] for d in ok], "states": [d.get("state") for d in ds]}
         if ok:
             s["gamma"], s["gamma_err"] = mean_and_error(s["gammas"])
+            if all("gamma_mech" in d for d in ok):
+                s["gamma_mech"], s["gamma_mech_err"] = mean_and_error([d["gamma_mech"] for d in ok])
+                for k in ("p_core_mech", "p_core_eos", "p_vap_mech", "p_vap_eos"):
+                    s[k] = float(np.mean([d[k] for d in ok]))
             for k in ("R", "T", "rho_l", "rho_g", "p_l", "p_g"):
                 s[k] = float(np.mean([d[k] for d in ok]))
             c = vdw.coexistence(T)
@@ -101,12 +105,24 @@ def summarise_oscillations(oscs):
     return out
 
 
+def with_mechanical_pressure(d, res):
+    """d with the drop's mechanical pressures and gamma_mech (droppressure: the forces of its
+    last snapshots re-evaluated in LAMMPS) when the lammps module is there."""
+    import importlib.util
+    from . import droppressure
+    if res.ok and importlib.util.find_spec("lammps") and droppressure.finished(res.dir):
+        m = droppressure.analyse(res.dir)
+        d.update({k: m[k] for k in ("gamma_mech", "p_core_mech", "p_core_eos", "p_vap_mech", "p_vap_eos")})
+    return d
+
+
 def analyse(by_tag, slab_summary=None):
     """The fig6 results from {tag: Result} and the slab group's summary (analysis_slab):
     (summary for results.json, report rows)."""
     from .analysis import analyse_drop, analyse_oscillation
     ran = {t: r for t, r in by_tag.items() if (r.dir / "log.lammps").exists()}
-    drops = [analyse_drop(r) for t, r in ran.items() if t.startswith("fig6_drop")]
+    drops = [with_mechanical_pressure(analyse_drop(r), r) for t, r in ran.items()
+             if t.startswith(("fig6_drop", "fig6_bigdrop"))]
     oscs = [dict(analyse_oscillation(r), T_set=float(r.job.vars["T"]))
             for t, r in ran.items() if t.startswith("fig6_osc")]
     S = {"drops": summarise_drops(drops), "oscillation": summarise_oscillations(oscs)}
@@ -124,13 +140,18 @@ def rows(S, slab_summary=None):
         if "gamma" not in s:
             R.append((f"Fig. 6: drops at T = {key}", "circular drops", ", ".join(map(str, s["states"])), "fig6"))
             continue
-        what = (f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, {s['circular']} "
-                f"histor{'ies' if s['circular'] > 1 else 'y'}, ±{s['gamma_err']:.2g})")
+        what = f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, " + \
+            (f"{s['circular']} histories, ±{s['gamma_err']:.2g})" if s["circular"] > 1 else "one history)")
         if s["T_set"] in slab:
             R.append((f"Fig. 6: {what}, in units of h = 5, vs the slab's γ_excess",
                       slab[s["T_set"]]["gamma_excess"], s["gamma_h5"], "fig6"))
         R.append((f"Fig. 6: {what} vs the mean field at R (Tolman δ = {s['delta']:.2f})",
                   s["gamma_theory_R"], s["gamma"], "fig6"))
+        if "gamma_mech" in s:
+            err = "" if s["circular"] < 2 else f"; ±{s['gamma_mech_err']:.2g}"
+            R.append((f"Fig. 6: drops' mechanical Laplace γ at T = {key} (core virial pressure − "
+                      f"vapour's{err}) vs the mean field at R",
+                      s["gamma_theory_R"], s["gamma_mech"], "fig6"))
         R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell)", s["maxwell_rho_g"], s["rho_g"], "fig6"))
         R.append((f"Fig. 6: drops' p_g at T = {key} (p_sat)", s["p_sat"], s["p_g"], "fig6"))
     for key, o in S["oscillation"].items():

@@ -101,6 +101,12 @@ def surface_tension_figures(out, a, drop_points):
             f"drops with R/h × {5.0 / h:g} (h = {h:g}; γ × {5.0 / h:g})"
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
                        [0.0 if math.isnan(d["gamma_h5_err"]) else d["gamma_h5_err"] for d in dh]))
+    mech = [d for d in drops if "gamma_mech" in d]
+    if mech:
+        err = [d["gamma_mech_err"] for d in mech]
+        series.append(("drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in mech],
+                       [5.0 / d["h"] * d["gamma_mech"] for d in mech],
+                       [0.0 if math.isnan(e) else 5.0 / d["h"] * e for d, e in zip(mech, err)]))
     if not drops and drop_points:
         series.append(("drops (one history each)", [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
