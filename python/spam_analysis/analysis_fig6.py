@@ -80,8 +80,8 @@ def summarise_drops(drops):
             s["gamma"], s["gamma_err"] = mean_and_error(s["gammas"])
             if all("gamma_mech" in d for d in ok):
                 s["gamma_mech"], s["gamma_mech_err"] = mean_and_error([d["gamma_mech"] for d in ok])
-                for k in ("p_core_mech", "p_core_eos", "p_vap_mech", "p_vap_eos"):
-                    s[k] = float(np.mean([d[k] for d in ok]))
+                for k in MECHANICAL[1:]:
+                    s[k] = float(np.mean([d[k] for d in ok]))    # NaN without a bulk interior
             for k in ("R", "T", "rho_l", "rho_g", "p_l", "p_g"):
                 s[k] = float(np.mean([d[k] for d in ok]))
             c = vdw.coexistence(T)
@@ -105,6 +105,10 @@ def summarise_oscillations(oscs):
     return out
 
 
+MECHANICAL = ("gamma_mech", "gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos",
+              "p_vap_mech", "p_vap_eos")
+
+
 def with_mechanical_pressure(d, res):
     """d with the drop's mechanical pressures and gamma_mech (droppressure: the forces of its
     last snapshots re-evaluated in LAMMPS) when the lammps module is there."""
@@ -112,7 +116,7 @@ def with_mechanical_pressure(d, res):
     from . import droppressure
     if res.ok and importlib.util.find_spec("lammps") and droppressure.finished(res.dir):
         m = droppressure.analyse(res.dir)
-        d.update({k: m[k] for k in ("gamma_mech", "p_core_mech", "p_core_eos", "p_vap_mech", "p_vap_eos")})
+        d.update({k: m[k] for k in MECHANICAL})
     return d
 
 
@@ -152,6 +156,10 @@ def rows(S, slab_summary=None):
             R.append((f"Fig. 6: drops' mechanical Laplace γ at T = {key} (core virial pressure − "
                       f"vapour's{err}) vs the mean field at R",
                       s["gamma_theory_R"], s["gamma_mech"], "fig6"))
+            if not np.isnan(s["gamma_mech_interface"]):
+                R.append((f"Fig. 6: the same without the bulk interior's anisotropic stress at T = {key} "
+                          f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})",
+                          s["gamma_theory_R"], s["gamma_mech_interface"], "fig6"))
         R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell)", s["maxwell_rho_g"], s["rho_g"], "fig6"))
         R.append((f"Fig. 6: drops' p_g at T = {key} (p_sat)", s["p_sat"], s["p_g"], "fig6"))
     for key, o in S["oscillation"].items():

@@ -36,9 +36,14 @@ COEFF = "eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0"   # in.drops' p
 T_STEP = 1e-3                                                       # resolution of the particles' T
 
 
+def run_vars_defaults():
+    """in.drops' variable defaults."""
+    return script_defaults("drops")
+
+
 def run_vars(run):
     """The script variables of a run: in.drops' defaults updated by the run's -var settings."""
-    v = script_defaults("drops")
+    v = run_vars_defaults()
     text = (run / "command").read_text()
     v.update(re.findall(r"--var (\w+) (\S+)", text))
     return v
@@ -98,7 +103,18 @@ def pressures(snap, v, R):
     area_vap = box[0] * box[1] * float(np.mean(np.hypot(X, Y) > r_vap))
     core, vap = r < r_core, r > r_vap
     trace = -(stress[:, 0] + stress[:, 1]) / 2.0
+    # the interior's anisotropy: with sigma = -P in polar components, force balance is
+    # dP_rr/dr = -(P_rr - P_tt)/r, so P_rr(r_core) - p_vapour = int_{r_core} (P_rr - P_tt)/r dr,
+    # whose interface part is gamma/R; the part between r_core and R - 1.5 H (bulk liquid,
+    # beyond the reach of the interface's pair virials) is what a frozen, anisotropic liquid
+    # adds to the Laplace jump.  Per atom: int (P_rr - P_tt)/r dr = sum (P_rr - P_tt)_i A_i/(2 pi r_i^2).
+    cs, sn = d[:, 0] / np.maximum(r, 1e-12), d[:, 1] / np.maximum(r, 1e-12)
+    p_rr_minus_tt = -((stress[:, 0] - stress[:, 1]) * (cs * cs - sn * sn) + 4.0 * stress[:, 3] * cs * sn)
+    r_in = R - 1.5 * H
+    interior = (r > r_core) & (r < r_in)
+    aniso = float(np.sum(p_rr_minus_tt[interior] / (2.0 * np.pi * r[interior] ** 2))) if r_in > r_core else np.nan
     return dict(p_core_mech=trace[core].sum() / (np.pi * r_core ** 2), p_core_eos=p[core].mean(),
+                interior_anisotropy=aniso,
                 p_vap_mech=trace[vap].sum() / area_vap if area_vap > 0 else np.nan,
                 p_vap_eos=p[vap].mean() if vap.any() else np.nan, T_core=snap["c_spam[2]"][core].mean(),
                 rho_check=np.max(np.abs(rho - snap["c_spam[1]"]) / snap["c_spam[1]"]))  # dump sorted by id
@@ -119,6 +135,8 @@ def analyse(run):
                p_l_laplace=float(lap["c_rad[4]"][-1]), p_g_laplace=float(lap["c_rad[5]"][-1]))
     out["gamma_mech"] = (out["p_core_mech"] - out["p_vap_mech"]) * R
     out["gamma_mech_snapshots"] = [float((e["p_core_mech"] - e["p_vap_mech"]) * R) for e in each]
+    # without the interior's anisotropic part (NaN if the drop has no bulk interior, R < 1.5 H + 1.2 h)
+    out["gamma_mech_interface"] = (out["p_core_mech"] - out["p_vap_mech"] - out["interior_anisotropy"]) * R
     return out
 
 
