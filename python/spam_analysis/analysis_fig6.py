@@ -1,13 +1,21 @@
 """The fig6 group of the reproduction driver: Fig. 6 redone (issue 11).  Drops with their vapour
 seeded at the coexistence density, three independent histories (vapour seeds) per temperature,
-and oscillating drops at three temperatures, against the slab (analysis_slab) and the
-mean-field theory of the model (theory.surface_tension, with Tolman's curvature correction).
+drops with R/h doubled near T_c, and oscillating drops at three temperatures, against the slab
+(analysis_slab) and the planar mean-field gamma of the model (theory.surface_tension).
+
+The Laplace gamma (p_l - p_g) R_e with the equimolar radius estimates the planar gamma to first
+order in 1/R (doc/theory.md, section 7: gamma (1 - delta/R)(1 + delta/R)), so that is the theory
+it is compared with; the theory's Tolman length delta is reported beside it.  With the lammps
+module at hand, the circular drops also get their mechanical pressures (droppressure).
 """
+import importlib.util
+import math
+
 import numpy as np
 
 from . import vdw
+from .analysis_slab import FULL_T
 
-FULL_T = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
 SEEDS = (4928, 1234, 777)
 OSC_T = (0.6, 0.7, 0.8)
 BIG_T = (1.0, 1.05)
@@ -16,6 +24,8 @@ BIG_STEPS = dict(nprep=4000, nrun=8000, nave=4000, ndump=4000)
 DT = 0.1
 # t = 300 thermostatted, 600 microcanonical, the last 300 averaged (in steps of DT)
 DROP_STEPS = dict(nprep=3000, nrun=6000, nave=3000, ndump=1500)
+MECHANICAL = ("gamma_mech", "gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos",
+              "p_vap_mech", "p_vap_eos", "core_clear")
 
 
 def jobs(mode, add):
@@ -28,34 +38,29 @@ def jobs(mode, add):
             add(f"fig6_drop_T{T:g}_s{seed}", "drops",
                 f"drop at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
                 T=T, N=2500, dt=DT, rhog=repr(float(rhog)), seed=seed, **DROP_STEPS)
-    # near T_c the drop (R = 16-18) is hardly larger than its interface: the same drop in units
-    # of h twice as large, by similarity (h and H halved, m = 2500/N quartered; rho, T and p
-    # unchanged, lengths and times halved, gamma halved as the theory's gamma ~ H).  The
-    # script's kappa is not halved, so the heat-conduction limit of dt (~ h^2/kappa) is a
-    # quarter: dt = DT/4.  The stages are 2/3 as long as the small drops' (in units of h/2:
-    # t = 200 + 400, the last 200 averaged), at 4.7 times the particles and 4 times the steps
-    # per time.
+    # Near T_c the drop (R = 16-18) is hardly larger than its interface: the same drop twice as
+    # large in units of h, by similarity (h and H halved, m = 2500/N quartered: rho, T and p are
+    # unchanged, lengths halve, gamma halves as the theory's gamma ~ H; the viscous and thermal
+    # times, eta and kappa not being scaled, quarter, which a static gamma does not see).  The
+    # heat-conduction limit of dt (~ h^2/kappa) is a quarter: dt = DT/4.  In the units of h = 5
+    # the stages are t = 200 + 400, the last 200 averaged, with 4 times the particles and 4
+    # times the steps per time of the small drops.
     for T in BIG_T:
         rhog = vdw.coexistence(T).rho_gas
         add(f"fig6_bigdrop_T{T:g}_s{SEEDS[0]}", "drops",
             f"drop at T = {T:g} with R/h doubled (h = {BIG['h']:g}), vapour at rho_g = {rhog:.4f}",
-            T=T, dt=DT / 4, rhog=repr(float(rhog)), seed=SEEDS[0], **BIG,
-            **BIG_STEPS)
+            T=T, dt=DT / 4, rhog=repr(float(rhog)), seed=SEEDS[0], **BIG, **BIG_STEPS)
     from .jobs import full_vars
     for T in OSC_T:
         add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
             T=T, **full_vars("oscillation"))
 
 
-def theory_gamma(T, R=None, h=5.0):
-    """The mean-field planar gamma of the model at T (2d, H = 2h) and, for a drop of equimolar
-    radius R, Tolman's gamma(R) = gamma (1 - delta/R) with the theory's delta: (gamma, delta,
-    gamma(R) or None)."""
+def theory_gamma(T, h=5.0):
+    """The planar mean-field gamma of the model at T (2d, H = 2h) and its Tolman length delta."""
     from . import theory
     it = theory.planar_interface(T, h=h, H=2.0 * h, dim=2)
-    delta = theory.tolman_length(it).delta
-    g_R = None if R is None else float(theory.gamma_of_radius(it.gamma, delta, R, dim=2))
-    return float(it.gamma), float(delta), g_R
+    return float(it.gamma), float(theory.tolman_length(it).delta)
 
 
 def mean_and_error(values):
@@ -68,27 +73,30 @@ def mean_and_error(values):
 def summarise_drops(drops):
     """Per temperature and smoothing length h: the circular drops' Laplace gamma (mean and
     standard error over the histories), R, the drop-centre T, rho_g and p_g against
-    coexistence, the theory at the drops' radius, and gamma_h5 = gamma 5/h, the same drop's
-    gamma in the units of h = 5 (similarity; R_h5 likewise)."""
+    coexistence, the planar theory, the mechanical gamma where measured, and gamma_h5 = gamma 5/h
+    (gamma_err_h5, R_h5, gamma_mech_h5, ... likewise): the same drop's values in the units of
+    h = 5 (similarity)."""
     out = {}
-    for T, h in sorted({(d["T_set"], d.get("h", 5.0)) for d in drops}):
-        ds = [d for d in drops if d["T_set"] == T and d.get("h", 5.0) == h]
+    for T, h in sorted({(d["T_set"], d["h"]) for d in drops}):
+        ds = [d for d in drops if d["T_set"] == T and d["h"] == h]
         ok = [d for d in ds if d.get("state") == "circular drop" and "gamma" in d]
         s = {"T_set": T, "h": h, "histories": len(ds), "circular": len(ok),
              "gammas": [d["gamma"] for d in ok], "states": [d.get("state") for d in ds]}
         if ok:
             s["gamma"], s["gamma_err"] = mean_and_error(s["gammas"])
-            if all("gamma_mech" in d for d in ok):
-                s["gamma_mech"], s["gamma_mech_err"] = mean_and_error([d["gamma_mech"] for d in ok])
-                for k in MECHANICAL[1:]:
-                    s[k] = float(np.mean([d[k] for d in ok]))    # NaN without a bulk interior
             for k in ("R", "T", "rho_l", "rho_g", "p_l", "p_g"):
                 s[k] = float(np.mean([d[k] for d in ok]))
+            if all("gamma_mech" in d for d in ok):
+                s["gamma_mech"], s["gamma_mech_err"] = mean_and_error([d["gamma_mech"] for d in ok])
+                for k in MECHANICAL[1:-1]:
+                    s[k] = float(np.mean([d[k] for d in ok]))    # NaN without a bulk interior
+                s["core_clear"] = all(d["core_clear"] for d in ok)
             c = vdw.coexistence(T)
             s["maxwell_rho_g"], s["p_sat"] = float(c.rho_gas), float(c.p_sat)
-            s["gamma_theory"], s["delta"], s["gamma_theory_R"] = theory_gamma(T, s["R"], h)
-            s["gamma_h5"], s["gamma_h5_err"], s["R_h5"] = (5.0 / h * s["gamma"], 5.0 / h * s["gamma_err"],
-                                                         5.0 / h * s["R"])
+            s["gamma_theory"], s["delta"] = theory_gamma(T, h)
+            for k in ("gamma", "gamma_err", "R", "gamma_mech", "gamma_mech_err", "gamma_mech_interface"):
+                if k in s:
+                    s[k + "_h5"] = 5.0 / h * s[k]
         out[f"{T:g}" if h == 5.0 else f"{T:g}, h = {h:g}"] = s
     return out
 
@@ -98,68 +106,72 @@ def summarise_oscillations(oscs):
     for d in oscs:
         if "gamma_tau" not in d:
             continue
-        out[f"{d['T_set']:g}"] = {k: d[k] for k in ("T", "R", "rho_l", "gamma", "tau", "tau_err",
-                                                     "gamma_tau", "tau_rayleigh")}
-        # gamma_tau ~ 1/tau^2: its relative error is twice the period's
-        out[f"{d['T_set']:g}"]["gamma_tau_err"] = 2.0 * d["gamma_tau"] * d["tau_err"] / d["tau"]
+        o = out[f"{d['T_set']:g}"] = {k: d[k] for k in ("T", "R", "rho_l", "gamma", "tau", "tau_err",
+                                                         "gamma_tau", "tau_rayleigh")}
+        o["gamma_tau_err"] = 2.0 * d["gamma_tau"] * d["tau_err"] / d["tau"]   # gamma_tau ~ 1/tau^2
     return out
 
 
-MECHANICAL = ("gamma_mech", "gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos",
-              "p_vap_mech", "p_vap_eos")
-
-
 def with_mechanical_pressure(d, res):
-    """d with the drop's mechanical pressures and gamma_mech (droppressure: the forces of its
-    last snapshots re-evaluated in LAMMPS) when the lammps module is there."""
-    import importlib.util
-    from . import droppressure
-    if res.ok and importlib.util.find_spec("lammps") and droppressure.finished(res.dir):
-        m = droppressure.analyse(res.dir)
+    """d with the circular drop's mechanical pressures (droppressure: the snapshots of its
+    averaging window rebuilt in LAMMPS) when the lammps module is there; a failure is recorded
+    in d["mechanical_error"], not raised."""
+    from . import droppressure      # here: it imports jobs, which imports this module
+    if d.get("state") != "circular drop" or not importlib.util.find_spec("lammps") \
+            or not droppressure.finished(res.dir):
+        return d
+    try:
+        m = droppressure.analyse(res.dir, res.job.vars)
         d.update({k: m[k] for k in MECHANICAL})
+    except Exception as e:      # noqa: BLE001 (one run's failure must not stop the report)
+        d["mechanical_error"] = str(e)
     return d
 
 
 def analyse(by_tag, slab_summary=None):
     """The fig6 results from {tag: Result} and the slab group's summary (analysis_slab):
-    (summary for results.json, report rows)."""
+    (summary for results.json, report rows).  Runs without a log count as histories that are
+    not circular drops."""
     from .analysis import analyse_drop, analyse_oscillation
-    ran = {t: r for t, r in by_tag.items() if (r.dir / "log.lammps").exists()}
-    drops = [with_mechanical_pressure(analyse_drop(r), r) for t, r in ran.items()
-             if t.startswith(("fig6_drop", "fig6_bigdrop"))]
-    oscs = [dict(analyse_oscillation(r), T_set=float(r.job.vars["T"]))
-            for t, r in ran.items() if t.startswith("fig6_osc")]
+    drops, oscs = [], []
+    for t, r in by_tag.items():
+        ran = (r.dir / "log.lammps").exists()
+        if t.startswith(("fig6_drop", "fig6_bigdrop")):
+            drops.append(with_mechanical_pressure(analyse_drop(r), r) if ran else
+                         {"T_set": float(r.job.var("T")), "h": float(r.job.var("h")), "state": "not run"})
+        elif t.startswith("fig6_osc") and ran:
+            oscs.append(dict(analyse_oscillation(r), T_set=float(r.job.var("T"))))
     S = {"drops": summarise_drops(drops), "oscillation": summarise_oscillations(oscs)}
     return S, rows(S, slab_summary)
 
 
 def rows(S, slab_summary=None):
-    """The report rows: per T the drops' Laplace gamma against the slab's gamma_excess (when the
-    slab group ran; drops of another h in the units of h = 5) and against the theory at the
-    drops' radius, their vapour against coexistence; gamma_tau against the oscillating drop's
-    own Laplace gamma."""
+    """The report rows: per T the drops' Laplace gamma (in the units of h = 5) against the slab's
+    gamma_excess (when the slab group ran) and against the planar theory, the mechanical gamma,
+    the vapour against coexistence; gamma_tau against the oscillating drop's own Laplace gamma."""
     slab = {d["T_set"]: d for d in (slab_summary or {}).values() if "gamma_excess" in d}
     R = []
     for key, s in S["drops"].items():
         if "gamma" not in s:
             R.append((f"Fig. 6: drops at T = {key}", "circular drops", ", ".join(map(str, s["states"])), "fig6"))
             continue
-        what = f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, " + \
-            (f"{s['circular']} histories, ±{s['gamma_err']:.2g})" if s["circular"] > 1 else "one history)")
+        n = f"{s['circular']} histories, ±{s['gamma_err_h5']:.2g}" if s["circular"] > 1 else "one history"
+        what = f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, {n}; in the units of h = 5)"
+        theory = 5.0 / s["h"] * s["gamma_theory"]
         if s["T_set"] in slab:
-            R.append((f"Fig. 6: {what}, in units of h = 5, vs the slab's γ_excess",
-                      slab[s["T_set"]]["gamma_excess"], s["gamma_h5"], "fig6"))
-        R.append((f"Fig. 6: {what} vs the mean field at R (Tolman δ = {s['delta']:.2f})",
-                  s["gamma_theory_R"], s["gamma"], "fig6"))
+            R.append((f"Fig. 6: {what} vs the slab's γ_excess", slab[s["T_set"]]["gamma_excess"],
+                      s["gamma_h5"], "fig6"))
+        R.append((f"Fig. 6: {what} vs the planar mean field (Tolman δ = {s['delta']:.2f})", theory,
+                  s["gamma_h5"], "fig6"))
         if "gamma_mech" in s:
-            err = "" if s["circular"] < 2 else f"; ±{s['gamma_mech_err']:.2g}"
+            err = f", ±{s['gamma_mech_err_h5']:.2g}" if s["circular"] > 1 else ""
+            clear = "" if s["core_clear"] else "; core within H of the interface"
             R.append((f"Fig. 6: drops' mechanical Laplace γ at T = {key} (core virial pressure − "
-                      f"vapour's{err}) vs the mean field at R",
-                      s["gamma_theory_R"], s["gamma_mech"], "fig6"))
-            if not np.isnan(s["gamma_mech_interface"]):
+                      f"vapour's{err}{clear}) vs the planar mean field", theory, s["gamma_mech_h5"], "fig6"))
+            if not math.isnan(s["gamma_mech_interface"]):
                 R.append((f"Fig. 6: the same without the bulk interior's anisotropic stress at T = {key} "
-                          f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})",
-                          s["gamma_theory_R"], s["gamma_mech_interface"], "fig6"))
+                          f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})", theory,
+                          s["gamma_mech_interface_h5"], "fig6"))
         R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell)", s["maxwell_rho_g"], s["rho_g"], "fig6"))
         R.append((f"Fig. 6: drops' p_g at T = {key} (p_sat)", s["p_sat"], s["p_g"], "fig6"))
     for key, o in S["oscillation"].items():

@@ -1,26 +1,32 @@
 """The mechanical pressures of a drop of examples/drops/in.drops, beside the EOS pressures its
-Laplace analysis uses (issue 11, item 4: doc/reproduce.md, "Fig. 6 redone").
+Laplace analysis uses (issue 11, item 4; doc/reproduce.md, "Fig. 6 redone").
 
 compute spam/radial takes p_l and p_g from the particles' equation-of-state pressures p_i,
-interpolated with the kernel.  Mechanical equilibrium, p_l - p_g = gamma/R, holds for the
-pressure of the forces (the virial and the momentum flux), which is what the slab measures.
-This script rebuilds the last snapshot of a run's drops.dump in LAMMPS (positions, velocities,
-each particle's temperature to 1e-3 by spam_temp), evaluates the forces once (run 0) and sums
-compute stress/atom over
+interpolated with the kernel.  Mechanical equilibrium holds for the pressure of the forces
+(the virial and the momentum flux), which is what the slab measures.  analyse() rebuilds the
+snapshots of a run's averaging window (drops.dump) in LAMMPS (positions, velocities, each
+particle's temperature to 1e-3 by spam_temp), evaluates the forces once (run 0) and sums
+compute stress/atom (s, pressure x area, LAMMPS's sign) over
 
-- the core, r < 1.2 h about the drop's centre: p_core = -sum (s_xx + s_yy) / (2 pi r_core^2);
+- the core, r < 1.2 h about the drop's centre: p_core = -sum (s_xx + s_yy)/2 / (pi r_core^2);
 - the vapour, r > R + 2H: the same sum over the area of the box beyond R + 2H;
+- the bulk interior between the core and r_in = r_90 - H (r_90: where the radial profile is
+  90 % liquid, so that no pair of an interior atom reaches into the interface): the anisotropy
+  term A = int (P_rr - P_tt)/r dr = sum_i (P_rr - P_tt)_i A_i / (2 pi r_i^2).  Force balance
+  in polar components, dP_rr/dr = -(P_rr - P_tt)/r, makes P_rr(r_core) - p_vapour the integral
+  of (P_rr - P_tt)/r over r > r_core: the interface gives gamma/R, a frozen, anisotropic
+  liquid (doc/slab.md) adds A.
 
-and prints, per run, the EOS values of the same regions (the mean p_i) and the Laplace gamma
-of both: gamma_mech = (p_core - p_vapour) R with the run's equimolar R (drops.laplace).  In
-a homogeneous region the per-atom stresses sum to the region's pressure times its area however
-each pair's virial is split (doc/slab.md), so the core must lie H inside the interface.
+gamma_mech = (p_core - p_vapour) R with the run's equimolar R (drops.laplace), and
+gamma_mech_interface = (p_core - p_vapour - A) R.  In a homogeneous region the per-atom stresses
+sum to its pressure times its area however each pair's virial is split, so the results are
+flagged (core_clear) unless the core lies H inside r_90.
 
     PYTHONPATH=python:build/python /usr/bin/python3 -m spam_analysis.droppressure RUN_DIR...
 
-RUN_DIR: a run folder of the reproduction (runs/<tag>, with command, drops.dump and
-drops.laplace).  Needs the lammps module (build/python); analysis_fig6 calls analyse() for the
-fig6 drops when it can import it.
+RUN_DIR: a run folder of the reproduction (runs/<tag>, with command, drops.dump, drops.profile
+and drops.laplace).  Needs the lammps module (build/python); analysis_fig6 calls analyse() for
+the circular fig6 drops when it can import it.
 """
 import json
 import re
@@ -29,24 +35,27 @@ from pathlib import Path
 
 import numpy as np
 
-from .jobs import script_defaults
-from .lammpsio import read_ave_time_scalar, read_dump
+from .jobs import EXAMPLES, script_defaults
+from .lammpsio import read_ave_time, read_ave_time_scalar, read_dump
 
-COEFF = "eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0"   # in.drops' pair_coeff
-T_STEP = 1e-3                                                       # resolution of the particles' T
-
-
-def run_vars_defaults():
-    """in.drops' variable defaults."""
-    return script_defaults("drops")
+T_STEP = 1e-3          # resolution of the particles' temperatures in the rebuilt state
+RHO_TOLERANCE = 1e-5   # the rebuilt rho_i against the dump's (written with 8 digits)
 
 
-def run_vars(run):
-    """The script variables of a run: in.drops' defaults updated by the run's -var settings."""
-    v = run_vars_defaults()
-    text = (run / "command").read_text()
-    v.update(re.findall(r"--var (\w+) (\S+)", text))
-    return v
+def command_vars(run):
+    """The -var settings of a run folder's command."""
+    return dict(re.findall(r"--var (\w+) (\S+)", (Path(run) / "command").read_text()))
+
+
+def script_vars(overrides):
+    """in.drops' variables: its defaults updated by a run's -var settings."""
+    return dict(script_defaults("drops"), **{k: str(x) for k, x in overrides.items()})
+
+
+def pair_coeff(v):
+    """in.drops' own pair_coeff arguments with the run's variables substituted."""
+    line = re.search(r"^pair_coeff\s+\*\s+\*\s+(.*)$", (EXAMPLES / "drops" / "in.drops").read_text(), re.M)
+    return re.sub(r"\$\{(\w+)\}", lambda m: v[m.group(1)], line.group(1).split("#")[0]).strip()
 
 
 def rebuild(snap, v):
@@ -63,8 +72,7 @@ def rebuild(snap, v):
     vel = np.column_stack([snap["vx"], snap["vy"], np.zeros(n)]).ravel()
     lmp.create_atoms(n, [int(i) for i in snap["id"]], [1] * n, x.tolist(), vel.tolist())
     for line in (f"mass * {2500.0 / float(v['N'])}\npair_style spam/vdw h {v['h']} H {v['H']}\n"
-                 f"pair_coeff * * {COEFF} caloric {v['caloric']} work {v['work']}\n"
-                 f"neighbor 1.0 bin\nneigh_modify one 4000").splitlines():
+                 f"pair_coeff * * {pair_coeff(v)}\nneighbor 1.0 bin\nneigh_modify one 4000").splitlines():
         lmp.command(line)
     levels = np.round(snap["c_spam[2]"] / T_STEP).astype(int)
     lmp.command("group level empty")
@@ -83,8 +91,24 @@ def gather(lmp, name, ncols):
     return np.array(lmp.gather(name, 1, ncols)).reshape(-1, ncols)
 
 
-def pressures(snap, v, R):
-    """Mechanical and EOS pressures of the core and the vapour of one snapshot."""
+def radial_minus_tangential(stress, d):
+    """(P_rr - P_tt)_i x area_i from LAMMPS per-atom stresses (columns xx, yy, zz, xy, ...; the
+    stress is minus the pressure) at offsets d = (dx, dy) from the centre:
+    P_rr - P_tt = (P_xx - P_yy) cos 2theta + 2 P_xy sin 2theta."""
+    theta = np.arctan2(d[:, 1], d[:, 0])
+    return -((stress[:, 0] - stress[:, 1]) * np.cos(2 * theta) + 2.0 * stress[:, 3] * np.sin(2 * theta))
+
+
+def area_beyond(box, radius, n=800):
+    """Area of the periodic cell (centred on the drop) farther than radius from its centre."""
+    g = (np.arange(n) + 0.5) / n - 0.5                       # cell centres
+    X, Y = np.meshgrid(g * box[0], g * box[1])
+    return box[0] * box[1] * float(np.mean(np.hypot(X, Y) > radius))
+
+
+def pressures(snap, v, R, r90=None):
+    """Mechanical and EOS pressures of the core and the vapour of one snapshot, and the interior's
+    anisotropy term (NaN without a bulk interior, r_90 - H <= r_core, or without r90)."""
     h, H = float(v["h"]), float(v["H"])
     lmp = rebuild(snap, v)
     x = gather(lmp, "x", 3)
@@ -92,51 +116,57 @@ def pressures(snap, v, R):
     spam = gather(lmp, "c_spam", 3)
     lmp.close()
     rho, p = spam[:, 0], spam[:, 2]
+    rho_error = float(np.max(np.abs(rho - snap["c_spam[1]"]) / snap["c_spam[1]"]))   # dump sorted by id
+    if rho_error > RHO_TOLERANCE:
+        raise RuntimeError(f"droppressure: the rebuilt state is not the run's (rho_i off by {rho_error:.1e})")
     box = np.array([snap.box[0][1] - snap.box[0][0], snap.box[1][1] - snap.box[1][0]])
     c = x[rho > 0.5, :2].mean(axis=0)         # the drop lies inside the box (no wrap) in these runs
     d = x[:, :2] - c
     d -= box * np.round(d / box)
     r = np.hypot(d[:, 0], d[:, 1])
     r_core, r_vap = 1.2 * h, R + 2.0 * H
-    g = np.linspace(-0.5, 0.5, 801)
-    X, Y = np.meshgrid(g * box[0], g * box[1])
-    area_vap = box[0] * box[1] * float(np.mean(np.hypot(X, Y) > r_vap))
     core, vap = r < r_core, r > r_vap
     trace = -(stress[:, 0] + stress[:, 1]) / 2.0
-    # the interior's anisotropy: with sigma = -P in polar components, force balance is
-    # dP_rr/dr = -(P_rr - P_tt)/r, so P_rr(r_core) - p_vapour = int_{r_core} (P_rr - P_tt)/r dr,
-    # whose interface part is gamma/R; the part between r_core and R - 1.5 H (bulk liquid,
-    # beyond the reach of the interface's pair virials) is what a frozen, anisotropic liquid
-    # adds to the Laplace jump.  Per atom: int (P_rr - P_tt)/r dr = sum (P_rr - P_tt)_i A_i/(2 pi r_i^2).
-    cs, sn = d[:, 0] / np.maximum(r, 1e-12), d[:, 1] / np.maximum(r, 1e-12)
-    p_rr_minus_tt = -((stress[:, 0] - stress[:, 1]) * (cs * cs - sn * sn) + 4.0 * stress[:, 3] * cs * sn)
-    r_in = R - 1.5 * H
+    r_in = np.nan if r90 is None else r90 - H
     interior = (r > r_core) & (r < r_in)
-    aniso = float(np.sum(p_rr_minus_tt[interior] / (2.0 * np.pi * r[interior] ** 2))) if r_in > r_core else np.nan
+    aniso = float(np.sum(radial_minus_tangential(stress, d)[interior] / (2.0 * np.pi * r[interior] ** 2))) \
+        if r_in > r_core else np.nan
+    area_vap = area_beyond(box, r_vap)
     return dict(p_core_mech=trace[core].sum() / (np.pi * r_core ** 2), p_core_eos=p[core].mean(),
                 interior_anisotropy=aniso,
-                p_vap_mech=trace[vap].sum() / area_vap if area_vap > 0 else np.nan,
+                p_vap_mech=trace[vap].sum() / area_vap if vap.any() else np.nan,
                 p_vap_eos=p[vap].mean() if vap.any() else np.nan, T_core=snap["c_spam[2]"][core].mean(),
-                rho_check=np.max(np.abs(rho - snap["c_spam[1]"]) / snap["c_spam[1]"]))  # dump sorted by id
+                rho_error=rho_error)
 
 
-def analyse(run):
+def inner_edge(r, rho, level=0.9):
+    """r_90: the largest r inside which the profile stays above rho_g + level (rho(0) - rho_g)."""
+    rho_g = rho[-max(3, len(rho) // 10):].mean()
+    above = rho >= rho_g + level * (rho[0] - rho_g)
+    return float(r[np.argmin(above)]) if not above.all() else float(r[-1])
+
+
+def analyse(run, variables=None):
     """Per run: the pressures averaged over the snapshots of the averaging window (the last nave
-    steps), the Laplace values of drops.laplace, and gamma_mech."""
-    v = run_vars(run)
+    steps), the Laplace values of drops.laplace, gamma_mech and gamma_mech_interface.
+    variables: the run's -var settings (default: read from its command)."""
+    run = Path(run)
+    v = script_vars(command_vars(run) if variables is None else variables)
     lap = read_ave_time_scalar(run / "drops.laplace")
     R = float(lap["c_rad[3]"][-1])
+    prof = read_ave_time(run / "drops.profile")[-1][1]
+    r90 = inner_edge(prof[:, 1], prof[:, 2])
     first = int(v["nprep"]) + int(v["nrun"]) - int(v["nave"])
     snaps = [s for s in read_dump(run / "drops.dump") if s.timestep >= first]
-    each = [pressures(s, v, R) for s in snaps]
+    each = [pressures(s, v, R, r90) for s in snaps]
     out = {k: float(np.mean([e[k] for e in each])) for k in each[0]}
-    out["rho_check"] = float(max(e["rho_check"] for e in each))
-    out.update(R=R, h=float(v["h"]), snapshots=len(snaps), gamma_eos=float(lap["c_rad[6]"][-1]),
-               p_l_laplace=float(lap["c_rad[4]"][-1]), p_g_laplace=float(lap["c_rad[5]"][-1]))
+    out["rho_error"] = max(e["rho_error"] for e in each)
+    out.update(R=R, r90=r90, h=float(v["h"]), snapshots=len(snaps), gamma_eos=float(lap["c_rad[6]"][-1]),
+               p_l_laplace=float(lap["c_rad[4]"][-1]), p_g_laplace=float(lap["c_rad[5]"][-1]),
+               core_clear=bool(1.2 * float(v["h"]) + float(v["H"]) <= r90))
     out["gamma_mech"] = (out["p_core_mech"] - out["p_vap_mech"]) * R
-    out["gamma_mech_snapshots"] = [float((e["p_core_mech"] - e["p_vap_mech"]) * R) for e in each]
-    # without the interior's anisotropic part (NaN if the drop has no bulk interior, R < 1.5 H + 1.2 h)
     out["gamma_mech_interface"] = (out["p_core_mech"] - out["p_vap_mech"] - out["interior_anisotropy"]) * R
+    out["gamma_mech_snapshots"] = [float((e["p_core_mech"] - e["p_vap_mech"]) * R) for e in each]
     return out
 
 
@@ -148,23 +178,22 @@ def finished(run):
 
 
 def main(dirs):
-    print("| run | T | R/h | p_l (Laplace, EOS) | p_core EOS | p_core mech | p_g (Laplace, EOS) | "
-          "p_vap EOS | p_vap mech | γ EOS (Laplace) | γ mech | max |Δρ_i|/ρ_i |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| run | T | R/h | core clear | p_l (Laplace, EOS) | p_core EOS | p_core mech | p_g (Laplace, EOS) | "
+          "p_vap EOS | p_vap mech | A | γ EOS (Laplace) | γ mech | γ mech − A R |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = {}
     for run in map(Path, dirs):
         if not finished(run):
             print(f"| {run.name} | not finished |", flush=True)
             continue
-        o = analyse(run)
-        rows[run.name] = o
-        print(f"| {run.name} | {o['T_core']:.3f} | {o['R'] / o['h']:.2f} | {o['p_l_laplace']:.4f} | "
-              f"{o['p_core_eos']:.4f} | {o['p_core_mech']:.4f} | {o['p_g_laplace']:.4f} | "
-              f"{o['p_vap_eos']:.4f} | {o['p_vap_mech']:.4f} | {o['gamma_eos']:.3f} | "
-              f"{o['gamma_mech']:.3f} | {o['rho_check']:.1e} |", flush=True)
+        o = rows[run.name] = analyse(run)
+        print(f"| {run.name} | {o['T_core']:.3f} | {o['R'] / o['h']:.2f} | {'yes' if o['core_clear'] else 'no'} | "
+              f"{o['p_l_laplace']:.4f} | {o['p_core_eos']:.4f} | {o['p_core_mech']:.4f} | "
+              f"{o['p_g_laplace']:.4f} | {o['p_vap_eos']:.4f} | {o['p_vap_mech']:.4f} | "
+              f"{o['interior_anisotropy']:.4f} | {o['gamma_eos']:.3f} | {o['gamma_mech']:.3f} | "
+              f"{o['gamma_mech_interface']:.3f} |", flush=True)
     return rows
 
 
 if __name__ == "__main__":
-    rows = main(sys.argv[1:])
-    Path("drop_pressure.json").write_text(json.dumps(rows, indent=1) + "\n")
+    Path("drop_pressure.json").write_text(json.dumps(main(sys.argv[1:]), indent=1) + "\n")

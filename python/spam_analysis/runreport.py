@@ -94,19 +94,18 @@ def surface_tension_figures(out, a, drop_points):
     from .theory import planar_interface, surface_tension
     F6, slabs = a.summary.get("fig6", {}), a.summary.get("slab", {})
     drops = [d for d in F6.get("drops", {}).values() if "gamma" in d]
+    no_bar = lambda e: 0.0 if e is None or math.isnan(e) else e      # noqa: E731 (one history, one block)
     series = []
     for h in sorted({d["h"] for d in drops}, reverse=True):
         dh = [d for d in drops if d["h"] == h]
         label = "drops in vapour at coexistence (± s.e. over histories)" if h == 5.0 else \
             f"drops with R/h × {5.0 / h:g} (h = {h:g}; γ × {5.0 / h:g})"
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
-                       [0.0 if math.isnan(d["gamma_h5_err"]) else d["gamma_h5_err"] for d in dh]))
-    mech = [d for d in drops if "gamma_mech" in d]
+                       [no_bar(d["gamma_err_h5"]) for d in dh]))
+    mech = [d for d in drops if "gamma_mech_h5" in d]
     if mech:
-        err = [d["gamma_mech_err"] for d in mech]
         series.append(("drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in mech],
-                       [5.0 / d["h"] * d["gamma_mech"] for d in mech],
-                       [0.0 if math.isnan(e) else 5.0 / d["h"] * e for d, e in zip(mech, err)]))
+                       [d["gamma_mech_h5"] for d in mech], [no_bar(d["gamma_mech_err_h5"]) for d in mech]))
     if not drops and drop_points:
         series.append(("drops (one history each)", [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
@@ -117,7 +116,7 @@ def surface_tension_figures(out, a, drop_points):
     slab = sorted((d for d in slabs.values() if "gamma_excess" in d), key=lambda d: d["T_set"])
     if slab:
         series.append(("slab γ_excess (± spread of blocks)", [d["T_set"] for d in slab],
-                       [d["gamma_excess"] for d in slab], [d.get("gamma_excess_err", 0.0) for d in slab]))
+                       [d["gamma_excess"] for d in slab], [no_bar(d.get("gamma_excess_err")) for d in slab]))
     figs = {}
     if not series:
         return figs

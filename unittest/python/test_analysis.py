@@ -503,14 +503,15 @@ def test_fig2b_planar_profile(tmp_path):
 
 # --- Fig. 6 of the reproduction (analysis_fig6) ---------------------------------------------------
 
-def _drop(T, gamma, state="circular drop", R=21.0):
+def _drop(T, gamma, state="circular drop", R=21.0, h=5.0):
     c = vdw.coexistence(T)
-    return {"T_set": T, "T": T, "state": state, "gamma": gamma, "R": R, "rho_l": c.rho_liquid,
+    return {"T_set": T, "T": T, "h": h, "state": state, "gamma": gamma, "R": R, "rho_l": c.rho_liquid,
             "rho_g": c.rho_gas, "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
 
 
 def test_fig6_drops_mean_and_standard_error_over_histories():
-    """Non-circular drops are left out; the error is std/sqrt(n) of the histories."""
+    """Non-circular drops are left out; the error is std/sqrt(n) of the histories; the theory
+    is the planar gamma, which (p_l - p_g) R_e estimates to first order (doc/theory.md)."""
     from spam_analysis import analysis_fig6
     S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 2.4),
                                        _drop(0.8, 9.0, state="not circular")])["0.8"]
@@ -518,27 +519,30 @@ def test_fig6_drops_mean_and_standard_error_over_histories():
     assert S["gamma"] == pytest.approx(2.2)
     assert S["gamma_err"] == pytest.approx(0.2 / math.sqrt(3))
     assert S["maxwell_rho_g"] == pytest.approx(vdw.coexistence(0.8).rho_gas)
-    # the theory at the drop's radius: Tolman's first order, gamma (1 - delta/R) in 2d
-    assert S["gamma_theory_R"] == pytest.approx(S["gamma_theory"] * (1 - S["delta"] / 21.0), rel=1e-12)
     assert S["gamma_theory"] == pytest.approx(2.146, abs=0.002)      # doc/theory.md
+    assert S["delta"] == pytest.approx(-0.284, abs=0.002)
 
 
 def test_fig6_drops_of_half_the_h_in_units_of_h_5():
     """A drop with h, H halved is the drop twice as large in units of h (similarity): its gamma,
     like the theory's (gamma ~ H at fixed h/H), doubles in the units of h = 5."""
     from spam_analysis import analysis_fig6
-    S = analysis_fig6.summarise_drops([dict(_drop(0.8, 1.05, R=10.5), h=2.5)])["0.8, h = 2.5"]
-    assert (S["gamma_h5"], S["R_h5"]) == (pytest.approx(2.1), pytest.approx(21.0))
+    S = analysis_fig6.summarise_drops([_drop(0.8, 1.05, R=10.5, h=2.5), _drop(0.8, 1.15, R=10.5, h=2.5)])
+    S = S["0.8, h = 2.5"]
+    assert (S["gamma_h5"], S["gamma_err_h5"], S["R_h5"]) == (pytest.approx(2.2), pytest.approx(0.1),
+                                                             pytest.approx(21.0))
     assert 2 * S["gamma_theory"] == pytest.approx(analysis_fig6.theory_gamma(0.8)[0], rel=1e-3)
 
 
-def test_fig6_rows_compare_drops_with_the_slab():
+def test_fig6_rows_compare_drops_with_the_slab_in_the_units_of_h_5():
     from spam_analysis import analysis_fig6
-    S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2)])
+    S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 1.1, R=10.5, h=2.5)])
     slab = {"slab_T0.8": {"T_set": 0.8, "gamma_excess": 2.1}}
     rows = analysis_fig6.rows({"drops": S, "oscillation": {}}, slab)
-    vs_slab = [r for r in rows if "slab" in r[0]]
-    assert len(vs_slab) == 1 and vs_slab[0][1:3] == (2.1, pytest.approx(2.1))
+    vs_slab = [r[1:3] for r in rows if "slab" in r[0]]
+    assert sorted(vs_slab) == [(2.1, pytest.approx(2.1)), (2.1, pytest.approx(2.2))]
+    vs_theory = [r[1] for r in rows if "planar mean field" in r[0]]
+    assert vs_theory == [pytest.approx(analysis_fig6.theory_gamma(0.8)[0])] * 2
 
 
 # --- paper table ---------------------------------------------------------------------------------

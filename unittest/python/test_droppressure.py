@@ -29,15 +29,34 @@ def lattice_dump():
 
 def test_core_pressure_of_a_uniform_lattice_is_the_virial_pressure():
     snap = lattice_dump()
-    v = dict(droppressure.run_vars_defaults(), N=2500)       # m = 1
-    p = droppressure.pressures(snap, v, R=30.0)
+    v = droppressure.script_vars({"N": 2500})                 # m = 1
     lmp = droppressure.rebuild(snap, v)
+    snap.columns["c_spam[1]"] = droppressure.gather(lmp, "c_spam", 3)[:, 0]   # the dump's rho_i column
     lmp.command("compute pv all pressure NULL virial")
     lmp.command("run 0")
     p_global = lmp.extract_compute("pv", 0, 0)
     pxx, pyy = (lmp.extract_compute("pv", 0, 1)[k] for k in (0, 1))
     lmp.close()
+    p = droppressure.pressures(snap, v, R=30.0, r90=26.0)     # interior 6 < r < 16
+    assert p["rho_error"] < 1e-12
     assert p_global > 0.05 and abs(pxx - pyy) > 0.005 * p_global    # anisotropic
     assert p["p_core_mech"] == pytest.approx(p_global, rel=0.03)
     assert abs(p["interior_anisotropy"]) < 0.05 * abs(pxx - pyy)          # the lattice sum: 0.6 %
     assert np.isnan(p["p_vap_mech"])                           # no vapour beyond R + 2H in this box
+
+
+@pytest.mark.parametrize("theta", [0.0, 0.3, 1.0, 2.2, -2.8])
+def test_radial_minus_tangential_pressure_of_a_uniform_tensor(theta):
+    """P_rr - P_tt of the tensor P (stress -P) rotated to polar axes at angle theta, against the
+    rotation done by hand: e_r.P.e_r - e_t.P.e_t."""
+    P = np.array([[0.7, 0.15], [0.15, 0.4]])
+    er, et = np.array([np.cos(theta), np.sin(theta)]), np.array([-np.sin(theta), np.cos(theta)])
+    stress = -np.array([[P[0, 0], P[1, 1], 0.3, P[0, 1], 0.0, 0.0]])
+    d = 2.5 * er[None, :]
+    got = droppressure.radial_minus_tangential(stress, d)[0]
+    assert got == pytest.approx(er @ P @ er - et @ P @ et, abs=1e-14)
+
+
+def test_pair_coeff_is_the_scripts():
+    assert droppressure.pair_coeff(droppressure.script_vars({})) == \
+        "eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 eta_v 0.1 kappa 5.0 caloric pair work symmetric"

@@ -128,13 +128,20 @@ def test_the_job_description_round_trips(tmp_path):
 def test_fig6_jobs_are_independent_histories_in_vapour_at_coexistence():
     """Full mode's fig6 group: three vapour seeds per temperature, each with the Maxwell rho_g."""
     from spam_analysis import reproduce, vdw
-    drops = [j for j in reproduce.selected("full", {"fig6"}) if j.example == "drops"]
+    fig6 = reproduce.selected("full", {"fig6"})
+    drops = [j for j in fig6 if j.tag.startswith("fig6_drop_")]
     by_T = {}
     for j in drops:
         by_T.setdefault(float(j.vars["T"]), []).append(j)
         assert float(j.vars["rhog"]) == vdw.coexistence(float(j.vars["T"])).rho_gas
     assert sorted(by_T) == [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05]
     assert all(len({j.vars["seed"] for j in js}) == 3 for js in by_T.values())
+    # near T_c the drop with R/h doubled by similarity: h, H halved, 4 N, dt a quarter
+    big = [j for j in fig6 if j.tag.startswith("fig6_bigdrop_")]
+    assert sorted(float(j.vars["T"]) for j in big) == [1.0, 1.05]
+    for j in big:
+        assert (float(j.var("h")), float(j.var("H")), int(j.var("N")), float(j.var("dt"))) == (2.5, 5.0, 10000, 0.025)
+        assert float(j.vars["rhog"]) == vdw.coexistence(float(j.vars["T"])).rho_gas
     assert not reproduce.selected("quick", {"fig6"})
 
 
