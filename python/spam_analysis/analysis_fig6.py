@@ -1,6 +1,7 @@
 """The fig6 group of the reproduction driver: Fig. 6 redone (issue 11).  Drops with their vapour
 seeded at the coexistence density, three independent histories (vapour seeds) per temperature,
-drops with R/h doubled near T_c, and oscillating drops at three temperatures, against the slab
+drops with R/h doubled near T_c, and oscillating drops at two more temperatures (Sec. IV's at
+T = 0.54 is the third), against the slab
 (analysis_slab) and the planar mean-field gamma of the model (theory.surface_tension).
 
 The Laplace gamma (p_l - p_g) R_e with the equimolar radius estimates the planar gamma to first
@@ -17,7 +18,9 @@ from . import vdw
 from .analysis_slab import FULL_T
 
 SEEDS = (4928, 1234, 777)
-OSC_T = (0.6, 0.7, 0.8)
+# in.oscillation's free boundaries: the drop evaporates and cools, to T = 0.64 from 0.7; from 0.8
+# it loses half its mass (R = 10.5, T = 0.61 after the preparation), so no higher T
+OSC_T = (0.6, 0.7)
 BIG_T = (1.0, 1.05)
 BIG = dict(N=10000, h=2.5, H=5.0)
 BIG_STEPS = dict(nprep=4000, nrun=8000, nave=4000, ndump=4000)

@@ -109,10 +109,13 @@ def surface_tension_figures(out, a, drop_points):
     if not drops and drop_points:
         series.append(("drops (one history each)", [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
-    osc = F6.get("oscillation", {})
+    # the oscillations: the fig6 group's and Sec. IV's (T = 0.54), at their drop-centre T
+    osc = list(F6.get("oscillation", {}).values())
+    if "gamma_tau" in a.osc:
+        osc.append(dict(a.osc, gamma_tau_err=2.0 * a.osc["gamma_tau"] * a.osc["tau_err"] / a.osc["tau"]))
     if osc:
-        series.append(("oscillation γ_τ (± fit error)", [o["T"] for o in osc.values()],
-                       [o["gamma_tau"] for o in osc.values()], [o["gamma_tau_err"] for o in osc.values()]))
+        series.append(("oscillation γ_τ (± fit error)", [o["T"] for o in osc],
+                       [o["gamma_tau"] for o in osc], [o["gamma_tau_err"] for o in osc]))
     slab = sorted((d for d in slabs.values() if "gamma_excess" in d), key=lambda d: d["T_set"])
     if slab:
         series.append(("slab γ_excess (± spread of blocks)", [d["T_set"] for d in slab],
