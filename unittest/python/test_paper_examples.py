@@ -162,3 +162,11 @@ def test_drops_without_vapour_by_default(tmp_path):
     fresh("drops", tmp_path, 1, N=100, nprep=0, nrun=10, nave=10, ndump=10)
     from spam_analysis.lammpsio import read_dump
     assert len(read_dump(tmp_path / "drops.dump")[0]["id"]) == 100
+
+
+def test_drops_refuse_a_negative_vapour_density(tmp_path):
+    shutil.copy(EXAMPLES / "drops" / "in.drops", tmp_path)
+    proc = run_lmp((EXAMPLES / "drops" / "in.drops").read_text(), tmp_path,
+                   args=["-var", "N", "100", "-var", "rhog", "-0.1"], check=False)
+    assert "in.drops: rhog = -0.1 is negative" in proc.stdout
+    assert "Step" not in proc.stdout                        # stopped before any run
