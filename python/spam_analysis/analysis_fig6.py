@@ -104,6 +104,11 @@ def summarise_drops(drops):
     return out
 
 
+def gamma_tau_error(o):
+    """The error of gamma_tau from the fitted period's: gamma_tau ~ 1/tau^2."""
+    return 2.0 * o["gamma_tau"] * o["tau_err"] / o["tau"]
+
+
 def summarise_oscillations(oscs):
     out = {}
     for d in oscs:
@@ -111,7 +116,7 @@ def summarise_oscillations(oscs):
             continue
         o = out[f"{d['T_set']:g}"] = {k: d[k] for k in ("T", "R", "rho_l", "gamma", "tau", "tau_err",
                                                          "gamma_tau", "tau_rayleigh")}
-        o["gamma_tau_err"] = 2.0 * d["gamma_tau"] * d["tau_err"] / d["tau"]   # gamma_tau ~ 1/tau^2
+        o["gamma_tau_err"] = gamma_tau_error(d)
     return out
 
 

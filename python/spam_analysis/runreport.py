@@ -91,6 +91,7 @@ def surface_tension_figures(out, a, drop_points):
     group's points (one history each: no error bar).  The theory curve when the slab or fig6
     groups ran."""
     from . import figures
+    from .analysis_fig6 import gamma_tau_error
     from .theory import planar_interface, surface_tension
     F6, slabs = a.summary.get("fig6", {}), a.summary.get("slab", {})
     drops = [d for d in F6.get("drops", {}).values() if "gamma" in d]
@@ -112,7 +113,7 @@ def surface_tension_figures(out, a, drop_points):
     # the oscillations: the fig6 group's and Sec. IV's (T = 0.54), at their drop-centre T
     osc = list(F6.get("oscillation", {}).values())
     if "gamma_tau" in a.osc:
-        osc.append(dict(a.osc, gamma_tau_err=2.0 * a.osc["gamma_tau"] * a.osc["tau_err"] / a.osc["tau"]))
+        osc.append(dict(a.osc, gamma_tau_err=gamma_tau_error(a.osc)))
     if osc:
         series.append(("oscillation γ_τ (± fit error)", [o["T"] for o in osc],
                        [o["gamma_tau"] for o in osc], [o["gamma_tau_err"] for o in osc]))
