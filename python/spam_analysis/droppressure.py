@@ -25,8 +25,9 @@ flagged (core_clear) unless the core lies H inside r_90.
     PYTHONPATH=python:build/python /usr/bin/python3 -m spam_analysis.droppressure RUN_DIR...
 
 RUN_DIR: a run folder of the reproduction (runs/<tag>, with command, drops.dump, drops.profile
-and drops.laplace).  Needs the lammps module (build/python); analysis_fig6 calls analyse() for
-the circular fig6 drops when it can import it.
+and drops.laplace).  The table is printed and also written to ./drop_pressure.json.  Needs the
+lammps module (build/python); analysis_fig6 calls analyse() for the circular fig6 drops when it
+can import it.
 """
 import json
 import re
