@@ -22,6 +22,10 @@ FULL_DROP = dict(nprep=1000, nrun=3000, nave=2000)
 # the resolution check: twice the particles per volume (m = 6, 144 neighbours within h)
 FINE = dict(n=20, m=6.0, spacing=round(6.0 ** (1.0 / 3.0) * 12.0 ** (-1.0 / 3.0) * 2.0, 6))
 FULL_OSC = dict(nprep=1000, nrelax=2000, nave=1000, nosc=3000)
+# the oscillation's resolution check at T = 0.6: m = 6 and m = 3 (144 and 288 neighbours within
+# h), drops of radius 19 as at m = 12; shorter preparation, as a step costs 4 and 16 times as much
+FINE_OSC = {m: dict(n=n, m=m, spacing=round((m / 12.0) ** (1.0 / 3.0) * 2.0, 6), nprep=1000,
+                    nrelax=1000, nave=500, nosc=3000) for m, n in ((6.0, 20), (3.0, 25))}
 T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as in 2d)
 
 
@@ -42,6 +46,12 @@ def jobs(mode, add):
     if full:
         add("3d_drop_T0.6_m6", "drop3d", "3d drop at T = 0.6, m = 6 (144 neighbours)", T=0.6, image="no",
             **FINE)    # the quick stage lengths: 8000 particles with twice the neighbours
+        # the amplitude check: a third of the stretch (doc/reproduce.md, "Three dimensions")
+        add("3d_oscillation_T0.6_s1.03", "oscillation3d", "3d l = 2 oscillation at T = 0.6, s = 1.03",
+            T=0.6, s=1.03, **FULL_OSC)
+        for m, v in FINE_OSC.items():
+            add(f"3d_oscillation_T0.6_m{m:g}", "oscillation3d",
+                f"3d l = 2 oscillation at T = 0.6, m = {m:g}", T=0.6, **v)
     for h in sets["h"]:
         add(f"3d_rotation_h{h:g}", "rotation3d", f"3d rotation, h = {h:g}", h=h,
             **(dict(ndecay=rotation_steps(h, 5.0)) if full else {}))
@@ -87,7 +97,8 @@ def analyse_drop(res):
 
 
 def analyse_oscillation(res):
-    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "status": res.status}
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
+         "s": float(res.job.var("s")), "status": res.status}
     if not res.ok:
         return d
     d.update(_laplace(res.dir / "osc3d.laplace"))
@@ -120,7 +131,7 @@ def analyse(by_tag):
     drops = [analyse_drop(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_drop")]
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
-    keys = ("T_set", "m", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
+    keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
             "gamma_theory", "tau", "tau_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
@@ -128,7 +139,7 @@ def analyse(by_tag):
     for d in drops:
         if "rho_l" not in d:
             continue
-        T, m = d["T_set"], f", m = {d['m']:g}"
+        T, m = d["T_set"], f", m = {d['m']:g}, s = {d['s']:g}"
         rows.append((f"3d: ρ_l at T = {T:g}{m} (vdW liquid at p_sat + 2γ/R)", d["rho_l_expected"], d["rho_l"], "3d"))
         if "rho_core" in d:
             rows.append((f"3d: core particles' ρ_i at T = {T:g}{m} (as above)", d["rho_l_expected"], d["rho_core"], "3d"))
@@ -140,10 +151,10 @@ def analyse(by_tag):
     for d in oscs:
         if "tau" not in d:
             continue
-        T = d["T_set"]
-        rows.append((f"3d: l = 2 period at T = {T:g} (Rayleigh, this run's Laplace γ)", d["tau_rayleigh"],
+        T, m = d["T_set"], f", m = {d['m']:g}, s = {d['s']:g}"
+        rows.append((f"3d: l = 2 period at T = {T:g}{m} (Rayleigh, this run's Laplace γ)", d["tau_rayleigh"],
                      d["tau"], "3d"))
-        rows.append((f"3d: γ_τ at T = {T:g} (this run's Laplace γ)", d["gamma"], d["gamma_tau"], "3d"))
+        rows.append((f"3d: γ_τ at T = {T:g}{m} (this run's Laplace γ)", d["gamma"], d["gamma_tau"], "3d"))
     base = sorted((d for d in rots if "tau" in d and d["eta"] == 5.0), key=lambda d: d["h"])
     for d in base:
         rows.append((f"3d rotation: c = τh² at h = {d['h']:g} (h = {base[0]['h']:g})", base[0]["c"], d["c"], "3d"))
