@@ -89,9 +89,12 @@ def finished(rundir):
 
 
 def result_of(job, rundir, wall, rc=None, reused=False, resumed_from=None):
-    """The Result of the run in rundir (rc None: from its output alone)."""
+    """The Result of the run in rundir (rc None: from its output alone, where a run that is
+    missing or still going is not a result)."""
     rundir = Path(rundir)
     err = next(iter(lammpsrun.errors(screen_text(rundir))), "")
+    if rc is None and not err and not finished(rundir):
+        err = "not run, or not finished"
     log = rundir / "log.lammps"
     loops = lammpsrun.loop_seconds(log.read_text(errors="replace")) if log.exists() else []
     return Result(job, rundir, (1 if err else 0) if rc is None else rc, wall, err, sum(loops), reused,

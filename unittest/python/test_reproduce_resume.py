@@ -165,3 +165,22 @@ def test_progress_from_the_log(tmp_path, monkeypatch):
     assert r.progress() == "x 30% ETA ?"
     log.write_text(log.read_text() + "300 1\n")
     assert r.progress() == "x 50% ETA 0:25"          # 200 steps in 10 s, 500 to go
+
+
+def test_analyse_only_counts_only_finished_runs(driver):
+    """--analyse-only reads results from their folders: a run that is missing, or whose output
+    has no closing line (still going, or killed), is not a result and must not be analysed."""
+    from spam_analysis import reproduce
+    from spam_analysis.running import result_of
+    run, _, runs, _, _ = driver
+    run()
+    job = reproduce.Job("drops_test", "drops", {"T": "0.6"}, steps=1000)
+    folder = runs / job.tag
+    assert result_of(job, folder, float("nan")).status == "ok"
+    (folder / "screen.txt").write_text("Step Temp\n 100 0.6\n")          # still going
+    going = result_of(job, folder, float("nan"))
+    assert going.status == "FAILED" and "not finished" in going.error
+    missing = result_of(job, runs / "never_ran", float("nan"))
+    assert missing.status == "FAILED" and not missing.ok
+    (folder / "screen.txt").write_text("ERROR: Lost atoms (src/verlet.cpp:1)\n")
+    assert result_of(job, folder, float("nan")).error.startswith("ERROR: Lost atoms")
