@@ -18,7 +18,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 PKG = "python/spam_analysis/"
 VDW, IO, FITS, REPORT = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "report.py"
-SLAB, FIG6 = PKG + "slab.py", PKG + "analysis_fig6.py"
+SLAB, FIG6, A3D = PKG + "slab.py", PKG + "analysis_fig6.py", PKG + "analysis3d.py"
 TEST = "unittest/python/test_analysis.py"
 
 MUTATIONS = [
@@ -87,6 +87,12 @@ MUTATIONS = [
      "- w_l * d_l - (length - w_l) * d_v)", "- w_l * d_l - w_l * d_v)", "unittest/python/test_slab.py"),
     ("slab: drift error without the degrees of freedom", SLAB, "/ (len(x) - 2) / sxx)", "/ len(x) / sxx)",
      "unittest/python/test_slab.py"),
+    ("3d late period: over the whole record", A3D, "LATE_START = 0.4 ", "LATE_START = 0.0 ",
+     "unittest/python/test_analysis.py"),
+    ("3d late period: no signal-to-noise check", A3D, "signal > 3.0 and ", "signal > 0.0 and ",
+     "unittest/python/test_analysis.py"),
+    ("3d late period: no antiphase check", A3D, "fit.antiphase and signal", "True and signal",
+     "unittest/python/test_analysis.py"),
 ]
 
 

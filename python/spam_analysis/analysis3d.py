@@ -27,6 +27,7 @@ FULL_OSC = dict(nprep=1000, nrelax=2000, nave=1000, nosc=3000)
 FINE_OSC = {m: dict(n=n, m=m, spacing=round((m / 12.0) ** (1.0 / 3.0) * 2.0, 6), nprep=1000,
                     nrelax=1000, nave=500, nosc=3000) for m, n in ((6.0, 20), (3.0, 25))}
 T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as in 2d)
+LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 
 
 def rotation_steps(h, eta):
@@ -109,7 +110,25 @@ def analyse_oscillation(res):
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase))
     d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=3))
     d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3))
+    d.update(late_period(blk["Time"], blk["c_gyr[1]"], blk["c_gyr[3]"]))
     return d
+
+
+def late_period(t, x, z, start=LATE_START):
+    """The period of the late, small swings (t >= start t_end), where the packing's shear
+    stiffness shows (doc/reproduce.md, "The 3d drop's l = 2 mode at small amplitude is
+    elastic"); {} if they are too few, not in antiphase, or not 3 times above the fits' rms
+    residual."""
+    t = np.asarray(t, float)
+    keep = t >= start * t[-1]
+    try:
+        fit = fit_period_xy(t[keep], np.asarray(x, float)[keep], np.asarray(z, float)[keep])
+    except (RuntimeError, ValueError):
+        return {}
+    signal = min(abs(f.A) / f.rms for f in (fit.fit_x, fit.fit_y))
+    if not (fit.antiphase and signal > 3.0 and fit.fit_x.cycles >= 1.5 and fit.tau_err < 0.1 * fit.tau):
+        return {}
+    return {"tau_late": float(fit.tau), "tau_late_err": float(fit.tau_err)}
 
 
 def analyse_rotation(res):
@@ -132,7 +151,7 @@ def analyse(by_tag):
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
-            "gamma_theory", "tau", "tau_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "h", "eta",
+            "gamma_theory", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
     rows = []
@@ -155,6 +174,9 @@ def analyse(by_tag):
         rows.append((f"3d: l = 2 period at T = {T:g}{m} (Rayleigh, this run's Laplace γ)", d["tau_rayleigh"],
                      d["tau"], "3d"))
         rows.append((f"3d: γ_τ at T = {T:g}{m} (this run's Laplace γ)", d["gamma"], d["gamma_tau"], "3d"))
+        if "tau_late" in d:
+            rows.append((f"3d: l = 2 period of the late swings at T = {T:g}{m} (Rayleigh, as above)",
+                         d["tau_rayleigh"], d["tau_late"], "3d"))
     base = sorted((d for d in rots if "tau" in d and d["eta"] == 5.0), key=lambda d: d["h"])
     for d in base:
         rows.append((f"3d rotation: c = τh² at h = {d['h']:g} (h = {base[0]['h']:g})", base[0]["c"], d["c"], "3d"))

@@ -614,3 +614,22 @@ def test_liquid_density_at_pressure():
     assert vdw.liquid_density(c.p_sat, 0.6) == pytest.approx(c.rho_liquid, rel=1e-10)
     rho = vdw.liquid_density(c.p_sat + 0.44, 0.6)
     assert vdw.pressure(rho, 0.6) == pytest.approx(c.p_sat + 0.44, rel=1e-10) and rho > c.rho_liquid
+
+
+def test_late_period_of_a_3d_oscillation_sees_the_fast_late_swings():
+    """A large, slow first swing (period 120, damped within t = 40) on top of small, fast
+    swings (period 60): the fit over the last 60 % of the record finds the fast ones.  Noise
+    alone, even in antiphase, and x and z swinging in phase give no period."""
+    from spam_analysis.analysis3d import late_period
+    rng = np.random.default_rng(5)
+    t = np.arange(0, 300, 1.0)
+    mode = lambda s: (40 * np.exp(-t / 20) * np.cos(2 * np.pi * t / 120)
+                      + 4 * np.exp(-t / 150) * np.cos(2 * np.pi * t / 60)) * s
+    x = 71 + mode(1.0) + rng.normal(0, 0.05, t.size)
+    z = 71 + mode(-2.0) + rng.normal(0, 0.05, t.size)
+    late = late_period(t, x, z)
+    assert late["tau_late"] == pytest.approx(60, rel=0.01)
+    assert late["tau_late_err"] < 0.02 * late["tau_late"]
+    noise = rng.normal(0, 0.05, t.size)     # antiphase noise, no oscillation: below the rms
+    assert late_period(t, 71 + noise, 71 - 2 * noise + rng.normal(0, 0.01, t.size)) == {}
+    assert late_period(t, x, 71 + mode(2.0)) == {}     # in phase: not the l = 2 mode
