@@ -158,7 +158,7 @@ def analyse(by_tag):
     for d in drops:
         if "rho_l" not in d:
             continue
-        T, m = d["T_set"], f", m = {d['m']:g}, s = {d['s']:g}"
+        T, m = d["T_set"], f", m = {d['m']:g}"
         rows.append((f"3d: ρ_l at T = {T:g}{m} (vdW liquid at p_sat + 2γ/R)", d["rho_l_expected"], d["rho_l"], "3d"))
         if "rho_core" in d:
             rows.append((f"3d: core particles' ρ_i at T = {T:g}{m} (as above)", d["rho_l_expected"], d["rho_core"], "3d"))

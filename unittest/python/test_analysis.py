@@ -633,3 +633,31 @@ def test_late_period_of_a_3d_oscillation_sees_the_fast_late_swings():
     noise = rng.normal(0, 0.05, t.size)     # antiphase noise, no oscillation: below the rms
     assert late_period(t, 71 + noise, 71 - 2 * noise + rng.normal(0, 0.01, t.size)) == {}
     assert late_period(t, x, 71 + mode(2.0)) == {}     # in phase: not the l = 2 mode
+
+
+def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
+    """analysis3d.analyse on a drop and an oscillation folder: each row names its m (and the
+    oscillation's stretch s); the late period of a clean synthetic record is reported."""
+    from spam_analysis import analysis3d
+    from spam_analysis.jobs import Job
+    from spam_analysis.running import Result
+    header = "# TimeStep c_rad[1] c_rad[2] c_rad[3] c_rad[4] c_rad[5] c_rad[6] f_int[5] v_Tc\n"
+    row = "3000 1.66 0.0 19.0 0.38 0.0 3.6 0.6 0.6\n"
+    drop, osc = tmp_path / "drop", tmp_path / "osc"
+    for folder, name in ((drop, "drop3d.laplace"), (osc, "osc3d.laplace")):
+        folder.mkdir()
+        (folder / name).write_text(header + row)
+    t = np.arange(0, 300, 1.0)
+    swing = 4 * np.exp(-t / 150) * np.cos(2 * np.pi * t / 60)
+    rows = "\n".join(f"{10 * i} {ti:g} {71 + s:.6f} {71 - 2 * s:.6f}" for i, (ti, s) in enumerate(zip(t, swing)))
+    (osc / "log.lammps").write_text(f"Step Time c_gyr[1] c_gyr[3]\n{rows}\nLoop time of 1 on 1 procs\n")
+    results = {"3d_drop_T0.6_m6": Result(Job("3d_drop_T0.6_m6", "drop3d", {"T": "0.6", "m": "6.0"}), drop, 0, 0.0),
+               "3d_oscillation_T0.6_s1.03": Result(Job("3d_oscillation_T0.6_s1.03", "oscillation3d",
+                                                       {"T": "0.6", "s": "1.03"}), osc, 0, 0.0)}
+    summary, report_rows = analysis3d.analyse(results)
+    names = [r[0] for r in report_rows]
+    assert any("ρ_l at T = 0.6, m = 6 (" in n for n in names)
+    assert any("l = 2 period at T = 0.6, m = 12, s = 1.03 (" in n for n in names)
+    late = [r for r in report_rows if "late swings" in r[0]]
+    assert len(late) == 1 and late[0][2] == pytest.approx(60, rel=0.01)
+    assert summary["3d_oscillation_T0.6_s1.03"]["s"] == 1.03
