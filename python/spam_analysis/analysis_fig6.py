@@ -141,10 +141,10 @@ def analyse(by_tag, slab_summary=None):
     (summary for results.json, report rows).  Runs that have neither finished (LAMMPS's closing
     "Total wall time") nor stopped with an error count as histories that were not run."""
     from .analysis import analyse_drop, analyse_oscillation
+    from .running import finished
     drops, oscs = [], []
     for t, r in by_tag.items():
-        log = r.dir / "log.lammps"
-        ran = log.exists() and (bool(r.error) or "Total wall time" in log.read_text(errors="replace"))
+        ran = finished(r.dir)
         if t.startswith(("fig6_drop", "fig6_bigdrop")):
             drops.append(with_mechanical_pressure(analyse_drop(r), r) if ran else
                          {"T_set": float(r.job.var("T")), "h": float(r.job.var("h")), "state": "not run"})
