@@ -93,6 +93,10 @@ MUTATIONS = [
      "unittest/python/test_analysis.py"),
     ("3d late period: no antiphase check", A3D, "fit.antiphase and signal", "True and signal",
      "unittest/python/test_analysis.py"),
+    ("3d rotation: sizes mixed in one h scan", A3D, 'if "tau" in d and d["n"] == n]', 'if "tau" in d]',
+     "unittest/python/test_analysis.py"),
+    ("3d rotation: c = tau h", A3D, "c=fit.tau * d[\"h\"] ** 2", "c=fit.tau * d[\"h\"]",
+     "unittest/python/test_analysis.py"),
 ]
 
 

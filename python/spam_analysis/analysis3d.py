@@ -12,7 +12,7 @@ What each run is compared with:
 import numpy as np
 
 from . import vdw
-from .fits import fit_exponential, fit_period_xy
+from .fits import fit_exponential, fit_inverse_square, fit_period_xy
 from .lammpsio import read_ave_time_scalar, read_log
 
 QUICK = {"T": (0.6,), "h": (7.5,), "eta": ()}
@@ -30,9 +30,15 @@ T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as i
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 
 
-def rotation_steps(h, eta):
-    """about two decay times (measured at h = 7.5: tau h^2 ~ 6e3 at eta = 5) in steps of 0.1"""
-    return int(round(2.0 * 6.0e3 / h ** 2 * 5.0 / eta / 0.1, -1))
+# the rotation of a drop twice as large: N = 8000, R = 24.8 (R/h = 4.1, 3.3, 2.5 at h = 6, 7.5, 10),
+# spun to the same omega R; at dt = 0.25, which gives the N = 1000 drop's tau of dt = 0.1 to 0.1 %
+BIG_ROT = dict(n=20, omega=0.005, dt=0.25, nprep=400, nsettle=120, nspin=120, nevery=20)
+
+
+def rotation_steps(h, eta, c=6.0e3, decays=2.0, dt=0.1):
+    """steps of the decay record: decays times tau = c/h^2 (5/eta), c measured at eta = 5
+    (N = 1000: c ~ 6e3; N = 8000 at h = 7.5: c ~ 5.4e4)"""
+    return int(round(decays * c / h ** 2 * 5.0 / eta / dt, -1))
 
 
 def jobs(mode, add):
@@ -59,6 +65,10 @@ def jobs(mode, add):
     for eta in sets["eta"]:
         add(f"3d_rotation_h7.5_eta{eta:g}", "rotation3d", f"3d rotation, h = 7.5, eta = {eta:g}",
             h=7.5, eta=eta, **(dict(ndecay=rotation_steps(7.5, eta)) if full else {}))
+    if full:
+        for h in sets["h"]:
+            add(f"3d_rotation_n20_h{h:g}", "rotation3d", f"3d rotation, N = 8000, h = {h:g}", h=h,
+                ndecay=rotation_steps(h, 5.0, c=5.4e4, decays=1.6, dt=BIG_ROT["dt"]), **BIG_ROT)
 
 
 def _laplace(path):
@@ -132,8 +142,8 @@ def late_period(t, x, z, start=LATE_START):
 
 
 def analyse_rotation(res):
-    d = {"tag": res.job.tag, "h": float(res.job.var("h")), "eta": float(res.job.var("eta")),
-         "status": res.status}
+    d = {"tag": res.job.tag, "n": int(res.job.var("n")), "h": float(res.job.var("h")),
+         "eta": float(res.job.var("eta")), "status": res.status}
     if not res.ok:
         return d
     blk = read_log(res.dir / "log.lammps")[-1]
@@ -151,7 +161,7 @@ def analyse(by_tag):
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
-            "gamma_theory", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "h", "eta",
+            "gamma_theory", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
     rows = []
@@ -177,11 +187,19 @@ def analyse(by_tag):
         if "tau_late" in d:
             rows.append((f"3d: l = 2 period of the late swings at T = {T:g}{m} (Rayleigh, as above)",
                          d["tau_rayleigh"], d["tau_late"], "3d"))
-    base = sorted((d for d in rots if "tau" in d and d["eta"] == 5.0), key=lambda d: d["h"])
-    for d in base:
-        rows.append((f"3d rotation: c = τh² at h = {d['h']:g} (h = {base[0]['h']:g})", base[0]["c"], d["c"], "3d"))
-    ref = next((d for d in base if d["h"] == 7.5), None)
-    for d in rots:
-        if "tau" in d and d["eta"] != 5.0 and ref:
-            rows.append((f"3d rotation: τη at η = {d['eta']:g} (η = 5)", ref["tau_eta"], d["tau_eta"], "3d"))
+    for n in sorted({d["n"] for d in rots if "tau" in d}):
+        size = [d for d in rots if "tau" in d and d["n"] == n]
+        base = sorted((d for d in size if d["eta"] == 5.0), key=lambda d: d["h"])
+        for d in base:
+            rows.append((f"3d rotation, N = {n ** 3}: c = τh² at h = {d['h']:g} (h = {base[0]['h']:g})",
+                         base[0]["c"], d["c"], "3d"))
+        if len(base) >= 3:
+            pw = fit_inverse_square([d["h"] for d in base], [d["tau"] for d in base])
+            rows.append((f"3d rotation, N = {n ** 3}: exponent n of τ ∝ h^−n (c = τh²: 2)", 2.0,
+                         pw.exponent, "3d"))
+        ref = next((d for d in base if d["h"] == 7.5), None)
+        for d in size:
+            if d["eta"] != 5.0 and ref:
+                rows.append((f"3d rotation, N = {n ** 3}: τη at η = {d['eta']:g} (η = 5)", ref["tau_eta"],
+                             d["tau_eta"], "3d"))
     return S, rows

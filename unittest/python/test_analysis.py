@@ -661,3 +661,32 @@ def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
     late = [r for r in report_rows if "late swings" in r[0]]
     assert len(late) == 1 and late[0][2] == pytest.approx(60, rel=0.01)
     assert summary["3d_oscillation_T0.6_s1.03"]["s"] == 1.03
+
+
+def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):
+    """Two drop sizes, three h each, exact exponential decays with tau = c/h^2 (c = 6e3 and
+    5.4e4) at eta = 5 and one eta = 10 run: the rows name N, give c = tau h^2 per size against
+    its smallest h, the exponent 2 of tau(h), and tau eta against eta = 5 of the same size."""
+    from spam_analysis import analysis3d
+    from spam_analysis.jobs import Job
+    from spam_analysis.running import Result
+    results = {}
+    for n, c in ((10, 6.0e3), (20, 5.4e4)):
+        for h, eta in ((6.0, 5.0), (7.5, 5.0), (10.0, 5.0), (7.5, 10.0)):
+            tag = f"3d_rotation_n{n}_h{h:g}_eta{eta:g}"
+            tau = c / h ** 2 * 5.0 / eta
+            t = np.linspace(0.0, 2 * tau, 200)
+            rows = "\n".join(f"{i} {ti:.6g} {1e5 * np.exp(-ti / tau):.10g}" for i, ti in enumerate(t))
+            folder = tmp_path / tag
+            folder.mkdir()
+            (folder / "log.lammps").write_text(f"Step Time c_shape[6]\n{rows}\nLoop time of 1 on 1 procs\n")
+            job = Job(tag, "rotation3d", {"n": str(n), "h": str(h), "eta": str(eta)})
+            results[tag] = Result(job, folder, 0, 0.0)
+    summary, report_rows = analysis3d.analyse(results)
+    by_name = {r[0]: r for r in report_rows}
+    for N, c in ((1000, 6.0e3), (8000, 5.4e4)):
+        assert by_name[f"3d rotation, N = {N}: c = τh² at h = 10 (h = 6)"][1:3] == pytest.approx((c, c), rel=1e-4)
+        assert by_name[f"3d rotation, N = {N}: exponent n of τ ∝ h^−n (c = τh²: 2)"][2] == pytest.approx(2.0, abs=1e-3)
+        assert by_name[f"3d rotation, N = {N}: τη at η = 10 (η = 5)"][2] == pytest.approx(5 * c / 7.5 ** 2, rel=1e-4)
+    assert len(report_rows) == 2 * 5
+    assert summary["3d_rotation_n20_h6_eta5"]["n"] == 20
