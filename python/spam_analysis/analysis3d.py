@@ -69,6 +69,9 @@ def jobs(mode, add):
         for h in sets["h"]:
             add(f"3d_rotation_n20_h{h:g}", "rotation3d", f"3d rotation, N = 8000, h = {h:g}", h=h,
                 ndecay=rotation_steps(h, 5.0, c=5.4e4, decays=1.6, dt=BIG_ROT["dt"]), **BIG_ROT)
+        for eta in sets["eta"]:
+            add(f"3d_rotation_n20_h7.5_eta{eta:g}", "rotation3d", f"3d rotation, N = 8000, h = 7.5, eta = {eta:g}",
+                h=7.5, eta=eta, ndecay=rotation_steps(7.5, eta, c=5.4e4, decays=1.6, dt=BIG_ROT["dt"]), **BIG_ROT)
 
 
 def _laplace(path):
