@@ -31,7 +31,8 @@ LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 
 
 # the rotation of a drop twice as large: N = 8000, R = 24.8 (R/h = 4.1, 3.3, 2.5 at h = 6, 7.5, 10),
-# spun to the same omega R; at dt = 0.25, which gives the N = 1000 drop's tau of dt = 0.1 to 0.1 %
+# spun to the same omega R; at dt = 0.25, which gives the N = 1000 drop's tau of dt = 0.1 within
+# its fit error (114.78 +- 1.31 against 114.8)
 BIG_ROT = dict(n=20, omega=0.005, dt=0.25, nprep=400, nsettle=120, nspin=120, nevery=20)
 
 
