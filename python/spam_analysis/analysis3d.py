@@ -21,6 +21,8 @@ FULL = {"T": (0.6, 0.8), "h": (6.0, 7.5, 10.0), "eta": (2.5, 10.0)}
 FULL_DROP = dict(nprep=1000, nrun=3000, nave=2000)
 # the resolution check: twice the particles per volume (m = 6, 144 neighbours within h)
 FINE = dict(n=20, m=6.0, spacing=round(6.0 ** (1.0 / 3.0) * 12.0 ** (-1.0 / 3.0) * 2.0, 6))
+VAPOUR_DROP = dict(n=25, m=3.0, spacing=round((3.0 / 12.0) ** (1.0 / 3.0) * 2.0, 6), dt=0.075,
+                   nprep=1000, nrun=2000, nave=1000)
 FULL_OSC = dict(nprep=1000, nrelax=2000, nave=1000, nosc=3000)
 # the oscillation's resolution check at T = 0.6: m = 6 and m = 3 (144 and 288 neighbours within
 # h), drops of radius 19 as at m = 12; shorter preparation, as a step costs 4 and 16 times as much
@@ -54,6 +56,10 @@ def jobs(mode, add):
     if full:
         add("3d_drop_T0.6_m6", "drop3d", "3d drop at T = 0.6, m = 6 (144 neighbours)", T=0.6, image="no",
             **FINE)    # the quick stage lengths: 8000 particles with twice the neighbours
+        # T = 0.8 in its vapour at coexistence: at m = 3 a lone particle's m w(0) = 0.050 is
+        # below rho_g = 0.072, as in the 2d slab at m = 1 (dt 0.075: the heat-conduction limit)
+        add("3d_drop_T0.8_m3_vapour", "drop3d", "3d drop at T = 0.8, m = 3 (288 neighbours), vapour at coexistence",
+            T=0.8, image="no", rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_DROP)
         # the amplitude check: a third of the stretch (doc/reproduce.md, "Three dimensions")
         add("3d_oscillation_T0.6_s1.03", "oscillation3d", "3d l = 2 oscillation at T = 0.6, s = 1.03",
             T=0.6, s=1.03, **FULL_OSC)

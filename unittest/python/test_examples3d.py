@@ -31,3 +31,39 @@ def test_reference_rotation_decays():
     L = column(reference("rotation3d", 1)[-1], "c_shape[6]")
     assert L[0] > 0 and np.all(np.diff(L) < 0)
     assert L[-1] / L[0] < 0.5
+
+
+def test_drop3d_vapour_seeded_at_a_given_density(tmp_path):
+    """-var rhog seeds the box around the cube with round(rhog (L^3 - side^3)/m) vapour atoms,
+    none inside the cube and none closer than half a lattice spacing to another atom; the seed
+    picks the gas (the T = 0.8 drop in its vapour at coexistence, doc/reproduce.md)."""
+    from conftest import REPO, run_lmp
+    from spam_analysis.lammpsio import read_dump
+    script = (REPO / "examples" / "drop3d" / "in.drop3d").read_text() + \
+        "\nwrite_dump all custom final.dump id x y z modify format float %.17g\n"
+    n, m, spacing, L, rhog = 4, 12.0, 2.0, 24.0, 0.1
+    side = n * spacing
+    first = []
+    for seed in (4928, 777):
+        run = tmp_path / str(seed)
+        run.mkdir()
+        args = [a for k, v in dict(n=n, m=m, spacing=spacing, L=L, rhog=rhog, seed=seed, nprep=0,
+                                   nrun=10, nave=10, image="no").items() for a in ("-var", k, str(v))]
+        run_lmp(script, run, args=args)
+        snap = read_dump(run / "final.dump")[0]
+        xyz, vap = np.column_stack([snap[c] for c in "xyz"]), snap["id"] > n ** 3
+        assert len(xyz) == n ** 3 + round(rhog * (L ** 3 - side ** 3) / m)
+        assert np.all(np.abs(xyz[vap]).max(axis=1) >= 0.5 * side - 1e-9)
+        d = np.linalg.norm(xyz[vap, None, :] - xyz[None, :, :], axis=2)
+        d[d == 0] = np.inf
+        assert d.min() >= 0.5 * spacing - 1e-9
+        first.append(np.sort(xyz[vap, 0]))
+    assert not np.allclose(first[0], first[1])
+
+
+def test_drop3d_refuses_a_negative_vapour_density(tmp_path):
+    from conftest import REPO, run_lmp
+    proc = run_lmp((REPO / "examples" / "drop3d" / "in.drop3d").read_text(), tmp_path,
+                   args=["-var", "n", "4", "-var", "rhog", "-0.1"], check=False)
+    assert "in.drop3d: rhog = -0.1 is negative" in proc.stdout
+    assert "Step" not in proc.stdout
