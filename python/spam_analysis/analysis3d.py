@@ -60,9 +60,10 @@ def jobs(mode, add):
         # below rho_g = 0.072, as in the 2d slab at m = 1 (dt 0.075: the heat-conduction limit)
         add("3d_drop_T0.8_m3_vapour", "drop3d", "3d drop at T = 0.8, m = 3 (288 neighbours), vapour at coexistence",
             T=0.8, image="no", rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_DROP)
-        # the amplitude check: a third of the stretch (doc/reproduce.md, "Three dimensions")
-        add("3d_oscillation_T0.6_s1.03", "oscillation3d", "3d l = 2 oscillation at T = 0.6, s = 1.03",
-            T=0.6, s=1.03, **FULL_OSC)
+        # the amplitude scan: a third and twice the stretch (doc/reproduce.md, "Three dimensions")
+        for s in (1.03, 1.2):
+            add(f"3d_oscillation_T0.6_s{s:g}", "oscillation3d", f"3d l = 2 oscillation at T = 0.6, s = {s:g}",
+                T=0.6, s=s, **FULL_OSC)
         for m, v in FINE_OSC.items():
             add(f"3d_oscillation_T0.6_m{m:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.6, m = {m:g}", T=0.6, **v)
