@@ -110,6 +110,8 @@ def analyse_drop(res):
     coex = vdw.coexistence(d["T_set"])
     d["maxwell_rho_l"], d["maxwell_rho_g"], d["p_sat"] = coex.rho_liquid, coex.rho_gas, coex.p_sat
     d["rho_l_expected"] = compressed_liquid(d["T_set"], d["gamma"], d["R"])
+    if "rhog" in res.job.vars:
+        d["rhog_seeded"] = float(res.job.vars["rhog"])
     try:
         from .theory import planar_interface
         d["gamma_theory"] = float(planar_interface(d["T_set"], h=5.0, H=10.0, dim=3).gamma)
@@ -171,7 +173,7 @@ def analyse(by_tag):
     drops = [analyse_drop(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_drop")]
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
-    keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "rho_l_expected",
+    keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
             "gamma_theory", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
@@ -188,6 +190,9 @@ def analyse(by_tag):
         if "gamma_mech" in d:
             rows.append((f"3d: Laplace γ from the core's mechanical pressure at T = {T:g}{m} (as above)",
                          d.get("gamma_theory"), d["gamma_mech"], "3d"))
+        if "rhog_seeded" in d:
+            rows.append((f"3d: vapour ρ_g at T = {T:g}{m} (Maxwell, seeded at {d['rhog_seeded']:.4g})",
+                         d["maxwell_rho_g"], d["rho_g"], "3d"))
     for d in oscs:
         if "tau" not in d:
             continue

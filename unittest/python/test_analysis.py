@@ -636,8 +636,9 @@ def test_late_period_of_a_3d_oscillation_sees_the_fast_late_swings():
 
 
 def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
-    """analysis3d.analyse on a drop and an oscillation folder: each row names its m (and the
-    oscillation's stretch s); the late period of a clean synthetic record is reported."""
+    """analysis3d.analyse on drop and oscillation folders: each row names its m (and the
+    oscillation's stretch s); the late period of a clean synthetic record is reported; a drop
+    in a seeded vapour has a row for its vapour density."""
     from spam_analysis import analysis3d
     from spam_analysis.jobs import Job
     from spam_analysis.running import Result
@@ -651,13 +652,22 @@ def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
     swing = 4 * np.exp(-t / 150) * np.cos(2 * np.pi * t / 60)
     rows = "\n".join(f"{10 * i} {ti:g} {71 + s:.6f} {71 - 2 * s:.6f}" for i, (ti, s) in enumerate(zip(t, swing)))
     (osc / "log.lammps").write_text(f"Step Time c_gyr[1] c_gyr[3]\n{rows}\nLoop time of 1 on 1 procs\n")
+    vapour = tmp_path / "vapour"
+    vapour.mkdir()
+    (vapour / "drop3d.laplace").write_text(header + "3000 1.52 0.08 19.0 0.30 0.06 2.2 0.8 0.8\n")
     results = {"3d_drop_T0.6_m6": Result(Job("3d_drop_T0.6_m6", "drop3d", {"T": "0.6", "m": "6.0"}), drop, 0, 0.0),
+               "3d_drop_T0.8_m3_vapour": Result(Job("3d_drop_T0.8_m3_vapour", "drop3d",
+                                                    {"T": "0.8", "m": "3.0", "rhog": "0.0717"}), vapour, 0, 0.0),
                "3d_oscillation_T0.6_s1.03": Result(Job("3d_oscillation_T0.6_s1.03", "oscillation3d",
                                                        {"T": "0.6", "s": "1.03"}), osc, 0, 0.0)}
     summary, report_rows = analysis3d.analyse(results)
     names = [r[0] for r in report_rows]
     assert any("ρ_l at T = 0.6, m = 6 (" in n for n in names)
     assert any("l = 2 period at T = 0.6, m = 12, s = 1.03 (" in n for n in names)
+    # the vapour's row only where one was seeded, against Maxwell's rho_g at the drop's T
+    gas = [r for r in report_rows if "vapour ρ_g" in r[0]]
+    assert len(gas) == 1 and "T = 0.8, m = 3 " in gas[0][0]
+    assert gas[0][1] == pytest.approx(0.07169633, rel=1e-6) and gas[0][2] == 0.08
     late = [r for r in report_rows if "late swings" in r[0]]
     assert len(late) == 1 and late[0][2] == pytest.approx(60, rel=0.01)
     assert summary["3d_oscillation_T0.6_s1.03"]["s"] == 1.03
