@@ -39,8 +39,9 @@ def test_drop3d_vapour_seeded_at_a_given_density(tmp_path):
     picks the gas (the T = 0.8 drop in its vapour at coexistence, doc/reproduce.md)."""
     from conftest import REPO, run_lmp
     from spam_analysis.lammpsio import read_dump
-    script = (REPO / "examples" / "drop3d" / "in.drop3d").read_text() + \
-        "\nwrite_dump all custom final.dump id x y z modify format float %.17g\n"
+    anchor = "mass            * ${m}\n"    # the atoms as created, before they move
+    script = (REPO / "examples" / "drop3d" / "in.drop3d").read_text().replace(
+        anchor, anchor + "write_dump all custom start.dump id x y z modify format float %.17g\n")
     n, m, spacing, L, rhog = 4, 12.0, 2.0, 24.0, 0.1
     side = n * spacing
     first = []
@@ -50,7 +51,7 @@ def test_drop3d_vapour_seeded_at_a_given_density(tmp_path):
         args = [a for k, v in dict(n=n, m=m, spacing=spacing, L=L, rhog=rhog, seed=seed, nprep=0,
                                    nrun=10, nave=10, image="no").items() for a in ("-var", k, str(v))]
         run_lmp(script, run, args=args)
-        snap = read_dump(run / "final.dump")[0]
+        snap = read_dump(run / "start.dump")[0]
         xyz, vap = np.column_stack([snap[c] for c in "xyz"]), snap["id"] > n ** 3
         assert len(xyz) == n ** 3 + round(rhog * (L ** 3 - side ** 3) / m)
         assert np.all(np.abs(xyz[vap]).max(axis=1) >= 0.5 * side - 1e-9)
