@@ -17,8 +17,10 @@ endif()
 file(STRINGS "${LAMMPS_TREE}/src/version.h" LAMMPS_VERSION_LINE REGEX "LAMMPS_VERSION")
 message(STATUS "SPAM: LAMMPS source tree ${LAMMPS_TREE} (${LAMMPS_VERSION_LINE})")
 
-# SPAM needs atom_style sph (SPH) and fix addtorque (EXTRA-FIX); OPENMP for spam/vdw/omp.
+# SPAM needs atom_style sph (SPH) and fix addtorque (EXTRA-FIX); OPENMP for spam/vdw/omp;
+# DPD-BASIC for the thermal motion of examples/oscillation3d (-var kTnoise, pair dpd/tstat).
 set(PKG_SPH ON CACHE BOOL "" FORCE)
+set(PKG_DPD-BASIC ON CACHE BOOL "" FORCE)
 set(PKG_EXTRA-FIX ON CACHE BOOL "" FORCE)
 set(PKG_OPENMP ON CACHE BOOL "" FORCE)
 set(BUILD_SHARED_LIBS ON CACHE BOOL "" FORCE)

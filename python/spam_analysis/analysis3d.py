@@ -29,6 +29,10 @@ FULL_OSC = dict(nprep=1000, nrelax=2000, nave=1000, nosc=3000)
 FINE_OSC = {m: dict(n=n, m=m, spacing=round((m / 12.0) ** (1.0 / 3.0) * 2.0, 6), nprep=1000,
                     nrelax=1000, nave=500, nosc=3000) for m, n in ((6.0, 20), (3.0, 25))}
 T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as in 2d)
+# the thermal motion of the particles (in.oscillation3d -var kTnoise, pair dpd/tstat): a target of
+# 3 gives the drop a kinetic temperature of about 0.6 = T inside RK4 (doc/reproduce.md, "The 3d
+# drop's l = 2 mode with thermal motion")
+THERMAL_KT = 3.0
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 
 
@@ -64,6 +68,10 @@ def jobs(mode, add):
         for s in (1.03, 1.2):
             add(f"3d_oscillation_T0.6_s{s:g}", "oscillation3d", f"3d l = 2 oscillation at T = 0.6, s = {s:g}",
                 T=0.6, s=s, **FULL_OSC)
+        for s in (1.03, 1.1):
+            add(f"3d_oscillation_T0.6_thermal_s{s:g}", "oscillation3d",
+                f"3d l = 2 oscillation at T = 0.6, s = {s:g}, with thermal motion", T=0.6, s=s,
+                kTnoise=THERMAL_KT, **FULL_OSC)
         for m, v in FINE_OSC.items():
             add(f"3d_oscillation_T0.6_m{m:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.6, m = {m:g}", T=0.6, **v)
@@ -90,6 +98,8 @@ def _laplace(path):
     d["T_mean"] = float(a["f_int[5]"][-1])
     if "c_rhocore" in a:
         d["rho_core"] = float(a["c_rhocore"][-1])
+    if "c_tkin" in a:     # the kinetic temperature of the drop (in.oscillation3d)
+        d["T_kin"] = float(a["c_tkin"][-1])
     if "v_pcore" in a:    # Laplace with the mechanical pressure of the drop's core
         d["p_core"] = float(a["v_pcore"][-1])
         d["gamma_mech"] = vdw.gamma_laplace(d["p_core"], d["p_g"], d["R"], dim=3)
@@ -122,7 +132,8 @@ def analyse_drop(res):
 
 def analyse_oscillation(res):
     d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
-         "s": float(res.job.var("s")), "status": res.status}
+         "s": float(res.job.var("s")), "kTnoise": float(res.job.var("kTnoise")),
+         "status": res.status}
     if not res.ok:
         return d
     d.update(_laplace(res.dir / "osc3d.laplace"))
@@ -133,6 +144,8 @@ def analyse_oscillation(res):
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase))
     d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=3))
     d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3))
+    if "gamma_mech" in d:
+        d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=3))
     d.update(late_period(blk["Time"], blk["c_gyr[1]"], blk["c_gyr[3]"]))
     return d
 
@@ -174,7 +187,7 @@ def analyse(by_tag):
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
-            "gamma_theory", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "gamma_tau", "cycles", "t_d", "n", "h", "eta",
+            "gamma_theory", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
     rows = []
@@ -197,9 +210,14 @@ def analyse(by_tag):
         if "tau" not in d:
             continue
         T, m = d["T_set"], f", m = {d['m']:g}, s = {d['s']:g}"
+        if d["kTnoise"] > 0.0:
+            m += f", thermal motion T_kin = {d['T_kin']:.2f}"
         rows.append((f"3d: l = 2 period at T = {T:g}{m} (Rayleigh, this run's Laplace γ)", d["tau_rayleigh"],
                      d["tau"], "3d"))
         rows.append((f"3d: γ_τ at T = {T:g}{m} (this run's Laplace γ)", d["gamma"], d["gamma_tau"], "3d"))
+        if d["kTnoise"] > 0.0:    # the EOS route leaves out the kinetic pressure of the thermal motion
+            rows.append((f"3d: γ_τ at T = {T:g}{m} (Laplace γ from the core's mechanical pressure)",
+                         d["gamma_mech"], d["gamma_tau"], "3d"))
         if "tau_late" in d:
             rows.append((f"3d: l = 2 period of the late swings at T = {T:g}{m} (Rayleigh, as above)",
                          d["tau_rayleigh"], d["tau_late"], "3d"))

@@ -673,6 +673,38 @@ def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
     assert summary["3d_oscillation_T0.6_s1.03"]["s"] == 1.03
 
 
+def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tmp_path):
+    """An oscillation with thermal motion (-var kTnoise) gets a γ_τ row against the Laplace γ from
+    the core's mechanical pressure, which holds the kinetic pressure the EOS route leaves out,
+    and its rows name the drop's kinetic temperature.  A synthetic record at Rayleigh's period
+    for that γ gives γ_τ = γ_mech; a run without noise gets no such row."""
+    from spam_analysis import analysis3d, vdw
+    from spam_analysis.jobs import Job
+    from spam_analysis.running import Result
+    rho, R, p_eos, p_core = 1.64, 19.27, 0.33, 0.36
+    gamma_mech = p_core * R / 2.0      # the vapour is empty: p_g = 0
+    tau = vdw.rayleigh_period(R, rho, gamma_mech, dim=3)
+    header = ("# TimeStep c_rad[1] c_rad[2] c_rad[3] c_rad[4] c_rad[5] c_rad[6] f_int[5] v_Tc v_pcore "
+              "c_tkin\n")
+    t = np.arange(0, 300, 1.0)
+    swing = 4 * np.exp(-t / 250) * np.cos(2 * np.pi * t / tau)
+    rows = "\n".join(f"{10 * i} {ti:g} {71 + s:.6f} {71 - 2 * s:.6f}" for i, (ti, s) in enumerate(zip(t, swing)))
+    results = {}
+    for noise in ("3.0", "0.0"):
+        folder = tmp_path / noise
+        folder.mkdir()
+        (folder / "osc3d.laplace").write_text(header + f"3000 {rho} 0 {R} {p_eos} 0 {p_eos * R / 2} 0.61 0.62 {p_core} 0.6\n")
+        (folder / "log.lammps").write_text(f"Step Time c_gyr[1] c_gyr[3]\n{rows}\nLoop time of 1 on 1 procs\n")
+        tag = f"3d_oscillation_T0.6_noise{noise}"
+        results[tag] = Result(Job(tag, "oscillation3d", {"T": "0.6", "s": "1.03", "kTnoise": noise}), folder, 0, 0.0)
+    summary, report_rows = analysis3d.analyse(results)
+    mech = [r for r in report_rows if "mechanical pressure" in r[0]]
+    assert len(mech) == 1 and "thermal motion T_kin = 0.60" in mech[0][0]
+    assert mech[0][1] == pytest.approx(gamma_mech, rel=1e-9)
+    assert mech[0][2] == pytest.approx(gamma_mech, rel=0.01)
+    assert summary["3d_oscillation_T0.6_noise3.0"]["tau_rayleigh_mech"] == pytest.approx(tau, rel=1e-9)
+
+
 def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):
     """Two drop sizes, three h each, exact exponential decays with tau = c/h^2 (c = 6e3 and
     5.4e4) at eta = 5 and one eta = 10 run: the rows name N, give c = tau h^2 per size against

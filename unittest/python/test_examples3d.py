@@ -68,3 +68,47 @@ def test_drop3d_refuses_a_negative_vapour_density(tmp_path):
                    args=["-var", "n", "4", "-var", "rhog", "-0.1"], check=False)
     assert "in.drop3d: rhog = -0.1 is negative" in proc.stdout
     assert "Step" not in proc.stdout
+
+
+def _oscillation3d(tmp_path, **kw):
+    from conftest import REPO, run_lmp, thermo_table
+    args = [a for k, v in dict(n=6, nprep=300, nrelax=100, nave=50, nosc=20, **kw).items()
+            for a in ("-var", k, str(v))]
+    proc = run_lmp((REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text(), tmp_path,
+                   args=args)
+    return thermo_table(proc.stdout)
+
+
+def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
+    """-var kTnoise overlays pair dpd/tstat: the particles move thermally (a kinetic temperature
+    of the drop in osc3d.laplace, a kinetic energy kept through the stretch), and the fix's
+    thermostat on each particle's T is never removed (the heat the noise brings is small over
+    a short run, so the commands executed are checked).  Without it, stage 2 is microcanonical
+    and the stretch starts from rest."""
+    from spam_analysis.lammpsio import read_ave_time_scalar
+    T = 0.6
+    for noise in (0.0, 3.0):
+        run = tmp_path / str(noise)
+        run.mkdir()
+        blocks = _oscillation3d(run, T=T, kTnoise=noise)
+        lap = read_ave_time_scalar(run / "osc3d.laplace")
+        ke0 = column(blocks[-1], "f_int[1]")[0]
+        executed = (run / "log.lammps").read_text().splitlines()
+        if noise == 0.0:
+            assert ke0 == 0.0
+            assert "unfix int" in executed
+            e = column(blocks[1], "f_int[3]")
+            assert np.abs(e - e[0]).max() < 1e-6 * np.abs(e[0])
+        else:
+            assert lap["c_tkin"][-1] > 0.1 * T       # thermal motion
+            assert ke0 > 0.0                          # kept through the stretch
+            assert "unfix int" not in executed
+        assert np.isfinite(lap["v_pcore"][-1]) and lap["v_pcore"][-1] > 0.0
+
+
+def test_oscillation3d_refuses_negative_noise(tmp_path):
+    from conftest import REPO, run_lmp
+    proc = run_lmp((REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text(), tmp_path,
+                   args=["-var", "n", "4", "-var", "kTnoise", "-0.5"], check=False)
+    assert "in.oscillation3d: kTnoise = -0.5 is negative" in proc.stdout
+    assert "Step" not in proc.stdout
