@@ -29,9 +29,9 @@ FULL_OSC = dict(nprep=1000, nrelax=2000, nave=1000, nosc=3000)
 FINE_OSC = {m: dict(n=n, m=m, spacing=round((m / 12.0) ** (1.0 / 3.0) * 2.0, 6), nprep=1000,
                     nrelax=1000, nave=500, nosc=3000) for m, n in ((6.0, 20), (3.0, 25))}
 T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as in 2d)
-# the thermal motion of the particles (in.oscillation3d -var kTnoise, pair dpd/tstat): a target of
-# 3 gives the drop a kinetic temperature of about 0.6 = T inside RK4 (doc/reproduce.md, "The 3d
-# drop's l = 2 mode with thermal motion")
+# the thermal motion of the particles (in.oscillation3d -var kTnoise, pair dpd/tstat): inside RK4 a
+# target of 3 gives the inviscid oscillating drop a kinetic temperature of about 0.6 = T
+# (doc/reproduce.md, "The 3d drop's l = 2 mode with thermal motion")
 THERMAL_KT = 3.0
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 
