@@ -112,3 +112,38 @@ def test_oscillation3d_refuses_negative_noise(tmp_path):
                    args=["-var", "n", "4", "-var", "kTnoise", "-0.5"], check=False)
     assert "in.oscillation3d: kTnoise = -0.5 is negative" in proc.stdout
     assert "Step" not in proc.stdout
+
+
+def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
+    """-var L makes the box periodic and -var rhog seeds round(rhog (L^3 - side^3)/m) vapour
+    atoms around the cube; the stretch then moves only the drop's particles (rho >= 0.5), so the
+    vapour far from the drop stays where it was."""
+    from conftest import REPO, run_lmp
+    from spam_analysis.lammpsio import read_dump
+    n, m, L, rhog = 4, 12.0, 30.0, 0.05
+    anchor = 'print           "deformation:'    # the atoms just before and just after the stretch
+    script = (REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text()
+    dump = "write_dump all custom {} id x y z c_spam[1] modify sort id format float %.17g\n"
+    script = script.replace("if \"${nvap} > 0\" then \"set group drop", dump.format("before.dump")
+                            + "if \"${nvap} > 0\" then \"set group drop", 1)
+    script = script.replace(anchor, dump.format("after.dump") + anchor, 1)
+    run_lmp(script, tmp_path, args=[a for k, v in dict(n=n, L=L, rhog=rhog, T=0.8, nprep=20, nrelax=20,
+                                                        nave=10, nosc=10).items() for a in ("-var", k, str(v))])
+    before, after = (read_dump(tmp_path / f)[0] for f in ("before.dump", "after.dump"))
+    assert len(before["id"]) == n ** 3 + round(rhog * (L ** 3 - (2.0 * n) ** 3) / m)
+    moved = np.abs(after["x"] - before["x"]) > 1e-12
+    drop = before["c_spam[1]"] >= 0.5
+    assert moved[drop].mean() > 0.9 and not moved[before["c_spam[1]"] < 0.1].any()
+
+
+@pytest.mark.parametrize("args,message", [
+    (("rhog", "0.05"), "rhog = 0.05 needs a periodic box (-var L)"),
+    (("L", "12", "rhog", "0.05"), "L = 12 must exceed the cube side 8 by the cohesion range 10"),
+    (("rhog", "-0.1"), "rhog = -0.1 is negative")])
+def test_oscillation3d_refuses_a_vapour_it_cannot_hold(tmp_path, args, message):
+    from conftest import REPO, run_lmp
+    pairs = ["-var", "n", "4"] + [w for k, v in zip(args[::2], args[1::2]) for w in ("-var", k, v)]
+    proc = run_lmp((REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text(), tmp_path,
+                   args=pairs, check=False)
+    assert f"in.oscillation3d: {message}" in proc.stdout
+    assert "Step" not in proc.stdout
