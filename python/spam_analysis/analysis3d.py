@@ -33,6 +33,11 @@ T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as i
 # target of 3 gives the inviscid oscillating drop a kinetic temperature of about 0.6 = T
 # (doc/reproduce.md, "The 3d drop's l = 2 mode with thermal motion")
 THERMAL_KT = 3.0
+# T = 0.8 needs the m = 3 drop in its vapour (periodic L = 64, as the drop job); the particles'
+# speed, not T_kin = T, is what lets the packing flow, so the target gives the rms speed of the
+# m = 12 runs (T_kin/m as there): a kinetic pressure rho <v_x^2> ~ 0.06 at either m
+VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, kTnoise=THERMAL_KT / 4.0,
+                  nprep=1000, nrelax=2000, nave=1000, nosc=4000)
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 
 
@@ -72,6 +77,10 @@ def jobs(mode, add):
             add(f"3d_oscillation_T0.6_thermal_s{s:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.6, s = {s:g}, with thermal motion", T=0.6, s=s,
                 kTnoise=THERMAL_KT, **FULL_OSC)
+        for s in (1.03, 1.1):
+            add(f"3d_oscillation_T0.8_m3_vapour_thermal_s{s:g}", "oscillation3d",
+                f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with thermal motion",
+                T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_OSC)
         for m, v in FINE_OSC.items():
             add(f"3d_oscillation_T0.6_m{m:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.6, m = {m:g}", T=0.6, **v)
