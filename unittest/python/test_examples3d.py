@@ -9,6 +9,11 @@ from test_paper_examples import column, reference
 import spam_analysis as sa
 
 
+def _vars(**kw):
+    """-var arguments for run_lmp"""
+    return [a for k, v in kw.items() for a in ("-var", k, str(v))]
+
+
 def test_reference_drop_is_a_spherical_liquid_drop():
     """The quick 3d drop (T = 0.6, free of its periodic images) ends spherical.  Its core
     particles' own densities rho_i are those of the vdW liquid at the Laplace pressure
@@ -48,9 +53,8 @@ def test_drop3d_vapour_seeded_at_a_given_density(tmp_path):
     for seed in (4928, 777):
         run = tmp_path / str(seed)
         run.mkdir()
-        args = [a for k, v in dict(n=n, m=m, spacing=spacing, L=L, rhog=rhog, seed=seed, nprep=0,
-                                   nrun=10, nave=10, image="no").items() for a in ("-var", k, str(v))]
-        run_lmp(script, run, args=args)
+        run_lmp(script, run, args=_vars(n=n, m=m, spacing=spacing, L=L, rhog=rhog, seed=seed, nprep=0,
+                                        nrun=10, nave=10, image="no"))
         snap = read_dump(run / "start.dump")[0]
         xyz, vap = np.column_stack([snap[c] for c in "xyz"]), snap["id"] > n ** 3
         assert len(xyz) == n ** 3 + round(rhog * (L ** 3 - side ** 3) / m)
@@ -72,10 +76,8 @@ def test_drop3d_refuses_a_negative_vapour_density(tmp_path):
 
 def _oscillation3d(tmp_path, **kw):
     from conftest import REPO, run_lmp, thermo_table
-    args = [a for k, v in dict(n=6, nprep=300, nrelax=100, nave=50, nosc=20, **kw).items()
-            for a in ("-var", k, str(v))]
     proc = run_lmp((REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text(), tmp_path,
-                   args=args)
+                   args=_vars(**{**dict(n=6, nprep=300, nrelax=100, nave=50, nosc=20), **kw}))
     return thermo_table(proc.stdout)
 
 
@@ -106,14 +108,6 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
         assert np.isfinite(lap["v_pcore"][-1]) and lap["v_pcore"][-1] > 0.0
 
 
-def test_oscillation3d_refuses_negative_noise(tmp_path):
-    from conftest import REPO, run_lmp
-    proc = run_lmp((REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text(), tmp_path,
-                   args=["-var", "n", "4", "-var", "kTnoise", "-0.5"], check=False)
-    assert "in.oscillation3d: kTnoise = -0.5 is negative" in proc.stdout
-    assert "Step" not in proc.stdout
-
-
 def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
     """-var L makes the box periodic and -var rhog seeds round(rhog (L^3 - side^3)/m) vapour
     atoms around the cube; the stretch then moves only the drop's particles (rho >= 0.5), so the
@@ -127,8 +121,7 @@ def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
     script = script.replace("if \"${nvap} > 0\" then \"set group drop", dump.format("before.dump")
                             + "if \"${nvap} > 0\" then \"set group drop", 1)
     script = script.replace(anchor, dump.format("after.dump") + anchor, 1)
-    run_lmp(script, tmp_path, args=[a for k, v in dict(n=n, L=L, rhog=rhog, T=0.8, nprep=20, nrelax=20,
-                                                        nave=10, nosc=10).items() for a in ("-var", k, str(v))])
+    run_lmp(script, tmp_path, args=_vars(n=n, L=L, rhog=rhog, T=0.8, nprep=20, nrelax=20, nave=10, nosc=10))
     before, after = (read_dump(tmp_path / f)[0] for f in ("before.dump", "after.dump"))
     assert len(before["id"]) == n ** 3 + round(rhog * (L ** 3 - (2.0 * n) ** 3) / m)
     moved = np.abs(after["x"] - before["x"]) > 1e-12
@@ -136,14 +129,14 @@ def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
     assert moved[drop].mean() > 0.9 and not moved[before["c_spam[1]"] < 0.1].any()
 
 
-@pytest.mark.parametrize("args,message", [
-    (("rhog", "0.05"), "rhog = 0.05 needs a periodic box (-var L)"),
-    (("L", "12", "rhog", "0.05"), "L = 12 must exceed the cube side 8 by the cohesion range 10"),
-    (("rhog", "-0.1"), "rhog = -0.1 is negative")])
-def test_oscillation3d_refuses_a_vapour_it_cannot_hold(tmp_path, args, message):
+@pytest.mark.parametrize("bad,message", [
+    (dict(kTnoise=-0.5), "kTnoise = -0.5 is negative"),
+    (dict(rhog=0.05), "rhog = 0.05 needs a periodic box (-var L)"),
+    (dict(L=12, rhog=0.05), "L = 12 must exceed the cube side 8 by the cohesion range 10"),
+    (dict(rhog=-0.1), "rhog = -0.1 is negative")])
+def test_oscillation3d_refuses_bad_noise_or_vapour(tmp_path, bad, message):
     from conftest import REPO, run_lmp
-    pairs = ["-var", "n", "4"] + [w for k, v in zip(args[::2], args[1::2]) for w in ("-var", k, v)]
     proc = run_lmp((REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text(), tmp_path,
-                   args=pairs, check=False)
+                   args=_vars(n=4, **bad), check=False)
     assert f"in.oscillation3d: {message}" in proc.stdout
     assert "Step" not in proc.stdout
