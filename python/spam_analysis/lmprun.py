@@ -29,8 +29,10 @@ while a fix that this module does not know to be stateless exists.  read_log joi
 blocks of a split run (the CONTINUED line between them).
 
 Not supported (the script then runs without checkpoints): include, jump, label, next, loop,
-clear, change_box, and commands this module does not know; shrink-wrapped boxes not made by
-create_box from a block region.  Commands inside `if` are replayed as `if`.
+clear, change_box, and commands this module does not know (also inside an `if`); shrink-wrapped
+boxes not made by create_box from a block region.  An `if` is journaled as the commands of the
+branch it took, each as it was executed: replayed as an `if`, it would make again the atoms of a
+`create_atoms` or the velocities of a `velocity` inside it, or a `boundary` after the box.
 
 For tests, SPAM_KILL_AT_CHECKPOINT=n kills this process's group (SIGKILL: with the driver and
 its other jobs, as a Ctrl-C or a power cut would) when it is about to write its n-th
@@ -57,7 +59,8 @@ SYSTEM = {"units", "dimension", "atom_style", "atom_modify", "boundary", "create
           "newton", "processors"}
 ATOM_CHANGES = {"create_atoms", "delete_atoms", "set", "velocity", "displace_atoms", "reset_timestep",
                 "reset_atoms", "read_dump", "run", "minimize", "spam_temp"}
-OUTPUT = {"print", "write_dump", "write_restart", "write_data", "write_coeff", "info", "shell", "echo"}
+OUTPUT = {"print", "write_dump", "write_restart", "write_data", "write_coeff", "info", "shell", "echo",
+          "quit"}
 # replayed: what a later command may use
 SETTINGS = {"variable", "compute", "fix", "dump", "dump_modify", "fix_modify", "compute_modify", "unfix",
             "uncompute", "undump", "thermo", "thermo_style", "thermo_modify", "pair_style", "pair_coeff",
@@ -111,9 +114,62 @@ def commands(text):
     return out
 
 
+def split_words(text):
+    """The words of a command as LAMMPS's Input::parse splits them: a word that begins with
+    \"\"\", " or ' runs to the matching quote, and loses its quotes."""
+    words, i = [], 0
+    while i < len(text):
+        if text[i].isspace():
+            i += 1
+            continue
+        quote = next((q for q in ('"""', '"', "'") if text.startswith(q, i)), None)
+        if quote:
+            end = text.find(quote, i + len(quote))
+            end = len(text) if end < 0 else end
+            words.append(text[i + len(quote):end])
+            i = end + len(quote)
+        else:
+            end = i
+            while end < len(text) and not text[end].isspace():
+                end += 1
+            words.append(text[i:end])
+            i = end
+    return words
+
+
+def if_branches(words):
+    """The branches of an `if` command (its words): (Boolean, commands) pairs, the Boolean of
+    the else branch None.  The syntax is checked when LAMMPS runs the `if` (see Runner.branch)."""
+    branches, k = [], 1
+    while k < len(words):
+        boolean = None if words[k] == "else" else words[k + 1] if words[k] == "elif" else words[k]
+        k += 1 if words[k] == "else" else 2
+        end = next((j for j in range(k, len(words)) if words[j] in ("elif", "else")), len(words))
+        branches.append((boolean, words[k:end]))
+        k = end
+    return branches
+
+
+def well_formed_if(words):
+    """An `if` command (its words) with a `then` and no empty branch or command."""
+    return words[2:3] == ["then"] and all(branch and all(c.strip() for c in branch)
+                                          for _, branch in if_branches(words))
+
+
+def command_names(cmds):
+    """The names of the commands, those inside the branches of an `if` included."""
+    names = set()
+    for cmd in cmds:
+        words = split_words(cmd)
+        names.add(words[0])
+        if words[0] == "if":
+            names |= command_names([c for _, branch in if_branches(words) for c in branch if c.strip()])
+    return names
+
+
 def unsupported(cmds):
     """The commands that keep a script from being checkpointed (a set of names)."""
-    return {c.split()[0] for c in cmds} - KNOWN
+    return command_names(cmds) - KNOWN
 
 
 def dead_definitions(journal):
@@ -310,13 +366,38 @@ class Runner:
             text = self.lmp.expand(self.cmds[k])
             words = text.split()
             if words[0] != "run":
-                self.lmp.command(self.cmds[k])
-                self.note(text)
+                self.one(self.cmds[k], text)
                 continue
             if first_run < k and first < k:       # (not again where it resumed)
                 self.checkpoint(k)
             self.run(k, words, run)
             run = None
+
+    def one(self, cmd, text):
+        """A command (text: as expanded) but a run of the script; an `if` as the commands of
+        the branch it takes, each journaled as executed."""
+        words = split_words(text)
+        if words[0] != "if" or not well_formed_if(words):     # (LAMMPS reports a bad one)
+            self.lmp.command(cmd)
+            self.note(text)
+            return
+        for branch_cmd in self.branch(words):
+            self.one(branch_cmd, self.lmp.expand(branch_cmd))
+
+    def branch(self, words):
+        """The commands of the branch that an `if` (its words) takes.  LAMMPS decides: it runs
+        the `if` with each branch's commands replaced by one that names the branch."""
+        branches = if_branches(words)
+        probe = ["if"]
+        for k, (boolean, _) in enumerate(branches):
+            probe += [f'"""{boolean}"""', "then"] if k == 0 else ["else"] if boolean is None else \
+                ["elif", f'"""{boolean}"""']
+            probe.append(f'"variable _lmprun_branch string {k}"')
+        self.lmp.command("variable _lmprun_branch string none")
+        self.lmp.command(" ".join(probe))
+        taken = self.lmp.extract_variable("_lmprun_branch")
+        self.lmp.command("variable _lmprun_branch delete")
+        return [] if taken == "none" else branches[int(taken)][1]
 
     def note(self, text):
         """Keep an executed command in the journal; follow the fixes that block checkpoints."""

@@ -52,7 +52,15 @@ def assert_same_outputs(a, b):
         np.testing.assert_array_equal(x.data, y.data)
 
 
-@pytest.mark.parametrize("job", jobs.jobs("tiny"), ids=lambda j: j.tag)
+# in.oscillation3d in a periodic box with vapour: `if`s set the boundary, seed the vapour
+# (create_atoms) and stretch the drop alone (set); replayed as `if`s they stopped the resumed
+# run (a boundary after the box), or would have seeded the vapour again
+VAPOUR_OSC3D = jobs.Job("oscillation3d_vapour", "oscillation3d",
+                        dict(n=6, m=3.0, spacing=1.259921, dt=0.075, L=20, rhog=0.07,
+                             nprep=200, nrelax=100, nave=100, nosc=200))
+
+
+@pytest.mark.parametrize("job", jobs.jobs("tiny") + [VAPOUR_OSC3D], ids=lambda j: j.tag)
 def test_a_job_resumed_twice_equals_one_run_through(job, tmp_path):
     assert lmprun(job, tmp_path / "whole") == 0
     codes = []

@@ -27,6 +27,18 @@ def test_every_command_of_the_examples_is_known():
         assert not lmprun.unsupported(lmprun.commands(script.read_text())), script
 
 
+def test_the_branches_of_an_if_and_the_commands_inside():
+    words = lmprun.split_words('''if "${a} == 1" then "print x" 'print "y"' elif "${a} == 2" '''
+                               '''"""print 'z'""" else "jump SELF loop"''')
+    assert words == ["if", "${a} == 1", "then", "print x", 'print "y"', "elif", "${a} == 2", "print 'z'",
+                     "else", "jump SELF loop"]
+    assert lmprun.if_branches(words) == [("${a} == 1", ["print x", 'print "y"']), ("${a} == 2", ["print 'z'"]),
+                                         (None, ["jump SELF loop"])]
+    assert lmprun.well_formed_if(words)
+    assert not lmprun.well_formed_if(["if", "1", "print x"]) and not lmprun.well_formed_if(["if", "1", "then"])
+    assert lmprun.unsupported(['if "${a} == 1" then "print x" else "jump SELF loop"']) == {"jump"}
+
+
 # the journal of examples/squeeze/in.squeeze at a checkpoint in its release stage (shortened)
 JOURNAL = """units lj
 atom_style sph
