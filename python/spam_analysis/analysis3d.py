@@ -109,9 +109,11 @@ def _laplace(path):
         d["rho_core"] = float(a["c_rhocore"][-1])
     if "c_tkin" in a:     # the kinetic temperature of the drop (in.oscillation3d)
         d["T_kin"] = float(a["c_tkin"][-1])
-    if "v_pcore" in a:    # Laplace with the mechanical pressure of the drop's core
+    if "v_pvap" in a:     # the vapour's mechanical pressure (in.oscillation3d; 0 without vapour)
+        d["p_vap"] = float(a["v_pvap"][-1])
+    if "v_pcore" in a:    # Laplace with the mechanical pressures of the drop's core and the vapour
         d["p_core"] = float(a["v_pcore"][-1])
-        d["gamma_mech"] = vdw.gamma_laplace(d["p_core"], d["p_g"], d["R"], dim=3)
+        d["gamma_mech"] = vdw.gamma_laplace(d["p_core"], d.get("p_vap", d["p_g"]), d["R"], dim=3)
     return d
 
 
@@ -148,14 +150,14 @@ def analyse_oscillation(res):
     d.update(_laplace(res.dir / "osc3d.laplace"))
     blk = read_log(res.dir / "log.lammps")[-1]
     # the mean squared x and z distances from the centre: the oblate-prolate l = 2 mode
-    fit = fit_period_xy(blk["Time"], blk["c_gyr[1]"], blk["c_gyr[3]"])
+    fit = fit_period_xy(blk["Time"], blk["v_gxx"], blk["v_gzz"])
     d.update(tau=fit.tau, tau_err=fit.tau_err, cycles=float(fit.fit_x.cycles),
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase))
     d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=3))
     d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3))
     if "gamma_mech" in d:
         d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=3))
-    d.update(late_period(blk["Time"], blk["c_gyr[1]"], blk["c_gyr[3]"]))
+    d.update(late_period(blk["Time"], blk["v_gxx"], blk["v_gzz"]))
     return d
 
 

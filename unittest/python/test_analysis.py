@@ -651,7 +651,7 @@ def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
     t = np.arange(0, 300, 1.0)
     swing = 4 * np.exp(-t / 150) * np.cos(2 * np.pi * t / 60)
     rows = "\n".join(f"{10 * i} {ti:g} {71 + s:.6f} {71 - 2 * s:.6f}" for i, (ti, s) in enumerate(zip(t, swing)))
-    (osc / "log.lammps").write_text(f"Step Time c_gyr[1] c_gyr[3]\n{rows}\nLoop time of 1 on 1 procs\n")
+    (osc / "log.lammps").write_text(f"Step Time v_gxx v_gzz\n{rows}\nLoop time of 1 on 1 procs\n")
     vapour = tmp_path / "vapour"
     vapour.mkdir()
     (vapour / "drop3d.laplace").write_text(header + "3000 1.52 0.08 19.0 0.30 0.06 2.2 0.8 0.8\n")
@@ -675,17 +675,17 @@ def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
 
 def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tmp_path):
     """An oscillation with thermal motion (-var kTnoise) gets a γ_τ row against the Laplace γ from
-    the core's mechanical pressure, which holds the kinetic pressure the EOS route leaves out,
-    and its rows name the drop's kinetic temperature.  A synthetic record at Rayleigh's period
-    for that γ gives γ_τ = γ_mech; a run without noise gets no such row."""
+    the mechanical pressures of the core and of the vapour, which hold the kinetic pressure the
+    EOS route leaves out, and its rows name the drop's kinetic temperature.  A synthetic record
+    at Rayleigh's period for that γ gives γ_τ = γ_mech; a run without noise gets no such row."""
     from spam_analysis import analysis3d, vdw
     from spam_analysis.jobs import Job
     from spam_analysis.running import Result
-    rho, R, p_eos, p_core = 1.64, 19.27, 0.33, 0.36
-    gamma_mech = p_core * R / 2.0      # the vapour is empty: p_g = 0
+    rho, R, p_eos, p_core, pg_eos, p_vap = 1.64, 19.27, 0.33, 0.36, 0.05, 0.07
+    gamma_mech = (p_core - p_vap) * R / 2.0
     tau = vdw.rayleigh_period(R, rho, gamma_mech, dim=3)
     header = ("# TimeStep c_rad[1] c_rad[2] c_rad[3] c_rad[4] c_rad[5] c_rad[6] f_int[5] v_Tc v_pcore "
-              "c_tkin\n")
+              "c_tkin v_pvap\n")
     t = np.arange(0, 300, 1.0)
     swing = 4 * np.exp(-t / 250) * np.cos(2 * np.pi * t / tau)
     rows = "\n".join(f"{10 * i} {ti:g} {71 + s:.6f} {71 - 2 * s:.6f}" for i, (ti, s) in enumerate(zip(t, swing)))
@@ -693,8 +693,9 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
     for noise in ("3.0", "0.0"):
         folder = tmp_path / noise
         folder.mkdir()
-        (folder / "osc3d.laplace").write_text(header + f"3000 {rho} 0 {R} {p_eos} 0 {p_eos * R / 2} 0.61 0.62 {p_core} 0.6\n")
-        (folder / "log.lammps").write_text(f"Step Time c_gyr[1] c_gyr[3]\n{rows}\nLoop time of 1 on 1 procs\n")
+        (folder / "osc3d.laplace").write_text(header + f"3000 {rho} 0.08 {R} {p_eos} {pg_eos} "
+                                              f"{(p_eos - pg_eos) * R / 2} 0.61 0.62 {p_core} 0.6 {p_vap}\n")
+        (folder / "log.lammps").write_text(f"Step Time v_gxx v_gzz\n{rows}\nLoop time of 1 on 1 procs\n")
         tag = f"3d_oscillation_T0.6_noise{noise}"
         results[tag] = Result(Job(tag, "oscillation3d", {"T": "0.6", "s": "1.03", "kTnoise": noise}), folder, 0, 0.0)
     summary, report_rows = analysis3d.analyse(results)

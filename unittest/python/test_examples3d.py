@@ -2,6 +2,8 @@
 the density of the vdW liquid compressed by its Laplace pressure; L_z decays.  (Fresh runs
 against the logs, their rank counts and energy conservation: test_paper_examples.py.)
 """
+import re
+
 import numpy as np
 import pytest
 
@@ -85,8 +87,9 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
     """-var kTnoise overlays pair dpd/tstat: the particles move thermally (a kinetic temperature
     of the drop in osc3d.laplace, a kinetic energy kept through the stretch), and the fix's
     thermostat on each particle's T is never removed (the heat the noise brings is small over
-    a short run, so the commands executed are checked).  Without it, stage 2 is microcanonical
-    and the stretch starts from rest."""
+    a short run, so the commands executed are checked), and stages 2-4 are inviscid, so the
+    Laplace averages see the oscillating state.  Without it, stage 2 is microcanonical and
+    viscous, and the stretch starts from rest."""
     from spam_analysis.lammpsio import read_ave_time_scalar
     T = 0.6
     for noise in (0.0, 3.0):
@@ -96,6 +99,10 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
         lap = read_ave_time_scalar(run / "osc3d.laplace")
         ke0 = column(blocks[-1], "f_int[1]")[0]
         executed = (run / "log.lammps").read_text().splitlines()
+        inviscid = next(k for k, line in enumerate(executed) if line.startswith("pair_coeff") and "eta 0.0" in line)
+        laplace = next(k for k, line in enumerate(executed) if line.startswith("fix             lap"))
+        assert (inviscid < laplace) == (noise > 0.0)
+        assert lap["v_pvap"][-1] == 0.0                # no box, no vapour
         if noise == 0.0:
             assert ke0 == 0.0
             assert "unfix int" in executed
@@ -111,9 +118,10 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
 def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
     """-var L makes the box periodic and -var rhog seeds round(rhog (L^3 - side^3)/m) vapour
     atoms around the cube; the stretch then moves only the drop's particles (rho >= 0.5), so the
-    vapour far from the drop stays where it was."""
+    vapour far from the drop stays where it was.  The vapour's mechanical pressure v_pvap, taken
+    over the whole box, is LAMMPS's pressure (virial and kinetic)."""
     from conftest import REPO, run_lmp
-    from spam_analysis.lammpsio import read_dump
+    from spam_analysis.lammpsio import read_ave_time_scalar, read_dump
     n, m, L, rhog = 4, 12.0, 30.0, 0.05
     anchor = 'print           "deformation:'    # the atoms just before and just after the stretch
     script = (REPO / "examples" / "oscillation3d" / "in.oscillation3d").read_text()
@@ -121,9 +129,15 @@ def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
     script = script.replace("if \"${nvap} > 0\" then \"set group drop", dump.format("before.dump")
                             + "if \"${nvap} > 0\" then \"set group drop", 1)
     script = script.replace(anchor, dump.format("after.dump") + anchor, 1)
+    script = re.sub(r"variable +rvap equal .*", "variable rvap equal 0.0\ncompute pvir all pressure NULL virial\ncompute keall all ke\n"
+                    "variable pbox equal c_pvir+c_keall/(1.5*vol)", script)
+    script = script.replace("v_pvap file osc3d.laplace", "v_pvap v_pbox file osc3d.laplace")
     run_lmp(script, tmp_path, args=_vars(n=n, L=L, rhog=rhog, T=0.8, nprep=20, nrelax=20, nave=10, nosc=10))
     before, after = (read_dump(tmp_path / f)[0] for f in ("before.dump", "after.dump"))
     assert len(before["id"]) == n ** 3 + round(rhog * (L ** 3 - (2.0 * n) ** 3) / m)
+    # the vapour's mechanical pressure: beyond rvap = 0 (all atoms, the whole box) LAMMPS's own
+    lap = read_ave_time_scalar(tmp_path / "osc3d.laplace")
+    assert lap["v_pvap"][-1] == pytest.approx(lap["v_pbox"][-1], rel=1e-9)
     moved = np.abs(after["x"] - before["x"]) > 1e-12
     drop = before["c_spam[1]"] >= 0.5
     assert moved[drop].mean() > 0.9 and not moved[before["c_spam[1]"] < 0.1].any()

@@ -52,15 +52,15 @@ def assert_same_outputs(a, b):
         np.testing.assert_array_equal(x.data, y.data)
 
 
-# in.oscillation3d in a periodic box with vapour: `if`s set the boundary, seed the vapour
-# (create_atoms) and stretch the drop alone (set); replayed as `if`s they stopped the resumed
-# run (a boundary after the box), or would have seeded the vapour again
-VAPOUR_OSC3D = jobs.Job("oscillation3d_vapour", "oscillation3d",
-                        dict(n=6, m=3.0, spacing=1.259921, dt=0.075, L=20, rhog=0.07,
-                             nprep=200, nrelax=100, nave=100, nosc=200))
+# in.oscillation3d, whose `if`s set the boundary and the box; in a periodic box with vapour they
+# also seed the vapour (create_atoms) and stretch the drop alone (set).  Replayed as `if`s they
+# stopped the resumed run (a boundary after the box), or would have seeded the vapour again.
+OSC3D = dict(n=6, m=3.0, spacing=1.259921, dt=0.075, nprep=200, nrelax=100, nave=100, nosc=200)
+OSC3D_JOBS = [jobs.Job("oscillation3d_free", "oscillation3d", OSC3D),
+              jobs.Job("oscillation3d_vapour", "oscillation3d", dict(OSC3D, L=20, rhog=0.07))]
 
 
-@pytest.mark.parametrize("job", jobs.jobs("tiny") + [VAPOUR_OSC3D], ids=lambda j: j.tag)
+@pytest.mark.parametrize("job", jobs.jobs("tiny") + OSC3D_JOBS, ids=lambda j: j.tag)
 def test_a_job_resumed_twice_equals_one_run_through(job, tmp_path):
     assert lmprun(job, tmp_path / "whole") == 0
     codes = []
