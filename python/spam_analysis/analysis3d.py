@@ -35,9 +35,11 @@ T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as i
 THERMAL_KT = 3.0
 # T = 0.8 needs the m = 3 drop in its vapour (periodic L = 64, as the drop job); the particles'
 # speed, not T_kin = T, is what lets the packing flow, so the target gives the rms speed of the
-# m = 12 runs (T_kin/m as there): a kinetic pressure rho <v_x^2> ~ 0.06 at either m
+# m = 12 runs (T_kin/m as there): a kinetic pressure rho <v_x^2> ~ 0.06 at either m.  The
+# friction too is that of the m = 12 runs in viscosity (~ gdpd n^2, n = rho/m): gdpd = 0.5/16
+# (with 0.5 the l = 2 mode of the m = 3 drop decayed within t = 61, a third of its period)
 VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, kTnoise=THERMAL_KT / 4.0,
-                  nprep=1000, nrelax=2000, nave=1000, nosc=4000)
+                  gdpd=0.5 / 16.0, nprep=1000, nrelax=2000, nave=1000, nosc=4000)
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 
 

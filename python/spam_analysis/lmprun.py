@@ -375,8 +375,12 @@ class Runner:
 
     def one(self, cmd, text):
         """A command (text: as expanded) but a run of the script; an `if` as the commands of
-        the branch it takes, each journaled as executed."""
+        the branch it takes, each journaled as executed (a run in it as it is: no checkpoints)."""
         words = split_words(text)
+        if words[0] == "run":
+            self.lammps_run(text)
+            self.note(text)
+            return
         if words[0] != "if" or not well_formed_if(words):     # (LAMMPS reports a bad one)
             self.lmp.command(cmd)
             self.note(text)

@@ -87,8 +87,8 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
     """-var kTnoise overlays pair dpd/tstat: the particles move thermally (a kinetic temperature
     of the drop in osc3d.laplace, a kinetic energy kept through the stretch), and the fix's
     thermostat on each particle's T is never removed (the heat the noise brings is small over
-    a short run, so the commands executed are checked), and stages 2-4 are inviscid, so the
-    Laplace averages see the oscillating state.  Without it, stage 2 is microcanonical and
+    a short run, so the commands executed are checked), and the Laplace averages are inviscid,
+    as the oscillation is.  Without it, stage 2 is microcanonical and
     viscous, and the stretch starts from rest."""
     from spam_analysis.lammpsio import read_ave_time_scalar
     T = 0.6
@@ -100,8 +100,8 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
         ke0 = column(blocks[-1], "f_int[1]")[0]
         executed = (run / "log.lammps").read_text().splitlines()
         inviscid = next(k for k, line in enumerate(executed) if line.startswith("pair_coeff") and "eta 0.0" in line)
-        laplace = next(k for k, line in enumerate(executed) if line.startswith("fix             lap"))
-        assert (inviscid < laplace) == (noise > 0.0)
+        averaged = next(k for k, line in enumerate(executed) if line.startswith("unfix           lap"))
+        assert (inviscid < averaged) == (noise > 0.0)
         assert lap["v_pvap"][-1] == 0.0                # no box, no vapour
         if noise == 0.0:
             assert ke0 == 0.0
