@@ -139,9 +139,12 @@ def split_words(text):
 
 def if_branches(words):
     """The branches of an `if` command (its words): (Boolean, commands) pairs, the Boolean of
-    the else branch None.  The syntax is checked when LAMMPS runs the `if` (see Runner.branch)."""
+    the else branch None; [] if an elif has no Boolean.  The rest of the syntax is checked by
+    well_formed_if, and by LAMMPS when it runs the `if`."""
     branches, k = [], 1
     while k < len(words):
+        if words[k] == "elif" and k + 1 == len(words):
+            return []
         boolean = None if words[k] == "else" else words[k + 1] if words[k] == "elif" else words[k]
         k += 1 if words[k] == "else" else 2
         end = next((j for j in range(k, len(words)) if words[j] in ("elif", "else")), len(words))
@@ -152,8 +155,9 @@ def if_branches(words):
 
 def well_formed_if(words):
     """An `if` command (its words) with a `then` and no empty branch or command."""
-    return words[2:3] == ["then"] and all(branch and all(c.strip() for c in branch)
-                                          for _, branch in if_branches(words))
+    branches = if_branches(words)
+    return words[2:3] == ["then"] and bool(branches) and all(
+        branch and all(c.strip() for c in branch) for _, branch in branches)
 
 
 def command_names(cmds):

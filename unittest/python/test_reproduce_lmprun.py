@@ -35,7 +35,9 @@ def test_the_branches_of_an_if_and_the_commands_inside():
     assert lmprun.if_branches(words) == [("${a} == 1", ["print x", 'print "y"']), ("${a} == 2", ["print 'z'"]),
                                          (None, ["jump SELF loop"])]
     assert lmprun.well_formed_if(words)
-    assert not lmprun.well_formed_if(["if", "1", "print x"]) and not lmprun.well_formed_if(["if", "1", "then"])
+    for bad in (["if", "1", "print x"], ["if", "1", "then"], ["if", "1", "then", "print x", "elif"],
+                ["if", "1", "then", "print x", "else", ""]):
+        assert not lmprun.well_formed_if(bad), bad        # LAMMPS runs these and names the error
     assert lmprun.unsupported(['if "${a} == 1" then "print x" else "jump SELF loop"']) == {"jump"}
 
 
