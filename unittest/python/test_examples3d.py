@@ -88,8 +88,8 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
     of the drop in osc3d.laplace, a kinetic energy kept through the stretch), and the fix's
     thermostat on each particle's T is never removed (the heat the noise brings is small over
     a short run, so the commands executed are checked), and the Laplace averages are inviscid,
-    as the oscillation is.  Without it, stage 2 is microcanonical and
-    viscous, and the stretch starts from rest."""
+    as the oscillation is.  Without it, stage 2 is microcanonical and viscous, and the stretch
+    starts from rest."""
     from spam_analysis.lammpsio import read_ave_time_scalar
     T = 0.6
     for noise in (0.0, 3.0):
@@ -99,7 +99,8 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
         lap = read_ave_time_scalar(run / "osc3d.laplace")
         ke0 = column(blocks[-1], "f_int[1]")[0]
         executed = (run / "log.lammps").read_text().splitlines()
-        inviscid = next(k for k, line in enumerate(executed) if line.startswith("pair_coeff") and "eta 0.0" in line)
+        inviscid = next(k for k, line in enumerate(executed)
+                        if line.startswith("pair_coeff") and "eta 0.0" in line)
         averaged = next(k for k, line in enumerate(executed) if line.startswith("unfix           lap"))
         assert (inviscid < averaged) == (noise > 0.0)
         assert lap["v_pvap"][-1] == 0.0                # no box, no vapour
@@ -129,7 +130,8 @@ def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
     script = script.replace("if \"${nvap} > 0\" then \"set group drop", dump.format("before.dump")
                             + "if \"${nvap} > 0\" then \"set group drop", 1)
     script = script.replace(anchor, dump.format("after.dump") + anchor, 1)
-    script = re.sub(r"variable +rvap equal .*", "variable rvap equal 0.0\ncompute pvir all pressure NULL virial\ncompute keall all ke\n"
+    script = re.sub(r"variable +rvap equal .*", "variable rvap equal 0.0\n"
+                    "compute pvir all pressure NULL virial\ncompute keall all ke\n"
                     "variable pbox equal c_pvir+c_keall/(1.5*vol)", script)
     script = script.replace("v_pvap file osc3d.laplace", "v_pvap v_pbox file osc3d.laplace")
     run_lmp(script, tmp_path, args=_vars(n=n, L=L, rhog=rhog, T=0.8, nprep=20, nrelax=20, nave=10, nosc=10))
