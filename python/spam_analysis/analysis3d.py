@@ -160,6 +160,26 @@ def analyse_oscillation(res):
     if "gamma_mech" in d:
         d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=3))
     d.update(late_period(blk["Time"], blk["v_gxx"], blk["v_gzz"]))
+    d.update(mean_field(d["T"], d["m"], d.get("T_kin", 0.0) if d["kTnoise"] > 0.0 else 0.0))
+    return d
+
+
+def mean_field(T, m, T_kin):
+    """The mean-field planar gamma (3d kernels) at the drop's T, and, for particles with
+    thermal motion, with their kinetic pressure rho T_kin/m (theory's theta); {} without
+    scipy's theory module or for T outside (0, T_c)."""
+    try:
+        from .theory import planar_interface
+    except ImportError:
+        return {}
+    try:
+        d = {"gamma_theory": float(planar_interface(T, h=5.0, H=10.0, dim=3).gamma)}
+        if T_kin > 0.0:
+            d["theta"] = T_kin / m
+            d["gamma_theory_kinetic"] = float(planar_interface(T, h=5.0, H=10.0, dim=3,
+                                                               theta=d["theta"]).gamma)
+    except ValueError:
+        return {}
     return d
 
 
@@ -200,7 +220,7 @@ def analyse(by_tag):
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
-            "gamma_theory", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
+            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
     rows = []
@@ -231,6 +251,12 @@ def analyse(by_tag):
         if d["kTnoise"] > 0.0:    # the EOS route leaves out the kinetic pressure of the thermal motion
             rows.append((f"3d: γ_τ at T = {T:g}{m} (Laplace γ from the core's mechanical pressure)",
                          d["gamma_mech"], d["gamma_tau"], "3d"))
+        if "gamma_theory" in d:
+            rows.append((f"3d: γ_τ at T = {T:g}{m} (mean-field planar γ at the drop's T = {d['T']:.3f})",
+                         d["gamma_theory"], d["gamma_tau"], "3d"))
+        if "gamma_theory_kinetic" in d:
+            rows.append((f"3d: γ_τ at T = {T:g}{m} (as above, with the particles' kinetic pressure "
+                         f"ρ T_kin/m)", d["gamma_theory_kinetic"], d["gamma_tau"], "3d"))
         if "tau_late" in d:
             rows.append((f"3d: l = 2 period of the late swings at T = {T:g}{m} (Rayleigh, as above)",
                          d["tau_rayleigh"], d["tau_late"], "3d"))

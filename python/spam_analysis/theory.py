@@ -24,6 +24,11 @@ Uniform: p = rho^2 d(F/N)/drho = rho kT/(1 - b rho) - a rho^2 and mu = vdw.chemi
 so the planar interface connects vdw.coexistence's Maxwell densities.  (The cohesion carries a,
 not a/2: with the pair potential -a w_H per pair the bulk would have -a rho^2/2.)
 
+Thermal motion of the particles (theta = T_kin/m > 0, planar_interface(..., theta=)): their
+ideal-gas pressure theta rho adds theta (ln rho - 1) to psi, so the bulk is vdw's fluid with
+theta (vdw.coexistence(T, theta=theta)).  It is put on rhobar, like the rest of psi; that is
+exact in the bulk and a choice inside the interface (doc/theory.md).
+
 Planar interface, rho = rho(y): the kernels act through their planar projections W(y), and
 gamma = int [omega(y) + p_coex] dy, omega = rho psi(rhobar) - a rho (W_H * rho) - mu_coex rho.
 
@@ -124,30 +129,31 @@ def kernel_transform(k, h, dim=2, derivative=False):
 
 # --- bulk -----------------------------------------------------------------------------------
 
-def _psi(rho, T, b, kB):
-    """psi(rho) = kT(1 - ln T) - kT ln(1/rho - b): vdw.helmholtz without the cohesion.  The
-    T-only constant makes mu equal vdw.chemical_potential, not only up to a constant."""
-    return vdw.helmholtz(rho, T, 0.0, b, kB)
+def _psi(rho, T, b, kB, theta=0.0):
+    """psi(rho) = kT(1 - ln T) - kT ln(1/rho - b) (+ theta (ln rho - 1)): vdw.helmholtz without
+    the cohesion.  The T-only constant makes mu equal vdw.chemical_potential, not only up to a
+    constant."""
+    return vdw.helmholtz(rho, T, 0.0, b, kB, theta)
 
 
-def _dpsi(rho, T, b, kB):
-    return kB * T / (rho * (1.0 - b * rho))
+def _dpsi(rho, T, b, kB, theta=0.0):
+    return kB * T / (rho * (1.0 - b * rho)) + theta / rho
 
 
-def _d2psi(rho, T, b, kB):
-    return -kB * T * (1.0 - 2.0 * b * rho) / (rho * rho * (1.0 - b * rho) ** 2)
+def _d2psi(rho, T, b, kB, theta=0.0):
+    return -kB * T * (1.0 - 2.0 * b * rho) / (rho * rho * (1.0 - b * rho) ** 2) - theta / (rho * rho)
 
 
-def bulk_pressure(rho, T, a=A, b=B, kB=K):
+def bulk_pressure(rho, T, a=A, b=B, kB=K, theta=0.0):
     """Uniform limit of the functional: p = rho^2 psi'(rho) - a rho^2 (= vdw.pressure)."""
     rho = np.asarray(rho, float)
-    return rho * rho * _dpsi(rho, T, b, kB) - a * rho * rho
+    return rho * rho * _dpsi(rho, T, b, kB, theta) - a * rho * rho
 
 
-def bulk_chemical_potential(rho, T, a=A, b=B, kB=K):
+def bulk_chemical_potential(rho, T, a=A, b=B, kB=K, theta=0.0):
     """Uniform limit of the Euler-Lagrange equation: mu = psi + rho psi' - 2 a rho."""
     rho = np.asarray(rho, float)
-    return _psi(rho, T, b, kB) + rho * _dpsi(rho, T, b, kB) - 2.0 * a * rho
+    return _psi(rho, T, b, kB, theta) + rho * _dpsi(rho, T, b, kB, theta) - 2.0 * a * rho
 
 
 def _density_at_mu(mu, T, branch, a, b, kB):
@@ -159,8 +165,8 @@ def _density_at_mu(mu, T, branch, a, b, kB):
     return brentq(f, r2, (1.0 - 1e-15) / b, xtol=1e-300, rtol=1e-15)
 
 
-def _check_T(T, a, b, kB):
-    Tc = vdw.critical_point_closed_form(a, b, kB).T
+def _check_T(T, a, b, kB, theta=0.0):
+    Tc = vdw.critical_point_closed_form(a, b, kB, theta).T
     if not 0.0 < T < Tc:
         raise ValueError(f"needs 0 < T < T_c = {Tc}, got {T}")
     return Tc
@@ -178,7 +184,8 @@ class PlanarInterface:
     rho).  rho_l, rho_g: the profile's bulk values (rhobar at the two ends of the box; they
     are not imposed); mu: the Lagrange multiplier of the mass; mu_coex and coexistence:
     vdw's Maxwell values (omega uses mu_coex, which makes gamma variational).
-    filter_energy: F_filter at the solution (not part of gamma; module docstring)."""
+    filter_energy: F_filter at the solution (not part of gamma; module docstring).  theta: the
+    particles' kinetic pressure per density (module docstring)."""
     T: float
     h: float
     H: float
@@ -208,6 +215,7 @@ class PlanarInterface:
     iterations: int
     residual: float
     box: object = field(repr=False, default=None)
+    theta: float = 0.0
 
 
 def _width_10_90(y, f, lo, hi):
@@ -289,15 +297,17 @@ def _minimise(F_grad_hess, x, ok, tol, max_iter):
     return x, max_iter, float(np.max(np.abs(F_grad_hess(x)[1])))
 
 
-def _solve_planar(T, h, H, dim, a, b, kB, dy, L, kh_c, kh_band, tol, max_iter, guess):
+def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_iter, guess):
     """Minimise F + F_filter at fixed mass over rho = M exp(phi) / int exp(phi), phi in the
     cosine modes 1 .. K-1 of the box with k < kh_band/h.  rho > 0 and the mass M (equimolar
     surface at y = 0) hold by construction.  F_filter = (kT rho_l / 2) int [(k h/kh_c)^6 phi_k]^2
     (summed over modes) leaves kh < 6 alone and suppresses kh > 8 smoothly (module docstring).
     The gradient of F is dy sum_j tau_j rho_j (E_j - mu) cos_m(y_j), E the Euler-Lagrange
     expression and mu = int rho E / M the Lagrange multiplier."""
-    co = vdw.coexistence(T, a, b, kB)
+    co = vdw.coexistence(T, a, b, kB, theta)
     rl, rg = co.rho_liquid, co.rho_gas
+    psi = lambda r: _psi(r, T, b, kB, theta)      # noqa: E731
+    dpsi = lambda r: _dpsi(r, T, b, kB, theta)    # noqa: E731
     bx = _Box(h, H, dim, dy, L, kh_band)
     y, tau, Kb = bx.y, bx.tau, bx.K
     Phi = bx.basis[:, 1:]                      # mode 0 (a constant in phi) drops out
@@ -315,21 +325,21 @@ def _solve_planar(T, h, H, dim, a, b, kB, dy, L, kh_c, kh_band, tol, max_iter, g
         return rho, bx.conv(bx.Wh, rho), bx.conv(bx.WH, rho)
 
     def euler_lagrange(rho, rb, rH):
-        E = _psi(rb, T, b, kB) + bx.conv(bx.Wh, rho * _dpsi(rb, T, b, kB)) - 2.0 * a * rH
+        E = psi(rb) + bx.conv(bx.Wh, rho * dpsi(rb)) - 2.0 * a * rH
         return E, float(np.sum(w * rho * E)) / M0
 
     def F_grad_hess(x, value_only=False):
         rho, rb, rH = state(x)
-        F = float(np.sum(w * (rho * _psi(rb, T, b, kB) - a * rho * rH))) \
+        F = float(np.sum(w * (rho * psi(rb) - a * rho * rH))) \
             + 0.5 * float(np.sum(stiff * x * x))
         if value_only:
             return F
         E, mu = euler_lagrange(rho, rb, rH)
-        d1 = _dpsi(rb, T, b, kB)[:, None]
+        d1 = dpsi(rb)[:, None]
         P = Phi - (w * rho) @ Phi / M0                           # d ln rho / d x
         B = rho[:, None] * P                                     # d rho / d x
         CB = bx.conv(bx.Wh, B)                                   # d rhobar / d x
-        dE = d1 * CB + bx.conv(bx.Wh, d1 * B + (rho * _d2psi(rb, T, b, kB))[:, None] * CB) \
+        dE = d1 * CB + bx.conv(bx.Wh, d1 * B + (rho * _d2psi(rb, T, b, kB, theta))[:, None] * CB) \
             - 2.0 * a * bx.conv(bx.WH, B)
         g = P.T @ (w * rho * (E - mu)) + stiff * x
         Hs = P.T @ ((w * rho)[:, None] * dE + (w * rho * (E - mu))[:, None] * P)
@@ -346,8 +356,8 @@ def _solve_planar(T, h, H, dim, a, b, kB, dy, L, kh_c, kh_band, tol, max_iter, g
     E, mu = euler_lagrange(rho, rb, rH)
     # omega with the constant mu_coex, not the state's multiplier mu: then gamma = F - mu_coex M
     # + p V is stationary in the profile (errors of second order; mu - mu_coex ~ e^-L)
-    mu_c = float(vdw.chemical_potential(rl, T, a, b, kB))
-    om = rho * _psi(rb, T, b, kB) - a * rho * rH - mu_c * rho + co.p_sat
+    mu_c = float(vdw.chemical_potential(rl, T, a, b, kB, theta))
+    om = rho * psi(rb) - a * rho * rH - mu_c * rho + co.p_sat
     return dict(co=co, y=y, rho=rho, rb=rb, rH=rH, om=om, gamma=float(np.sum(w * om)), mu=mu,
                 filter_energy=0.5 * float(np.sum(stiff * x * x)), it=it, res=res, L=bx.L, box=bx,
                 converged=res < tol)
@@ -361,7 +371,7 @@ def _rescaled(prev):
 
 
 def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
-                     kh_c=KH_C, kh_band=None, tol=1e-14, max_iter=40):
+                     kh_c=KH_C, kh_band=None, tol=1e-14, max_iter=40, theta=0.0):
     """Solve the mean-field planar liquid-vapour interface at temperature T.
 
     A reflecting box [-L, L] (half a period of a symmetric slab; liquid at y < 0) at fixed
@@ -371,10 +381,12 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
     in 3d), damped above kh_c (module docstring); F is minimised at fixed mass by Newton's
     method.  Should that fail from the tanh guess, the profile is continued down from 0.85 T_c.
     dy defaults to h/8 (the error is spectrally small), L to 12 H + 4 H/sqrt(1 - T/T_c) (the
-    tails decay on the bulk correlation length ~ H/sqrt(1 - T/T_c)).  Returns a
-    PlanarInterface."""
+    tails decay on the bulk correlation length ~ H/sqrt(1 - T/T_c)).  theta > 0 adds the
+    particles' kinetic pressure theta rho (module docstring).  Returns a PlanarInterface."""
     H = 2.0 * h if H is None else float(H)
-    Tc = _check_T(T, a, b, kB)
+    if not theta >= 0.0:
+        raise ValueError(f"theta = T_kin/m must be >= 0, got {theta}")
+    Tc = _check_T(T, a, b, kB, theta)
     if dim not in (2, 3):
         raise ValueError("dim must be 2 or 3")
     dy = h / 8.0 if dy is None else float(dy)
@@ -384,7 +396,7 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
         raise ValueError("dy too coarse for the band: need dy < pi h / (2 kh_band)")
 
     def solve(Tk, guess):
-        return _solve_planar(Tk, h, H, dim, a, b, kB, dy, L, kh_c, kh_band, tol, max_iter,
+        return _solve_planar(Tk, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_iter,
                              guess)
 
     s = solve(T, lambda y, rl, rg: rg + (rl - rg) * 0.5 * (1.0 - np.tanh(y / (0.5 * H))))
@@ -406,9 +418,9 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
         width=_width_10_90(s["y"], s["rb"], co.rho_gas, co.rho_liquid),
         width_rho=_width_10_90(s["y"], s["rho"], co.rho_gas, co.rho_liquid),
         rho_l=float(s["rb"][0]), rho_g=float(s["rb"][-1]), p_coex=co.p_sat, mu=s["mu"],
-        mu_coex=float(vdw.chemical_potential(co.rho_liquid, T, a, b, kB)), coexistence=co,
+        mu_coex=float(vdw.chemical_potential(co.rho_liquid, T, a, b, kB, theta)), coexistence=co,
         kh_c=kh_c, kh_band=kh_band, filter_energy=s["filter_energy"], dy=dy, L=s["L"],
-        iterations=s["it"], residual=s["res"], box=s["box"])
+        iterations=s["it"], residual=s["res"], box=s["box"], theta=theta)
 
 
 def surface_tension(T, h=5.0, H=None, dim=2, **kw):
@@ -491,7 +503,7 @@ def tolman_length(interface, **kw):
     it = interface if isinstance(interface, PlanarInterface) else planar_interface(interface, **kw)
     w = it.box.dy * it.box.tau
     moment = float(np.sum(w * it.y * it.omega_excess))
-    G_h = 0.5 * float(np.sum(w * it.rho * _dpsi(it.rhobar, it.T, it.b, it.kB)
+    G_h = 0.5 * float(np.sum(w * it.rho * _dpsi(it.rhobar, it.T, it.b, it.kB, it.theta)
                              * _first_moment_conv(it, it.h)))
     G_H = -0.5 * it.a * float(np.sum(w * it.rho * _first_moment_conv(it, it.H)))
     return Tolman(-(moment + G_h + G_H) / it.gamma, -moment / it.gamma, moment / it.gamma,

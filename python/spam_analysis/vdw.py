@@ -10,6 +10,12 @@ a = 2, b = 1/2, k = 1 are the paper's (m = 1).
     g(rho, T) = f + p / rho                                  (chemical potential per mass)
 
 f is fixed (up to a constant times T) by p = rho^2 df/drho and u = f - T df/dT.
+
+theta (default 0) adds the ideal-gas pressure theta rho of the particles' own thermal motion,
+when they have one (dpd/tstat in in.oscillation3d): theta = T_kin/m, the kinetic temperature
+of compute temp (force->boltz = 1) per particle mass.  Then f gains theta (ln rho - 1), g gains
+theta ln rho, and the critical point moves to rho_c = 1/(3b) + theta/(3a),
+k T_c = a (1 - b rho_c)^3 / b (doc/theory.md, "The particles' thermal motion").
 """
 import math
 from collections import namedtuple
@@ -25,14 +31,15 @@ CriticalPoint = namedtuple("CriticalPoint", "T rho p")
 
 # --- equations of state ------------------------------------------------------------------------
 
-def pressure(rho, T, a=A, b=B, k=K):
-    """Eq. (12), p = rho k T / (1 - b rho) - a rho^2 (written so that tiny rho keeps its digits)."""
+def pressure(rho, T, a=A, b=B, k=K, theta=0.0):
+    """Eq. (12), p = rho k T / (1 - b rho) - a rho^2 (+ theta rho; written so that tiny rho
+    keeps its digits)."""
     rho = np.asarray(rho, dtype=float)
-    return rho * (k * T / (1.0 - b * rho) - a * rho)
+    return rho * (k * T / (1.0 - b * rho) - a * rho + theta)
 
 
-def dp_drho(rho, T, a=A, b=B, k=K):
-    return k * T / (1.0 - b * np.asarray(rho, float)) ** 2 - 2.0 * a * np.asarray(rho, float)
+def dp_drho(rho, T, a=A, b=B, k=K, theta=0.0):
+    return k * T / (1.0 - b * np.asarray(rho, float)) ** 2 - 2.0 * a * np.asarray(rho, float) + theta
 
 
 def d2p_drho2(rho, T, a=A, b=B, k=K):
@@ -44,24 +51,26 @@ def internal_energy(rho, T, a=A, k=K):
     return k * T - a * np.asarray(rho, float)
 
 
-def helmholtz(rho, T, a=A, b=B, k=K):
-    """Helmholtz free energy per mass, f = kT(1 - ln T) - kT ln(1/rho - b) - a rho."""
+def helmholtz(rho, T, a=A, b=B, k=K, theta=0.0):
+    """Helmholtz free energy per mass, f = kT(1 - ln T) - kT ln(1/rho - b) - a rho
+    (+ theta (ln rho - 1))."""
     rho = np.asarray(rho, float)
-    return k * T * (1.0 - np.log(T)) - k * T * (np.log1p(-b * rho) - np.log(rho)) - a * rho
+    f = k * T * (1.0 - np.log(T)) - k * T * (np.log1p(-b * rho) - np.log(rho)) - a * rho
+    return f + theta * (np.log(rho) - 1.0) if theta else f
 
 
-def chemical_potential(rho, T, a=A, b=B, k=K):
+def chemical_potential(rho, T, a=A, b=B, k=K, theta=0.0):
     """Chemical potential (Gibbs free energy) per mass, g = f + p/rho."""
     rho = np.asarray(rho, float)
-    return helmholtz(rho, T, a, b, k) + k * T / (1.0 - b * rho) - a * rho
+    return helmholtz(rho, T, a, b, k, theta) + k * T / (1.0 - b * rho) - a * rho + theta
 
 
 # --- critical point and spinodals --------------------------------------------------------------
 
-def spinodal_temperature(rho, a=A, b=B, k=K):
-    """The temperature at which dp/drho = 0 at density rho: k T = 2 a rho (1 - b rho)^2."""
+def spinodal_temperature(rho, a=A, b=B, k=K, theta=0.0):
+    """The temperature at which dp/drho = 0 at density rho: k T = (2 a rho - theta) (1 - b rho)^2."""
     rho = np.asarray(rho, float)
-    return 2.0 * a * rho * (1.0 - b * rho) ** 2 / k
+    return (2.0 * a * rho - theta) * (1.0 - b * rho) ** 2 / k
 
 
 def critical_point(a=A, b=B, k=K):
@@ -75,19 +84,25 @@ def critical_point(a=A, b=B, k=K):
     return CriticalPoint(T_c, rho_c, float(pressure(rho_c, T_c, a, b, k)))
 
 
-def critical_point_closed_form(a=A, b=B, k=K):
-    return CriticalPoint(8.0 * a / (27.0 * b * k), 1.0 / (3.0 * b), a / (27.0 * b * b))
+def critical_point_closed_form(a=A, b=B, k=K, theta=0.0):
+    """(8a/(27bk), 1/(3b), a/(27b^2)); with theta, where the spinodal temperature peaks:
+    rho_c = 1/(3b) + theta/(3a), k T_c = a (1 - b rho_c)^3 / b."""
+    if not theta:
+        return CriticalPoint(8.0 * a / (27.0 * b * k), 1.0 / (3.0 * b), a / (27.0 * b * b))
+    rho_c = 1.0 / (3.0 * b) + theta / (3.0 * a)
+    T_c = a * (1.0 - b * rho_c) ** 3 / (b * k)
+    return CriticalPoint(T_c, rho_c, float(pressure(rho_c, T_c, a, b, k, theta)))
 
 
-def spinodal(T, a=A, b=B, k=K):
+def spinodal(T, a=A, b=B, k=K, theta=0.0):
     """The two spinodal densities (rho_1 < rho_c < rho_2) at T < T_c, where dp/drho = 0."""
-    T_c, rho_c, _ = critical_point_closed_form(a, b, k)
+    T_c, rho_c, _ = critical_point_closed_form(a, b, k, theta)
     if not 0.0 < T < T_c:
         raise ValueError(f"spinodal needs 0 < T < T_c = {T_c}, got {T}")
 
     def f(rho):
-        return spinodal_temperature(rho, a, b, k) - T
-    rho_1 = brentq(f, 0.0, rho_c, xtol=1e-300, rtol=1e-14)
+        return spinodal_temperature(rho, a, b, k, theta) - T
+    rho_1 = brentq(f, 0.0, rho_c, xtol=1e-300, rtol=1e-14)  # f(0) = -theta/k - T < 0
     rho_2 = brentq(f, rho_c, 1.0 / b, xtol=1e-300, rtol=1e-14)
     return rho_1, rho_2
 
@@ -100,46 +115,51 @@ def spinodal_curve(Ts, a=A, b=B, k=K):
 
 # --- Maxwell construction ------------------------------------------------------------------------
 
-def _gas_density(p, T, rho_1, a, b, k):
+def _gas_density(p, T, rho_1, a, b, k, theta):
     """The gas-branch (0 < rho <= rho_1) density at pressure p > 0, solved in ln(rho)."""
-    if p >= pressure(rho_1, T, a, b, k):
+    if p >= pressure(rho_1, T, a, b, k, theta):
         return rho_1
-    # on this branch p <= 1.5 rho k T, so rho = p/(3kT) has a pressure below p
-    s = brentq(lambda s: math.log(pressure(math.exp(s), T, a, b, k)) - math.log(p),
-               math.log(p / (3.0 * k * T)), math.log(rho_1), xtol=1e-15, rtol=1e-15)
+    # on this branch p < rho (1.6 k T + theta) (b rho_1 < b rho_c < 3/8 for theta < a/(8b)),
+    # so rho = p/(3kT + 4 theta) has a pressure below p
+    s = brentq(lambda s: math.log(pressure(math.exp(s), T, a, b, k, theta)) - math.log(p),
+               math.log(p / (3.0 * k * T + 4.0 * theta)), math.log(rho_1), xtol=1e-15, rtol=1e-15)
     return math.exp(s)
 
 
-def _liquid_density(p, T, rho_2, a, b, k):
+def _liquid_density(p, T, rho_2, a, b, k, theta):
     """The liquid-branch (rho_2 <= rho < 1/b) density at pressure p."""
-    if p <= pressure(rho_2, T, a, b, k):
+    if p <= pressure(rho_2, T, a, b, k, theta):
         return rho_2
     x = 1.0 - b * rho_2  # 1 - b rho, shrunk until the pressure exceeds p
-    while pressure((1.0 - x) / b, T, a, b, k) <= p:
+    while pressure((1.0 - x) / b, T, a, b, k, theta) <= p:
         x *= 0.5
-    return brentq(lambda r: pressure(r, T, a, b, k) - p, rho_2, (1.0 - x) / b,
+    return brentq(lambda r: pressure(r, T, a, b, k, theta) - p, rho_2, (1.0 - x) / b,
                   xtol=1e-300, rtol=1e-15)
 
 
-def coexistence(T, a=A, b=B, k=K):
+def coexistence(T, a=A, b=B, k=K, theta=0.0):
     """Coexisting vapour and liquid at T < T_c by Maxwell's rule: equal pressure and equal
     chemical potential (equivalently, equal areas of the p(1/rho) loop above and below p_sat).
 
     Solved as one equation in ln p between the spinodal pressures, each branch density solved
     separately, so that it works from very low T (vapour densities ~1e-30 at T = 0.05) up to
     1 - T/T_c ~ 1e-6.  Returns Coexistence(rho_gas, rho_liquid, p_sat)."""
-    rho_1, rho_2 = spinodal(T, a, b, k)
-    p_hi = float(pressure(rho_1, T, a, b, k))
-    p_lo = float(pressure(rho_2, T, a, b, k))
+    rho_1, rho_2 = spinodal(T, a, b, k, theta)
+    p_hi = float(pressure(rho_1, T, a, b, k, theta))
+    p_lo = float(pressure(rho_2, T, a, b, k, theta))
     ln_lo = math.log(p_lo) if p_lo > 0.0 else -700.0
 
+    def branches(p):
+        return (_liquid_density(p, T, rho_2, a, b, k, theta),
+                _gas_density(p, T, rho_1, a, b, k, theta))
+
     def dg(ln_p):  # g_liquid - g_gas: > 0 below p_sat, < 0 above
-        p = math.exp(ln_p)
-        return float(chemical_potential(_liquid_density(p, T, rho_2, a, b, k), T, a, b, k)
-                     - chemical_potential(_gas_density(p, T, rho_1, a, b, k), T, a, b, k))
-    ln_p = brentq(dg, ln_lo, math.log(p_hi), xtol=1e-14, rtol=1e-15)
-    p = math.exp(ln_p)
-    return Coexistence(_gas_density(p, T, rho_1, a, b, k), _liquid_density(p, T, rho_2, a, b, k), p)
+        rl, rg = branches(math.exp(ln_p))
+        return float(chemical_potential(rl, T, a, b, k, theta)
+                     - chemical_potential(rg, T, a, b, k, theta))
+    p = math.exp(brentq(dg, ln_lo, math.log(p_hi), xtol=1e-14, rtol=1e-15))
+    rl, rg = branches(p)
+    return Coexistence(rg, rl, p)
 
 
 def coexistence_curve(Ts, a=A, b=B, k=K):
@@ -177,7 +197,7 @@ def gamma_tau(tau, R, rho, dim=2):
 def liquid_density(p, T, a=A, b=B, k=K):
     """The liquid-branch density at pressure p and temperature T < T_c (e.g. the Laplace-
     compressed liquid inside a drop, p = p_sat + (d - 1) gamma / R)."""
-    return _liquid_density(p, T, spinodal(T, a, b, k)[1], a, b, k)
+    return _liquid_density(p, T, spinodal(T, a, b, k)[1], a, b, k, 0.0)
 
 
 def equimolar_radius(r, rho, rho_liquid=None, rho_gas=None, dim=2):

@@ -49,49 +49,75 @@ def test_critical_point_from_eos_derivatives(a, b, k):
     assert np.any(np.diff(vdw.pressure(rho, 0.999 * cp.T, a, b, k)) < 0)
 
 
+@pytest.mark.parametrize("theta", [0.03, 0.2])
+def test_critical_point_with_kinetic_pressure(theta):
+    """With the particles' kinetic pressure theta rho the closed form rho_c = 1/(3b) +
+    theta/(3a), k T_c = a (1 - b rho_c)^3 / b is where the isotherm is flat and inflected."""
+    cp = vdw.critical_point_closed_form(theta=theta)
+    p = lambda rho: vdw.pressure(rho, cp.T, theta=theta)  # noqa: E731
+    scale = cp.p / cp.rho
+    assert abs(fd1(p, cp.rho, 1e-4 * cp.rho)) < 1e-7 * scale
+    assert abs(fd2(p, cp.rho, 1e-3 * cp.rho)) < 1e-5 * scale / cp.rho
+    assert cp.T < TC and cp.rho > RHOC
+    rho = np.linspace(0.01, 0.99, 2000) / 0.5
+    assert np.all(np.diff(vdw.pressure(rho, 1.001 * cp.T, theta=theta)) > 0)
+    assert np.any(np.diff(vdw.pressure(rho, 0.999 * cp.T, theta=theta)) < 0)
+
+
 def test_paper_critical_point():
     np.testing.assert_allclose(vdw.critical_point(), (TC, RHOC, PC), rtol=1e-12)
     assert round(vdw.critical_point().T, 2) == 1.19  # Fig. 1 caption
 
 
+@pytest.mark.parametrize("theta", [0.0, 0.056])     # 0.056: the particles' kinetic pressure
 @pytest.mark.parametrize("rho,T", [(1e-3, 0.5), (0.3, 0.9), (1.2, 0.54), (1.8, 1.3)])
-def test_free_energy_is_consistent_with_eqs_12_13(rho, T):
-    f = lambda r, t: float(vdw.helmholtz(r, t))  # noqa: E731
+def test_free_energy_is_consistent_with_eqs_12_13(rho, T, theta):
+    f = lambda r, t: float(vdw.helmholtz(r, t, theta=theta))  # noqa: E731
+    P = lambda r: float(vdw.pressure(r, T, theta=theta))      # noqa: E731
     # p = rho^2 df/drho (Eq. 12), u = f - T df/dT (Eq. 13), g = f + p/rho, dg/drho = (dp/drho)/rho
     p = rho ** 2 * fd1(lambda r: f(r, T), rho, 1e-6 * rho)
-    assert p == pytest.approx(float(vdw.pressure(rho, T)), rel=1e-7, abs=1e-10)
+    assert p == pytest.approx(P(rho), rel=1e-7, abs=1e-10)
     u = f(rho, T) - T * fd1(lambda t: f(rho, t), T, 1e-6)
-    assert u == pytest.approx(float(vdw.internal_energy(rho, T)), rel=1e-7, abs=1e-10)
-    g = lambda r: float(vdw.chemical_potential(r, T))  # noqa: E731
-    assert g(rho) == pytest.approx(f(rho, T) + float(vdw.pressure(rho, T)) / rho, rel=1e-13)
-    assert fd1(g, rho, 1e-6 * rho) == pytest.approx(float(vdw.dp_drho(rho, T)) / rho, rel=1e-6)
+    # theta (ln rho - 1) is an entropy at the motion's own temperature theta, not at T
+    u_theta = theta * (math.log(rho) - 1.0)
+    assert u == pytest.approx(float(vdw.internal_energy(rho, T)) + u_theta, rel=1e-7, abs=1e-10)
+    g = lambda r: float(vdw.chemical_potential(r, T, theta=theta))  # noqa: E731
+    assert g(rho) == pytest.approx(f(rho, T) + P(rho) / rho, rel=1e-13)
+    assert fd1(g, rho, 1e-6 * rho) == pytest.approx(float(vdw.dp_drho(rho, T, theta=theta)) / rho, rel=1e-6)
+    assert fd1(P, rho, 1e-6 * rho) == pytest.approx(float(vdw.dp_drho(rho, T, theta=theta)), rel=1e-6)
 
 
+@pytest.mark.parametrize("theta", [0.0, 0.056])
 @pytest.mark.parametrize("T", [0.2, 0.3, 0.54, 0.6, 0.8, 0.91, 1.0, 1.15])
-def test_maxwell_equal_pressure_and_chemical_potential(T):
-    rho_g, rho_l, p_sat = vdw.coexistence(T)
-    rho_1, rho_2 = vdw.spinodal(T)
-    assert 0 < rho_g < rho_1 < RHOC < rho_2 < rho_l < 2.0
-    assert vdw.pressure(rho_g, T) == pytest.approx(p_sat, rel=1e-10)
-    assert vdw.pressure(rho_l, T) == pytest.approx(p_sat, rel=1e-7, abs=1e-13)
-    assert vdw.chemical_potential(rho_l, T) == pytest.approx(vdw.chemical_potential(rho_g, T), abs=1e-12)
+def test_maxwell_equal_pressure_and_chemical_potential(T, theta):
+    rho_g, rho_l, p_sat = vdw.coexistence(T, theta=theta)
+    rho_1, rho_2 = vdw.spinodal(T, theta=theta)
+    rho_c = vdw.critical_point_closed_form(theta=theta).rho
+    P = lambda x: vdw.pressure(x, T, theta=theta)                 # noqa: E731
+    g = lambda x: vdw.chemical_potential(x, T, theta=theta)       # noqa: E731
+    assert 0 < rho_g < rho_1 < rho_c < rho_2 < rho_l < 2.0
+    assert P(rho_g) == pytest.approx(p_sat, rel=1e-10)
+    assert P(rho_l) == pytest.approx(p_sat, rel=1e-7, abs=1e-13)
+    assert g(rho_l) == pytest.approx(g(rho_g), abs=1e-12)
     # the spinodals are where the isotherm is flat (finite differences of p only)
     for r in (rho_1, rho_2):
-        assert abs(fd1(lambda x: vdw.pressure(x, T), r, 1e-6)) < 1e-8
+        assert abs(fd1(P, r, 1e-6)) < 1e-8
 
 
+@pytest.mark.parametrize("theta", [0.0, 0.056])
 @pytest.mark.parametrize("T", [0.3, 0.54, 0.8, 1.1])
-def test_maxwell_equal_areas_by_direct_integration(T):
+def test_maxwell_equal_areas_by_direct_integration(T, theta):
     """int_{v_l}^{v_g} (p(v) - p_sat) dv = 0 in the p-v plane (v = 1/rho), integrated in ln v
     with the loop's extrema as break points; a 1 % wrong p_sat leaves a clear net area."""
-    rho_g, rho_l, p_sat = vdw.coexistence(T)
-    rho_1, rho_2 = vdw.spinodal(T)
-    rho_mid = brentq(lambda r: vdw.pressure(r, T) - p_sat, rho_1, rho_2)  # the loop's middle crossing
+    rho_g, rho_l, p_sat = vdw.coexistence(T, theta=theta)
+    rho_1, rho_2 = vdw.spinodal(T, theta=theta)
+    P = lambda r: vdw.pressure(r, T, theta=theta)                 # noqa: E731
+    rho_mid = brentq(lambda r: P(r) - p_sat, rho_1, rho_2)  # the loop's middle crossing
     breaks = sorted(math.log(1 / r) for r in (rho_1, rho_mid, rho_2))
 
     def area(p0, absolute=False, epsabs=0.0):
         def f(s):
-            d = (vdw.pressure(math.exp(-s), T) - p0) * math.exp(s)
+            d = (P(math.exp(-s)) - p0) * math.exp(s)
             return abs(d) if absolute else d
         return quad(f, math.log(1 / rho_l), math.log(1 / rho_g), points=breaks, limit=200,
                     epsabs=epsabs, epsrel=1e-10)[0]
@@ -704,6 +730,15 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
     assert mech[0][1] == pytest.approx(gamma_mech, rel=1e-9)
     assert mech[0][2] == pytest.approx(gamma_mech, rel=0.01)
     assert summary["3d_oscillation_T0.6_noise3.0"]["tau_rayleigh_mech"] == pytest.approx(tau, rel=1e-9)
+    # both against the mean field at the drop's T (v_Tc = 0.62); the thermal one also with the
+    # particles' kinetic pressure rho T_kin/m (T_kin = 0.6, the script's m = 12)
+    from spam_analysis import theory
+    plain = [r for r in report_rows if "mean-field planar γ at the drop's T = 0.620" in r[0]]
+    kinetic = [r for r in report_rows if "kinetic pressure ρ T_kin/m" in r[0]]
+    assert len(plain) == 2 and len(kinetic) == 1 and "T_kin = 0.60" in kinetic[0][0]
+    assert plain[0][1] == pytest.approx(theory.surface_tension(0.62, dim=3), rel=1e-12)
+    assert kinetic[0][1] == pytest.approx(theory.surface_tension(0.62, dim=3, theta=0.05), rel=1e-12)
+    assert kinetic[0][1] < plain[0][1]
 
 
 def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):

@@ -83,26 +83,33 @@ def test_kernel_transform_and_second_moment(dim):
 
 # --- bulk ----------------------------------------------------------------------------------
 
+@pytest.mark.parametrize("theta", [0.0, 0.056])   # 0.056: the particles' kinetic pressure
 @pytest.mark.parametrize("T", [0.5, 0.9, 1.1])
-def test_uniform_limit_is_the_vdw_fluid(T):
-    """rho^2 psi' = p_h, and the functional's uniform p and mu are the vdW ones (Eq. 12)."""
+def test_uniform_limit_is_the_vdw_fluid(T, theta):
+    """rho^2 psi' = p_h (+ theta rho), rho^2 psi'' = dp_h/drho - 2 p_h/rho, and the
+    functional's uniform p and mu are the vdW ones (Eq. 12)."""
     rho = np.linspace(0.01, 1.9, 40)
-    np.testing.assert_allclose(rho * rho * theory._dpsi(rho, T, 0.5, 1.0),
-                               rho * T / (1 - 0.5 * rho), rtol=1e-13)
-    np.testing.assert_allclose(theory.bulk_pressure(rho, T), vdw.pressure(rho, T), rtol=1e-12)
-    np.testing.assert_allclose(theory.bulk_chemical_potential(rho, T),
-                               vdw.chemical_potential(rho, T), rtol=1e-12, atol=1e-13)
+    p_h = rho * T / (1 - 0.5 * rho) + theta * rho
+    np.testing.assert_allclose(rho * rho * theory._dpsi(rho, T, 0.5, 1.0, theta), p_h, rtol=1e-13)
+    dp_h = T / (1 - 0.5 * rho) ** 2 + theta
+    np.testing.assert_allclose(rho * rho * theory._d2psi(rho, T, 0.5, 1.0, theta),
+                               dp_h - 2 * p_h / rho, rtol=1e-12, atol=1e-13)
+    np.testing.assert_allclose(theory.bulk_pressure(rho, T, theta=theta),
+                               vdw.pressure(rho, T, theta=theta), rtol=1e-12)
+    np.testing.assert_allclose(theory.bulk_chemical_potential(rho, T, theta=theta),
+                               vdw.chemical_potential(rho, T, theta=theta), rtol=1e-12, atol=1e-13)
 
 
-@pytest.mark.parametrize("dim,T", [(2, 0.8), (3, 0.7)])
-def test_bulk_ends_of_the_profile_are_maxwell_coexistence(dim, T):
+@pytest.mark.parametrize("dim,T,theta", [(2, 0.8, 0.0), (3, 0.7, 0.0), (3, 0.8, 0.056)])
+def test_bulk_ends_of_the_profile_are_maxwell_coexistence(dim, T, theta):
     """The reflecting box fixes only the mass: the bulk densities and mu come out of the
-    Euler-Lagrange equation, and must be vdw.coexistence's."""
-    p = theory.planar_interface(T, dim=dim)
-    co = vdw.coexistence(T)
+    Euler-Lagrange equation, and must be vdw.coexistence's (with the particles' kinetic
+    pressure theta rho, too)."""
+    p = theory.planar_interface(T, dim=dim, theta=theta)
+    co = vdw.coexistence(T, theta=theta)
     assert abs(p.rho_l - co.rho_liquid) < 1e-7
     assert abs(p.rho_g - co.rho_gas) < 1e-7
-    assert abs(p.mu - float(vdw.chemical_potential(co.rho_liquid, T))) < 1e-7
+    assert abs(p.mu - float(vdw.chemical_potential(co.rho_liquid, T, theta=theta))) < 1e-7
     outer = np.abs(p.y) > 0.6 * p.L                    # both bulk regions are flat
     step = np.where(p.y < 0, co.rho_liquid, co.rho_gas)
     assert np.max(np.abs(p.rhobar - step)[outer]) < 1e-6
