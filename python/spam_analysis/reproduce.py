@@ -15,9 +15,9 @@ DIR/fig1.png ... DIR/fig11.png; and writes DIR/report.md (the table "paper vs th
 runs and their timings) and DIR/results.json (every number of the table, for tests).
 
 Interrupted (Ctrl-C, a killed job, a power cut), the same command goes on: finished runs whose
-script, variables, rank count and binary are unchanged are reused, unfinished ones resume from
-their last checkpoint (spam_analysis.lmprun: at the end of each run command of a script and
-every --checkpoint-steps steps of a longer run).  The job list is written to DIR/jobs.json,
+script, variables, rank count and binary are unchanged are reused (a FAILED one is retried),
+unfinished ones resume from their last checkpoint (spam_analysis.lmprun: at the end of each
+run command of a script and every --checkpoint-steps steps of a longer run).  The job list is written to DIR/jobs.json,
 which the local runner and workflow/Snakefile (clusters) both read.
 
 quick: the paper's set-ups with a quarter of the particles (mass rescaled so that the drops

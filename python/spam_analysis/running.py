@@ -4,9 +4,12 @@ A job runs through spam_analysis.lmprun (checkpoints, resume) under mpirun with 
 ranks.  A job's folder holds job.json, the fingerprint of what its result depends on (the
 script, its variables, the rank count, the checkpoint interval, the LAMMPS binary and
 library, lmprun itself), written when the job starts.  When a job is asked for again:
-- finished (LAMMPS printed its total wall time or an ERROR) with the same fingerprint: reused;
+- finished (LAMMPS printed its total wall time or an ERROR) with the same fingerprint: reused,
+  unless it FAILED (an ERROR the job does not expect): then it is retried like an unfinished
+  run, and a failed run without a checkpoint is kept as <tag>.stale-<time>;
 - finished with another fingerprint: kept, renamed <tag>.stale-<time>, and run anew;
-- unfinished with the same fingerprint and a checkpoint: resumed from the checkpoint;
+- unfinished with the same fingerprint and a checkpoint: resumed from the checkpoint (its
+  screen.txt gains an ATTEMPT line; the run is judged by the output after the last one);
 - otherwise (unfinished): deleted and run anew.
 While jobs run, a progress line shows each one's percentage and ETA from the steps in its log.
 """
@@ -25,6 +28,7 @@ from . import lammpsrun
 from .lmprun import CHECKPOINT, remove_checkpoints
 
 LMPRUN = Path(__file__).with_name("lmprun.py")
+ATTEMPT = "--- spam_analysis.running: new attempt, from the checkpoint at step"
 
 
 @dataclass
@@ -80,8 +84,11 @@ def fingerprint_id(job, nprocs, checkpoint_steps):
 
 
 def screen_text(rundir):
+    """The screen output of the run's last attempt (a resumed run appends to screen.txt)."""
     screen = Path(rundir) / "screen.txt"
-    return screen.read_text(errors="replace") if screen.exists() else ""
+    text = screen.read_text(errors="replace") if screen.exists() else ""
+    at = text.rfind(ATTEMPT)
+    return text if at < 0 else text[text.find("\n", at) + 1:]
 
 
 def finished(rundir):
@@ -112,6 +119,9 @@ class Running:
         self.job, self.dir, self.resumed_from = job, rundir, resumed_from
         (rundir / "command").write_text(" ".join(map(str, cmd)) + "\n")
         with open(rundir / "screen.txt", "a") as screen:
+            if resumed_from is not None:
+                screen.write(f"{ATTEMPT} {resumed_from}, {time.strftime('%Y-%m-%d %H:%M:%S')}\n")
+                screen.flush()
             self.proc = subprocess.Popen(cmd, cwd=rundir, stdout=screen, stderr=subprocess.STDOUT,
                                          env=lammpsrun.lmprun_env())
         self.t0 = time.time()
@@ -148,8 +158,10 @@ def start(job, rundir, nprocs, checkpoint_steps):
     stamp = rundir / "job.json"
     same = stamp.exists() and json.loads(stamp.read_text()) == fp
     if finished(rundir) and same:
-        remove_checkpoints(rundir)
-        return result_of(job, rundir, 0.0, reused=True)
+        reused = result_of(job, rundir, 0.0, reused=True)
+        if reused.status != "FAILED":
+            remove_checkpoints(rundir)
+            return reused
     checkpoint = rundir / CHECKPOINT
     if same and checkpoint.exists():
         return Running(job, rundir, job_command(job, nprocs, checkpoint_steps),

@@ -104,6 +104,43 @@ def test_a_checkpoint_of_another_fingerprint_is_not_resumed(driver):
     assert res.resumed_from is None and calls() == 2 and not (folder / "checkpoint.json").exists()
 
 
+def test_a_failed_run_is_retried_from_its_checkpoint(driver):
+    """An ERROR the job does not expect (here after a checkpoint) is not a result to reuse: the
+    next call resumes from the checkpoint, and the run is judged by that attempt's output alone;
+    the failed attempt's stays above it in screen.txt."""
+    from spam_analysis.running import ATTEMPT
+    run, calls = driver[:2]
+    folder = killed_after_a_checkpoint(driver)
+    (folder / "screen.txt").write_text("Step Temp\n 100 0.6\nERROR: Lost atoms (src/verlet.cpp:1)\n")
+    res = run()
+    assert res.resumed_from == 400 and not res.reused and res.ok and calls() == 2
+    screen = (folder / "screen.txt").read_text()
+    assert screen.index("ERROR: Lost atoms") < screen.index(ATTEMPT) < screen.index("Total wall time")
+    assert run().reused and calls() == 2
+
+
+def test_a_failed_run_without_a_checkpoint_is_rerun_and_kept(driver):
+    run, calls, runs, _, _ = driver
+    run()
+    (runs / "drops_test" / "screen.txt").write_text("ERROR: Lost atoms (src/verlet.cpp:1)\n")
+    res = run()
+    assert not res.reused and res.resumed_from is None and res.ok and calls() == 2
+    stale = [p for p in runs.iterdir() if p.name.startswith("drops_test.stale-")]
+    assert len(stale) == 1 and "Lost atoms" in (stale[0] / "screen.txt").read_text()
+
+
+def test_a_run_that_missed_its_expected_error_is_reused(driver):
+    """A job that should stop with an ERROR but ran to its end is a result ("error expected,
+    none"), not a failure to retry."""
+    import dataclasses
+    from spam_analysis import reproduce
+    _, calls, runs, _, _ = driver
+    job = dataclasses.replace(reproduce.Job("bad_input", "drops", {"T": "0.6"}), expect_error=True)
+    first = reproduce.run_job(job, runs / job.tag, log=lambda *_: None)
+    assert first.status == "error expected, none" and calls() == 1
+    assert reproduce.run_job(job, runs / job.tag, log=lambda *_: None).reused and calls() == 1
+
+
 def test_jobs_run_at_the_same_time(driver, monkeypatch):
     from spam_analysis import reproduce
     _, _, runs, _, calls = driver
