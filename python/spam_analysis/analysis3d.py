@@ -8,12 +8,17 @@ What each run is compared with:
 - oscillation: the l = 2 period against Rayleigh's omega^2 = 8 gamma / (rho R^3) with the
   run's Laplace gamma, and gamma_tau (the period inverted) against it
 - rotation: L_z(t) fitted by L0 exp(-t/tau); c = tau h^2 for three h; tau eta for two eta
+- the thermal slab (examples/slab, 3d, with the thermal drop's noise): its mechanical gamma
+  (the global tensor's and gamma_excess) against the mean field at its T, with and without the
+  particles' kinetic pressure; its bulk densities and P_N against that coexistence
 """
 import numpy as np
 
 from . import vdw
 from .fits import fit_exponential, fit_inverse_square, fit_period_xy
 from .lammpsio import read_ave_time_scalar, read_log
+from .slab import block_average, bulk_densities, gamma_excess, read_gamma
+from .slab import read_run as read_slab
 
 QUICK = {"T": (0.6,), "h": (7.5,), "eta": ()}
 FULL = {"T": (0.6, 0.8), "h": (6.0, 7.5, 10.0), "eta": (2.5, 10.0)}
@@ -41,6 +46,15 @@ THERMAL_KT = 3.0
 VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, kTnoise=THERMAL_KT / 4.0,
                   gdpd=0.5 / 16.0, nprep=1000, nrelax=2000, nave=1000, nosc=4000)
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
+# the planar slab of the T = 0.8 thermal drop's particles (m = 3, the same noise, friction and
+# inviscid stage 2): is the noisy model's planar gamma the mean field's (with its kinetic
+# pressure)?  Liquid and vapour are seeded at the coexistence with the drop's measured
+# theta = T_kin/m = 0.056; 2.5 H along the interface, the bulk liquid 20 wide
+THERMAL_SLAB_THETA = 0.056
+THERMAL_SLAB = dict(dim=3, m=3.0, dt=0.075, Lx=25, Lnormal=110, width=50,
+                    kTnoise=VAPOUR_OSC["kTnoise"], gdpd=VAPOUR_OSC["gdpd"],
+                    nprep=1000, nrun=3000, nblock=500, nprofile=1000)
+SLAB_MARGIN = 15.0    # the bulk bins' distance from the dividing surfaces (as the 2d slab's)
 
 
 # the rotation of a drop twice as large: N = 8000, R = 24.8 (R/h = 4.1, 3.3, 2.5 at h = 6, 7.5, 10),
@@ -83,6 +97,9 @@ def jobs(mode, add):
             add(f"3d_oscillation_T0.8_m3_vapour_thermal_s{s:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with thermal motion",
                 T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_OSC)
+        coex = vdw.coexistence(0.8, theta=THERMAL_SLAB_THETA)
+        add("3d_slab_T0.8_m3_thermal", "slab", "3d planar slab at T = 0.8, m = 3, with thermal motion",
+            T=0.8, rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas), **THERMAL_SLAB)
         for m, v in FINE_OSC.items():
             add(f"3d_oscillation_T0.6_m{m:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.6, m = {m:g}", T=0.6, **v)
@@ -200,6 +217,33 @@ def late_period(t, x, z, start=LATE_START):
     return {"tau_late": float(fit.tau), "tau_late_err": float(fit.tau_err)}
 
 
+def analyse_slab(res):
+    """The 3d thermal slab (examples/slab/in.slab -var dim 3 -var kTnoise ...): the second half
+    of stage 2 (block means of slab.gamma; the profile blocks in it for gamma_excess)."""
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
+         "status": res.status}
+    if not res.ok:
+        return d
+    run = read_slab(res.dir, dim=3, dt=float(res.job.var("dt")))
+    late = run.t > 0.5 * run.t[-1]
+    d["T"] = float(run.T_blocks[late].mean())
+    d["T_kin"] = float(read_gamma(res.dir / "slab.gamma")["c_thermo_temp"][late].mean())
+    d["gamma_raw"] = float(block_average(run.gamma_blocks[late]).mean)
+    d["gamma_raw_err"] = float(block_average(run.gamma_blocks[late]).stderr)
+    d["p_normal"] = float(run.pn_blocks[late].mean())
+    blocks = np.flatnonzero(run.profile_steps > 0.5 * run.profile_steps[-1])
+    dbin = run.n[1] - run.n[0]
+    rho = run.rho[blocks].mean(axis=0)
+    bulk = bulk_densities(run.n, rho, SLAB_MARGIN)
+    d["rho_l"], d["rho_g"] = float(bulk.rho_liquid), float(bulk.rho_vapour)
+    d["gamma_excess"] = float(np.mean([gamma_excess(run.n, run.P_N[b], run.P_T[b], dbin, bulk) for b in blocks]))
+    d.update(mean_field(d["T"], d["m"], d["T_kin"]))
+    if "theta" in d:
+        coex = vdw.coexistence(d["T"], theta=d["theta"])
+        d["rho_l_coex"], d["rho_g_coex"], d["p_sat"] = coex.rho_liquid, coex.rho_gas, coex.p_sat
+    return d
+
+
 def analyse_rotation(res):
     d = {"tag": res.job.tag, "n": int(res.job.var("n")), "h": float(res.job.var("h")),
          "eta": float(res.job.var("eta")), "status": res.status}
@@ -219,10 +263,12 @@ def analyse(by_tag):
     drops = [analyse_drop(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_drop")]
     oscs = [analyse_oscillation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_oscillation")]
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
+    slabs = [analyse_slab(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_slab")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
             "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
-            "exp_residual", "rate_drift", "c", "tau_eta", "status")
-    S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots}
+            "exp_residual", "rate_drift", "c", "tau_eta", "gamma_raw", "gamma_raw_err", "gamma_excess",
+            "p_normal", "rho_l_coex", "rho_g_coex", "p_sat", "status")
+    S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots + slabs}
     rows = []
     for d in drops:
         if "rho_l" not in d:
@@ -260,6 +306,23 @@ def analyse(by_tag):
         if "tau_late" in d:
             rows.append((f"3d: l = 2 period of the late swings at T = {T:g}{m} (Rayleigh, as above)",
                          d["tau_rayleigh"], d["tau_late"], "3d"))
+    for d in slabs:
+        if "gamma_raw" not in d:
+            continue
+        T = f"T = {d['T_set']:g}, m = {d['m']:g}, thermal motion T_kin = {d['T_kin']:.2f}"
+        at = f"at the slab's T = {d['T']:.3f}"
+        for what, key in (("(L_z/2)(P_zz − P_T)", "gamma_raw"), ("γ_excess", "gamma_excess")):
+            if "gamma_theory" in d:
+                rows.append((f"3d slab: {what} at {T} (mean-field planar γ {at})", d["gamma_theory"], d[key], "3d"))
+            if "gamma_theory_kinetic" in d:
+                rows.append((f"3d slab: {what} at {T} (as above, with the kinetic pressure ρ T_kin/m)",
+                             d["gamma_theory_kinetic"], d[key], "3d"))
+        if "rho_l_coex" in d:
+            rows.append((f"3d slab: ρ_l at {T} (coexistence with the kinetic pressure {at})",
+                         d["rho_l_coex"], d["rho_l"], "3d"))
+            rows.append((f"3d slab: ρ_g at {T} (as above)", d["rho_g_coex"], d["rho_g"], "3d"))
+            rows.append((f"3d slab: P_N at {T} (p_sat with the kinetic pressure {at})", d["p_sat"],
+                         d["p_normal"], "3d"))
     for n in sorted({d["n"] for d in rots if "tau" in d}):
         size = [d for d in rots if "tau" in d and d["n"] == n]
         base = sorted((d for d in size if d["eta"] == 5.0), key=lambda d: d["h"])

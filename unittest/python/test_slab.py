@@ -179,3 +179,38 @@ def test_gamma_excess_removes_bulk_anisotropies(shift):
     assert slab.gamma_excess(n, pn, pt, 2.0, b) == pytest.approx(1.3, rel=1e-8)
     assert slab.gamma_from_profile(pn, pt, 2.0) == \
         pytest.approx(1.3 + 0.5 * (48 * 0.005 - 92 * 0.002), rel=1e-12)
+
+
+# ------------------------------------------------------------------ the 3d slab with thermal motion
+
+THERMAL = dict(dim=3, m=12, Lx=20, Lnormal=110, width=50, kTnoise=3.0, gdpd=0.5, T=0.8,
+               nprep=40, nrun=80, nblock=20, nprofile=40, nevery=10)
+
+
+def test_3d_thermal_slab_is_inviscid_and_compared_with_the_kinetic_mean_field(tmp_path):
+    """in.slab -var dim 3 -var kTnoise (as the T = 0.8 thermal drop, doc/reproduce.md): stage 2
+    runs without viscosity and keeps the strong thermostat, slab.gamma carries the particles'
+    kinetic temperature, and analysis3d compares the slab's gamma (its second half) with the
+    mean field at the slab's T with theta = T_kin / m.  (A run this short says nothing of the
+    value of gamma: the slab has not formed its interfaces.)"""
+    from spam_analysis import analysis3d, theory
+    from spam_analysis.jobs import Job
+    from spam_analysis.running import Result
+    args = [a for k, v in THERMAL.items() for a in ("-var", k, str(v))]
+    run_lmp(f"include {IN_SLAB}\n", tmp_path, args=args)
+    log = (tmp_path / "log.lammps").read_text()
+    assert "spam/vdw eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.0" in log
+    assert f"spam/rk4 thermostat {THERMAL['T']} 5.0" in log
+    g = slab.read_gamma(tmp_path / "slab.gamma")
+    T_kin = g["c_thermo_temp"][g["TimeStep"] > 40].mean()
+    assert T_kin > 0.1        # the noise moves the particles (a slab at rest has ~1e-3)
+    job = Job("3d_slab_T0.8_m12_thermal", "slab", {k: str(v) for k, v in THERMAL.items()})
+    summary, rows = analysis3d.analyse({job.tag: Result(job, tmp_path, 0, 0.0)})
+    d = summary[job.tag]
+    assert d["T_kin"] == pytest.approx(T_kin, rel=1e-12) and d["theta"] == pytest.approx(T_kin / 12, rel=1e-12)
+    assert d["gamma_raw"] == pytest.approx(g["v_gamma"][g["TimeStep"] > 40].mean(), rel=1e-12)
+    kinetic = {r[0]: r for r in rows if "kinetic pressure ρ T_kin/m" in r[0]}
+    assert len(kinetic) == 2
+    for r in kinetic.values():
+        assert r[1] == pytest.approx(theory.surface_tension(d["T"], dim=3, theta=d["theta"]), rel=1e-12)
+    assert d["gamma_theory"] > d["gamma_theory_kinetic"]
