@@ -8,9 +8,9 @@ What each run is compared with:
 - oscillation: the l = 2 period against Rayleigh's omega^2 = 8 gamma / (rho R^3) with the
   run's Laplace gamma, and gamma_tau (the period inverted) against it
 - rotation: L_z(t) fitted by L0 exp(-t/tau); c = tau h^2 for three h; tau eta for two eta
-- the thermal slab (examples/slab, 3d, with the thermal drop's noise): its mechanical gamma
-  (the global tensor's and gamma_excess) against the mean field at its T, with and without the
-  particles' kinetic pressure; its bulk densities and P_N against that coexistence
+- the thermal slabs (examples/slab in 3d, with a thermal drop's particles): their mechanical
+  gamma (the global tensor's and gamma_excess) against the mean field at their T, with and
+  without the particles' kinetic pressure; their bulk densities and P_N against that coexistence
 """
 import numpy as np
 
@@ -46,14 +46,14 @@ THERMAL_KT = 3.0
 VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, kTnoise=THERMAL_KT / 4.0,
                   gdpd=0.5 / 16.0, nprep=1000, nrelax=2000, nave=1000, nosc=4000)
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
-# the planar slab of the T = 0.8 thermal drop's particles (m = 3, the same noise, friction and
-# inviscid stage 2): is the noisy model's planar gamma the mean field's (with its kinetic
-# pressure)?  Liquid and vapour are seeded at the coexistence with the drop's measured
-# theta = T_kin/m = 0.056; 2.5 H along the interface, the bulk liquid 20 wide
-THERMAL_SLAB_THETA = 0.056
-THERMAL_SLAB = dict(dim=3, m=3.0, dt=0.075, Lx=25, Lnormal=110, width=50,
-                    kTnoise=VAPOUR_OSC["kTnoise"], gdpd=VAPOUR_OSC["gdpd"],
-                    nprep=1000, nrun=3000, nblock=500, nprofile=1000)
+# planar slabs of the thermal drops' particles (the same mass, noise, friction and inviscid
+# stage 2): is the noisy model's planar gamma the mean field's, with its kinetic pressure?  Liquid
+# and vapour are seeded at the coexistence with the drops' measured theta = T_kin/m; the box
+# is 2-2.5 H along the interface, and the bulk liquid 20 wide
+THERMAL_SLABS = {0.6: (0.052, dict(m=12.0, Lx=20, kTnoise=THERMAL_KT, gdpd=0.5)),
+                 0.8: (0.056, dict(m=3.0, dt=0.075, Lx=25, kTnoise=VAPOUR_OSC["kTnoise"],
+                                   gdpd=VAPOUR_OSC["gdpd"]))}
+SLAB_STAGES = dict(dim=3, Lnormal=110, width=50, nprep=1000, nrun=3000, nblock=500, nprofile=1000)
 SLAB_MARGIN = 15.0    # the bulk bins' distance from the dividing surfaces (as the 2d slab's)
 
 
@@ -97,9 +97,11 @@ def jobs(mode, add):
             add(f"3d_oscillation_T0.8_m3_vapour_thermal_s{s:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with thermal motion",
                 T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_OSC)
-        coex = vdw.coexistence(0.8, theta=THERMAL_SLAB_THETA)
-        add("3d_slab_T0.8_m3_thermal", "slab", "3d planar slab at T = 0.8, m = 3, with thermal motion",
-            T=0.8, rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas), **THERMAL_SLAB)
+        for T, (theta, v) in THERMAL_SLABS.items():
+            coex = vdw.coexistence(T, theta=theta)
+            add(f"3d_slab_T{T:g}_m{v['m']:g}_thermal", "slab",
+                f"3d planar slab at T = {T:g}, m = {v['m']:g}, with thermal motion", T=T,
+                rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas), **SLAB_STAGES, **v)
         for m, v in FINE_OSC.items():
             add(f"3d_oscillation_T0.6_m{m:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.6, m = {m:g}", T=0.6, **v)
@@ -218,7 +220,7 @@ def late_period(t, x, z, start=LATE_START):
 
 
 def analyse_slab(res):
-    """The 3d thermal slab (examples/slab/in.slab -var dim 3 -var kTnoise ...): the second half
+    """A 3d thermal slab (examples/slab/in.slab -var dim 3 -var kTnoise ...): the second half
     of stage 2 (block means of slab.gamma; the profile blocks in it for gamma_excess)."""
     d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
          "status": res.status}
