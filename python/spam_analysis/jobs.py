@@ -53,7 +53,7 @@ class Job:
     def group(self):
         if self.tag.startswith("fig6_"):    # analysis_fig6: drops and oscillations of Fig. 6
             return "fig6"
-        if self.tag.startswith("3d_"):      # analysis3d (its thermal slab runs examples/slab)
+        if self.tag.startswith("3d_"):      # analysis3d (its thermal slabs run examples/slab)
             return "3d"
         return "3d" if self.example.endswith("3d") else self.example
 

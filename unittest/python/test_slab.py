@@ -203,7 +203,7 @@ def test_3d_thermal_slab_is_inviscid_and_compared_with_the_kinetic_mean_field(tm
     assert f"spam/rk4 thermostat {THERMAL['T']} 5.0" in log
     g = slab.read_gamma(tmp_path / "slab.gamma")
     T_kin = g["c_thermo_temp"][g["TimeStep"] > 40].mean()
-    assert T_kin > 0.1        # the noise moves the particles (a slab at rest has ~1e-3)
+    assert T_kin > 0.1        # the noise moves the particles (without it the flow of the start gives 0.03-0.04)
     job = Job("3d_slab_T0.8_m12_thermal", "slab", {k: str(v) for k, v in THERMAL.items()})
     summary, rows = analysis3d.analyse({job.tag: Result(job, tmp_path, 0, 0.0)})
     d = summary[job.tag]
