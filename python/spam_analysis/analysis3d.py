@@ -230,8 +230,8 @@ def analyse_slab(res):
     late = run.t > 0.5 * run.t[-1]
     d["T"] = float(run.T_blocks[late].mean())
     d["T_kin"] = float(read_gamma(res.dir / "slab.gamma")["c_thermo_temp"][late].mean())
-    d["gamma_raw"] = float(block_average(run.gamma_blocks[late]).mean)
-    d["gamma_raw_err"] = float(block_average(run.gamma_blocks[late]).stderr)
+    raw = block_average(run.gamma_blocks[late])
+    d["gamma_raw"], d["gamma_raw_err"] = float(raw.mean), float(raw.stderr)
     d["p_normal"] = float(run.pn_blocks[late].mean())
     blocks = np.flatnonzero(run.profile_steps > 0.5 * run.profile_steps[-1])
     dbin = run.n[1] - run.n[0]

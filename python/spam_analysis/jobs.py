@@ -53,9 +53,8 @@ class Job:
     def group(self):
         if self.tag.startswith("fig6_"):    # analysis_fig6: drops and oscillations of Fig. 6
             return "fig6"
-        if self.tag.startswith("3d_"):      # analysis3d (its thermal slabs run examples/slab)
-            return "3d"
-        return "3d" if self.example.endswith("3d") else self.example
+        # analysis3d's jobs: the 3d examples, and its thermal slabs (examples/slab, tags 3d_slab_*)
+        return "3d" if self.tag.startswith("3d_") or self.example.endswith("3d") else self.example
 
     def var(self, name):
         """The value of a script variable in this job: its -var setting or the script's default."""
