@@ -214,3 +214,10 @@ def test_3d_thermal_slab_is_inviscid_and_compared_with_the_kinetic_mean_field(tm
     for r in kinetic.values():
         assert r[1] == pytest.approx(theory.surface_tension(d["T"], dim=3, theta=d["theta"]), rel=1e-12)
     assert d["gamma_theory"] > d["gamma_theory_kinetic"]
+
+
+def test_slab_refuses_a_negative_noise_target(tmp_path):
+    proc = run_lmp(f"include {IN_SLAB}\n", tmp_path, args=["-var", "kTnoise", "-0.5", "-var", "nprep", "20", "-var", "nrun", "20"],
+                   check=False)    # (short stages: were the check gone, it would fail fast)
+    assert "in.slab: kTnoise = -0.5 is negative" in proc.stdout
+    assert "Step" not in proc.stdout
