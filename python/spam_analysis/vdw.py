@@ -119,7 +119,7 @@ def _gas_density(p, T, rho_1, a, b, k, theta):
     """The gas-branch (0 < rho <= rho_1) density at pressure p > 0, solved in ln(rho)."""
     if p >= pressure(rho_1, T, a, b, k, theta):
         return rho_1
-    # on this branch p < rho (1.6 k T + theta) (b rho_1 < b rho_c < 3/8 for theta < a/(8b)),
+    # on this branch p < rho (1.6 k T + theta) (b rho_1 < b rho_c < 3/8 for theta < a/(8b), checked by coexistence),
     # so rho = p/(3kT + 4 theta) has a pressure below p
     s = brentq(lambda s: math.log(pressure(math.exp(s), T, a, b, k, theta)) - math.log(p),
                math.log(p / (3.0 * k * T + 4.0 * theta)), math.log(rho_1), xtol=1e-15, rtol=1e-15)
@@ -144,6 +144,9 @@ def coexistence(T, a=A, b=B, k=K, theta=0.0):
     Solved as one equation in ln p between the spinodal pressures, each branch density solved
     separately, so that it works from very low T (vapour densities ~1e-30 at T = 0.05) up to
     1 - T/T_c ~ 1e-6.  Returns Coexistence(rho_gas, rho_liquid, p_sat)."""
+    if not 0.0 <= theta < a / (8.0 * b):
+        raise ValueError(f"coexistence: theta = {theta:g} outside [0, a/(8b) = {a / (8.0 * b):g}), "
+                         "where the vapour branch's bracket holds")
     rho_1, rho_2 = spinodal(T, a, b, k, theta)
     p_hi = float(pressure(rho_1, T, a, b, k, theta))
     p_lo = float(pressure(rho_2, T, a, b, k, theta))

@@ -160,6 +160,9 @@ def test_coexistence_curve_and_errors():
     for T in (TC, 1.3, 0.0):
         with pytest.raises(ValueError):
             vdw.coexistence(T)
+    for theta in (-0.01, vdw.A / (8.0 * vdw.B)):    # outside where its vapour bracket holds
+        with pytest.raises(ValueError, match="coexistence: theta"):
+            vdw.coexistence(0.8, theta=theta)
 
 
 def test_laplace_and_rayleigh():
