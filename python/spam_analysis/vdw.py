@@ -119,8 +119,8 @@ def _gas_density(p, T, rho_1, a, b, k, theta):
     """The gas-branch (0 < rho <= rho_1) density at pressure p > 0, solved in ln(rho)."""
     if p >= pressure(rho_1, T, a, b, k, theta):
         return rho_1
-    # on this branch p < rho (1.6 k T + theta) (b rho_1 < b rho_c < 3/8 for theta < a/(8b), checked by coexistence),
-    # so rho = p/(3kT + 4 theta) has a pressure below p
+    # on this branch p < rho (1.6 k T + theta) (b rho_1 < b rho_c < 3/8 for theta < a/(8b),
+    # which coexistence checks), so rho = p/(3kT + 4 theta) has a pressure below p
     s = brentq(lambda s: math.log(pressure(math.exp(s), T, a, b, k, theta)) - math.log(p),
                math.log(p / (3.0 * k * T + 4.0 * theta)), math.log(rho_1), xtol=1e-15, rtol=1e-15)
     return math.exp(s)
