@@ -17,7 +17,7 @@ import numpy as np
 from . import vdw
 from .fits import fit_exponential, fit_inverse_square, fit_period_xy
 from .lammpsio import read_ave_time_scalar, read_log
-from .slab import block_average, bulk_densities, gamma_excess, read_gamma
+from .slab import block_average, bulk_densities, gamma_excess
 from .slab import read_run as read_slab
 
 QUICK = {"T": (0.6,), "h": (7.5,), "eta": ()}
@@ -229,7 +229,7 @@ def analyse_slab(res):
     run = read_slab(res.dir, dim=3, dt=float(res.job.var("dt")))
     late = run.t > 0.5 * run.t[-1]
     d["T"] = float(run.T_blocks[late].mean())
-    d["T_kin"] = float(read_gamma(res.dir / "slab.gamma")["c_thermo_temp"][late].mean())
+    d["T_kin"] = float(run.T_kin_blocks[late].mean())
     raw = block_average(run.gamma_blocks[late])
     d["gamma_raw"], d["gamma_raw_err"] = float(raw.mean), float(raw.stderr)
     d["p_normal"] = float(run.pn_blocks[late].mean())

@@ -35,7 +35,8 @@ Bulk = namedtuple("Bulk", "rho_liquid rho_vapour liquid_mask vapour_mask edges")
 # ---------------------------------------------------------------- readers
 
 def read_gamma(source):
-    """slab.gamma as a dict column -> array (TimeStep, v_pnormal, v_ptangent, v_gamma, f_int[5])."""
+    """slab.gamma as a dict column -> array (TimeStep, v_pnormal, v_ptangent, v_gamma, f_int[5],
+    c_thermo_temp)."""
     return read_ave_time_scalar(source)
 
 
@@ -172,15 +173,16 @@ def bulk_densities(n, rho, margin):
 
 # ---------------------------------------------------------------- one run
 
-Slab = namedtuple("Slab", "t gamma_blocks pn_blocks pt_blocks T_blocks gamma_tensor "
+Slab = namedtuple("Slab", "t gamma_blocks pn_blocks pt_blocks T_blocks T_kin_blocks gamma_tensor "
                           "profile_steps n P_N P_T gamma_profile rho rho_i T_i count")
 
 
 def read_run(directory, dim=2, dt=0.1, log="log.lammps", gamma="slab.gamma",
              profile="slab.profile", stress="slab.stress"):
     """Everything of one in.slab run in `directory` as a Slab: the block series of slab.gamma
-    (t in time units from the start of stage 2), and per profile block the P_N, P_T profiles,
-    their gamma, and the density, rho_i and T_i profiles (arrays (nblocks, nbins))."""
+    (t in time units from the start of stage 2; T the mean T_i, T_kin the particles' kinetic
+    temperature), and per profile block the P_N, P_T profiles, their gamma, and the density,
+    rho_i and T_i profiles (arrays (nblocks, nbins))."""
     d = Path(directory)
     lo, hi = read_box(d / log)
     side = hi - lo
@@ -194,6 +196,7 @@ def read_run(directory, dim=2, dt=0.1, log="log.lammps", gamma="slab.gamma",
     psteps, pr, pcols = read_chunks(d / profile)
     col = lambda name: pr[..., pcols.index(name)]  # noqa: E731
     return Slab(g["TimeStep"] * dt, g["v_gamma"], g["v_pnormal"], g["v_ptangent"], g["f_int[5]"],
+                g["c_thermo_temp"],
                 gamma_from_tensor(g["v_pnormal"], g["v_ptangent"], side[dim - 1]),
                 psteps, n, pn, pt, gamma_from_profile(pn, pt, dbin),
                 col("density/mass"), col("c_spam[1]"), col("c_spam[2]"), col("Ncount"))
