@@ -299,6 +299,10 @@ def analyse(by_tag):
         if d["kTnoise"] > 0.0:    # the EOS route leaves out the kinetic pressure of the thermal motion
             rows.append((f"3d: γ_τ at T = {T:g}{m} (Laplace γ from the core's mechanical pressure)",
                          d["gamma_mech"], d["gamma_tau"], "3d"))
+            if "gamma_theory_kinetic" in d:
+                rows.append((f"3d: Laplace γ from the core's mechanical pressure at T = {T:g}{m} (mean-field "
+                             f"planar γ at the drop's T = {d['T']:.3f}, with ρ T_kin/m)",
+                             d["gamma_theory_kinetic"], d["gamma_mech"], "3d"))
         if "gamma_theory" in d:
             rows.append((f"3d: γ_τ at T = {T:g}{m} (mean-field planar γ at the drop's T = {d['T']:.3f})",
                          d["gamma_theory"], d["gamma_tau"], "3d"))

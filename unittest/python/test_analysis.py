@@ -728,7 +728,7 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
         tag = f"3d_oscillation_T0.6_noise{noise}"
         results[tag] = Result(Job(tag, "oscillation3d", {"T": "0.6", "s": "1.03", "kTnoise": noise}), folder, 0, 0.0)
     summary, report_rows = analysis3d.analyse(results)
-    mech = [r for r in report_rows if "mechanical pressure" in r[0]]
+    mech = [r for r in report_rows if r[0].startswith("3d: γ_τ") and "mechanical pressure" in r[0]]
     assert len(mech) == 1 and "thermal motion T_kin = 0.60" in mech[0][0]
     assert mech[0][1] == pytest.approx(gamma_mech, rel=1e-9)
     assert mech[0][2] == pytest.approx(gamma_mech, rel=0.01)
@@ -736,12 +736,16 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
     # both against the mean field at the drop's T (v_Tc = 0.62); the thermal one also with the
     # particles' kinetic pressure rho T_kin/m (T_kin = 0.6, the script's m = 12)
     from spam_analysis import theory
-    plain = [r for r in report_rows if "mean-field planar γ at the drop's T = 0.620" in r[0]]
+    plain = [r for r in report_rows if r[0].startswith("3d: γ_τ") and "mean-field planar γ at the drop's T = 0.620" in r[0]]
     kinetic = [r for r in report_rows if "kinetic pressure ρ T_kin/m" in r[0]]
     assert len(plain) == 2 and len(kinetic) == 1 and "T_kin = 0.60" in kinetic[0][0]
     assert plain[0][1] == pytest.approx(theory.surface_tension(0.62, dim=3), rel=1e-12)
     assert kinetic[0][1] == pytest.approx(theory.surface_tension(0.62, dim=3, theta=0.05), rel=1e-12)
     assert kinetic[0][1] < plain[0][1]
+    # the mechanical Laplace gamma, too, against the mean field with the kinetic pressure
+    laplace = [r for r in report_rows if r[0].startswith("3d: Laplace γ from the core's mechanical pressure")]
+    assert len(laplace) == 1 and "with ρ T_kin/m" in laplace[0][0]
+    assert laplace[0][1:3] == pytest.approx((kinetic[0][1], gamma_mech), rel=1e-12)
 
 
 def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):
