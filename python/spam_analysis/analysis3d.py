@@ -45,14 +45,19 @@ THERMAL_KT = 3.0
 # (with 0.5 the l = 2 mode of the m = 3 drop decayed within t = 61, a third of its period)
 VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, kTnoise=THERMAL_KT / 4.0,
                   gdpd=0.5 / 16.0, nprep=1000, nrelax=2000, nave=1000, nosc=4000)
+# the same drop with half that noise target (T_kin 0.08 against 0.17): the packing still flows,
+# and the kinetic pressure and the rest of what the noise does to gamma are halved
+# (doc/reproduce.md, "T = 0.8 with half the noise")
+HALF_NOISE_OSC = dict(VAPOUR_OSC, kTnoise=VAPOUR_OSC["kTnoise"] / 2.0)
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 # planar slabs of the thermal drops' particles (the same mass, noise, friction and inviscid
 # stage 2): is the noisy model's planar gamma the mean field's, with its kinetic pressure?  Liquid
 # and vapour are seeded at the coexistence with the drops' measured theta = T_kin/m; the box
-# is 2-2.5 H along the interface, and the bulk liquid 20 wide
-THERMAL_SLABS = {0.6: (0.052, dict(m=12.0, Lx=20, kTnoise=THERMAL_KT, gdpd=0.5)),
-                 0.8: (0.056, dict(m=3.0, dt=0.075, Lx=25, kTnoise=VAPOUR_OSC["kTnoise"],
-                                   gdpd=VAPOUR_OSC["gdpd"]))}
+# is 2-2.5 H along the interface, and the bulk liquid 20 wide.  {tag: (T, theta, variables)}
+_SLAB_T08 = dict(m=3.0, dt=0.075, Lx=25, kTnoise=VAPOUR_OSC["kTnoise"], gdpd=VAPOUR_OSC["gdpd"])
+THERMAL_SLABS = {"3d_slab_T0.6_m12_thermal": (0.6, 0.052, dict(m=12.0, Lx=20, kTnoise=THERMAL_KT, gdpd=0.5)),
+                 "3d_slab_T0.8_m3_thermal": (0.8, 0.056, _SLAB_T08),
+                 "3d_slab_T0.8_m3_thermal_half": (0.8, 0.028, dict(_SLAB_T08, kTnoise=HALF_NOISE_OSC["kTnoise"]))}
 SLAB_STAGES = dict(dim=3, Lnormal=110, width=50, nprep=1000, nrun=3000, nblock=500, nprofile=1000)
 SLAB_MARGIN = 15.0    # the bulk bins' distance from the dividing surfaces (as the 2d slab's)
 
@@ -97,11 +102,14 @@ def jobs(mode, add):
             add(f"3d_oscillation_T0.8_m3_vapour_thermal_s{s:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with thermal motion",
                 T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_OSC)
-        for T, (theta, v) in THERMAL_SLABS.items():
+        add("3d_oscillation_T0.8_m3_vapour_thermal_half_s1.1", "oscillation3d",
+            "3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = 1.1, with half the thermal motion",
+            T=0.8, s=1.1, rhog=vdw.coexistence(0.8).rho_gas, **HALF_NOISE_OSC)
+        for tag, (T, theta, v) in THERMAL_SLABS.items():
             coex = vdw.coexistence(T, theta=theta)
-            add(f"3d_slab_T{T:g}_m{v['m']:g}_thermal", "slab",
-                f"3d planar slab at T = {T:g}, m = {v['m']:g}, with thermal motion", T=T,
-                rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas), **SLAB_STAGES, **v)
+            add(tag, "slab", f"3d planar slab at T = {T:g}, m = {v['m']:g}, with thermal motion "
+                f"(noise target {v['kTnoise']:g})", T=T, rhol=repr(coex.rho_liquid),
+                rhog=repr(coex.rho_gas), **SLAB_STAGES, **v)
         for m, v in FINE_OSC.items():
             add(f"3d_oscillation_T0.6_m{m:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.6, m = {m:g}", T=0.6, **v)
