@@ -184,6 +184,8 @@ def analyse_oscillation(res):
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase))
     d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=3))
     d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3))
+    if float(res.job.var("rhog")) > 0.0:    # the drop moves its vapour, too (Lamb)
+        d["gamma_tau_vapour"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3, rho_outer=d["rho_g"]))
     if "gamma_mech" in d:
         d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=3))
     d.update(late_period(blk["Time"], blk["v_gxx"], blk["v_gzz"]))
@@ -275,7 +277,7 @@ def analyse(by_tag):
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     slabs = [analyse_slab(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_slab")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
-            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
+            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "gamma_tau_vapour", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "gamma_raw", "gamma_raw_err", "gamma_excess",
             "p_normal", "rho_l_coex", "rho_g_coex", "p_sat", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots + slabs}
@@ -317,6 +319,16 @@ def analyse(by_tag):
         if "gamma_theory_kinetic" in d:
             rows.append((f"3d: γ_τ at T = {T:g}{m} (as above, with the particles' kinetic pressure "
                          f"ρ T_kin/m)", d["gamma_theory_kinetic"], d["gamma_tau"], "3d"))
+        if "gamma_tau_vapour" in d:
+            laplace = "gamma_mech" if d["kTnoise"] > 0.0 else "gamma"
+            theory = "gamma_theory_kinetic" if "gamma_theory_kinetic" in d else "gamma_theory"
+            lamb = f"3d: γ_τ with the inertia of the vapour (Lamb, ρ_g = {d['rho_g']:.3f}) at T = {T:g}{m}"
+            rows.append((f"{lamb} (Laplace γ{' from the core' if laplace == 'gamma_mech' else ''})",
+                         d[laplace], d["gamma_tau_vapour"], "3d"))
+            if theory in d:
+                rows.append((f"{lamb} (mean-field planar γ at the drop's T = {d['T']:.3f}"
+                             f"{', with ρ T_kin/m' if theory == 'gamma_theory_kinetic' else ''})",
+                             d[theory], d["gamma_tau_vapour"], "3d"))
         if "tau_late" in d:
             rows.append((f"3d: l = 2 period of the late swings at T = {T:g}{m} (Rayleigh, as above)",
                          d["tau_rayleigh"], d["tau_late"], "3d"))

@@ -185,16 +185,26 @@ def rayleigh_factor(dim=2, l=2):
     return l * (l * l - 1) if dim == 2 else l * (l - 1) * (l + 2)
 
 
-def rayleigh_period(R, rho, gamma, dim=2):
+def inertial_density(rho, rho_outer=0.0, dim=2, l=2):
+    """The density that carries the inertia of the mode l of a drop of density rho in an
+    inviscid fluid of density rho_outer (Lamb, Hydrodynamics, Sec. 275, and its 2d analogue).
+    The potential flows r^l cos(l phi) inside and r^-l outside (2d), r^l Y_l and r^-(l+1) Y_l
+    (3d), have the kinetic energies rho/l, and rho_outer/l (2d) or rho_outer/(l+1) (3d), times
+    the same R^(d-1) (da/dt)^2 / 2 for a surface amplitude a; the surface energy does not
+    depend on rho_outer.  So rho + rho_outer in 2d, rho + l rho_outer/(l+1) in 3d."""
+    return rho + rho_outer * (1.0 if dim == 2 else l / (l + 1.0))
+
+
+def rayleigh_period(R, rho, gamma, dim=2, rho_outer=0.0):
     """Rayleigh's period of the l = 2 shape oscillation, tau = 2 pi sqrt(R^3 rho / (f gamma)),
-    f = 6 in 2d (Eq. 19), 8 in 3d."""
-    return 2.0 * np.pi * np.sqrt(R ** 3 * rho / (rayleigh_factor(dim) * gamma))
+    f = 6 in 2d (Eq. 19), 8 in 3d; in a vapour of density rho_outer, rho -> inertial_density."""
+    return 2.0 * np.pi * np.sqrt(R ** 3 * inertial_density(rho, rho_outer, dim) / (rayleigh_factor(dim) * gamma))
 
 
-def gamma_tau(tau, R, rho, dim=2):
+def gamma_tau(tau, R, rho, dim=2, rho_outer=0.0):
     """Surface tension from the l = 2 period, rayleigh_period inverted:
-    gamma = 4 pi^2 R^3 rho / (f tau^2)."""
-    return 4.0 * np.pi ** 2 * R ** 3 * rho / (rayleigh_factor(dim) * tau ** 2)
+    gamma = 4 pi^2 R^3 rho / (f tau^2) (rho -> inertial_density in a vapour of rho_outer)."""
+    return 4.0 * np.pi ** 2 * R ** 3 * inertial_density(rho, rho_outer, dim) / (rayleigh_factor(dim) * tau ** 2)
 
 
 def liquid_density(p, T, a=A, b=B, k=K):

@@ -627,6 +627,28 @@ def test_laplace_and_rayleigh_in_3d():
     assert vdw.rayleigh_factor(2) == 6 and vdw.rayleigh_factor(3) == 8
 
 
+@pytest.mark.parametrize("dim,l", [(2, 2), (3, 2), (3, 3)])
+def test_vapour_inertia_from_the_kinetic_energy_of_the_potential_flows(dim, l):
+    """A drop's mode l in a vapour (Lamb): the outer potential flow's kinetic energy against
+    the inner one's, for the same radial surface velocity (df/dr = 1 at r = R), by quadrature
+    of |grad phi|^2 = f'^2 + l(l + d - 2) f^2 / r^2 over r^(d-1) dr, is what inertial_density
+    adds per unit rho_outer; the period scales as its square root."""
+    from scipy.integrate import quad
+    R, n = 7.0, l + dim - 2                     # r^l inside, r^-n outside
+    inner = (lambda r: r ** l / (l * R ** (l - 1)), lambda r: r ** (l - 1) / R ** (l - 1))
+    outer = (lambda r: -R ** (n + 1) * r ** -n / n, lambda r: R ** (n + 1) * r ** (-n - 1))
+
+    def energy(f, lo, hi):
+        return quad(lambda r: (f[1](r) ** 2 + l * (l + dim - 2) * f[0](r) ** 2 / r ** 2) * r ** (dim - 1),
+                    lo, hi)[0]
+    ratio = energy(outer, R, np.inf) / energy(inner, 0.0, R)
+    assert vdw.inertial_density(1.5, 0.1, dim, l) == pytest.approx(1.5 + 0.1 * ratio, rel=1e-9)
+    if l == 2:
+        tau0, tau = (vdw.rayleigh_period(19.0, 1.5, 1.8, dim, rho_outer=g) for g in (0.0, 0.1))
+        assert tau / tau0 == pytest.approx(np.sqrt(1.0 + 0.1 * ratio / 1.5), rel=1e-12)
+        assert vdw.gamma_tau(tau, 19.0, 1.5, dim, rho_outer=0.1) == pytest.approx(1.8, rel=1e-12)
+
+
 def test_equimolar_radius_of_a_ball():
     r = np.linspace(0.05, 30.0, 600)
     rho = np.where(r < 12.0, 1.6, 0.02)
@@ -726,8 +748,19 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
                                               f"{(p_eos - pg_eos) * R / 2} 0.61 0.62 {p_core} 0.6 {p_vap}\n")
         (folder / "log.lammps").write_text(f"Step Time v_gxx v_gzz\n{rows}\nLoop time of 1 on 1 procs\n")
         tag = f"3d_oscillation_T0.6_noise{noise}"
-        results[tag] = Result(Job(tag, "oscillation3d", {"T": "0.6", "s": "1.03", "kTnoise": noise}), folder, 0, 0.0)
+        vapour = {"rhog": "0.08", "L": "64"} if noise != "0.0" else {}
+        results[tag] = Result(Job(tag, "oscillation3d", {"T": "0.6", "s": "1.03", "kTnoise": noise, **vapour}),
+                              folder, 0, 0.0)
     summary, report_rows = analysis3d.analyse(results)
+    # the drop in its seeded vapour moves it: gamma_tau with rho_l + 2 rho_g / 3 (Lamb), against
+    # the mechanical Laplace gamma and the mean field with the kinetic pressure
+    lamb = [r for r in report_rows if "inertia of the vapour" in r[0]]
+    report_rows = [r for r in report_rows if r not in lamb]
+    noisy = summary["3d_oscillation_T0.6_noise3.0"]
+    assert noisy["gamma_tau_vapour"] == pytest.approx(noisy["gamma_tau"] * (1 + 2 * 0.08 / (3 * rho)), rel=1e-12)
+    assert len(lamb) == 2 and "ρ_g = 0.080" in lamb[0][0] and "gamma_tau_vapour" not in summary["3d_oscillation_T0.6_noise0.0"]
+    assert lamb[0][1:3] == pytest.approx((gamma_mech, noisy["gamma_tau_vapour"]), rel=1e-12)
+    assert lamb[1][1] == pytest.approx(noisy["gamma_theory_kinetic"], rel=1e-12)
     mech = [r for r in report_rows if r[0].startswith("3d: γ_τ") and "mechanical pressure" in r[0]]
     assert len(mech) == 1 and "thermal motion T_kin = 0.60" in mech[0][0]
     assert mech[0][1] == pytest.approx(gamma_mech, rel=1e-9)
