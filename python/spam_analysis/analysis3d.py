@@ -45,9 +45,9 @@ THERMAL_KT = 3.0
 # (with 0.5 the l = 2 mode of the m = 3 drop decayed within t = 61, a third of its period)
 VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, kTnoise=THERMAL_KT / 4.0,
                   gdpd=0.5 / 16.0, nprep=1000, nrelax=2000, nave=1000, nosc=4000)
-# the same drop with half that noise target (T_kin 0.08 against 0.17): the packing still flows,
-# and the kinetic pressure and the rest of what the noise does to gamma are halved
-# (doc/reproduce.md, "T = 0.8 with half the noise")
+# the same drop with half that noise target (T_kin 0.08 against 0.17): does less noise bring both
+# gammas to the mean field?  (doc/reproduce.md, "T = 0.8 with half the noise": the mechanical
+# Laplace gamma, yes; the period, no)
 HALF_NOISE_OSC = dict(VAPOUR_OSC, kTnoise=VAPOUR_OSC["kTnoise"] / 2.0)
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 # planar slabs of the thermal drops' particles (the same mass, noise, friction and inviscid
@@ -323,7 +323,8 @@ def analyse(by_tag):
             laplace = "gamma_mech" if d["kTnoise"] > 0.0 else "gamma"
             theory = "gamma_theory_kinetic" if "gamma_theory_kinetic" in d else "gamma_theory"
             lamb = f"3d: γ_τ with the inertia of the vapour (Lamb, ρ_g = {d['rho_g']:.3f}) at T = {T:g}{m}"
-            rows.append((f"{lamb} (Laplace γ{' from the core' if laplace == 'gamma_mech' else ''})",
+            of = " from the core's mechanical pressure" if laplace == "gamma_mech" else ""
+            rows.append((f"{lamb} (Laplace γ{of})",
                          d[laplace], d["gamma_tau_vapour"], "3d"))
             if theory in d:
                 rows.append((f"{lamb} (mean-field planar γ at the drop's T = {d['T']:.3f}"

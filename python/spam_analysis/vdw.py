@@ -198,13 +198,15 @@ def inertial_density(rho, rho_outer=0.0, dim=2, l=2):
 def rayleigh_period(R, rho, gamma, dim=2, rho_outer=0.0):
     """Rayleigh's period of the l = 2 shape oscillation, tau = 2 pi sqrt(R^3 rho / (f gamma)),
     f = 6 in 2d (Eq. 19), 8 in 3d; in a vapour of density rho_outer, rho -> inertial_density."""
-    return 2.0 * np.pi * np.sqrt(R ** 3 * inertial_density(rho, rho_outer, dim) / (rayleigh_factor(dim) * gamma))
+    rho_eff = inertial_density(rho, rho_outer, dim)
+    return 2.0 * np.pi * np.sqrt(R ** 3 * rho_eff / (rayleigh_factor(dim) * gamma))
 
 
 def gamma_tau(tau, R, rho, dim=2, rho_outer=0.0):
     """Surface tension from the l = 2 period, rayleigh_period inverted:
     gamma = 4 pi^2 R^3 rho / (f tau^2) (rho -> inertial_density in a vapour of rho_outer)."""
-    return 4.0 * np.pi ** 2 * R ** 3 * inertial_density(rho, rho_outer, dim) / (rayleigh_factor(dim) * tau ** 2)
+    rho_eff = inertial_density(rho, rho_outer, dim)
+    return 4.0 * np.pi ** 2 * R ** 3 * rho_eff / (rayleigh_factor(dim) * tau ** 2)
 
 
 def liquid_density(p, T, a=A, b=B, k=K):

@@ -217,7 +217,8 @@ def test_3d_thermal_slab_is_inviscid_and_compared_with_the_kinetic_mean_field(tm
 
 
 def test_slab_refuses_a_negative_noise_target(tmp_path):
-    proc = run_lmp(f"include {IN_SLAB}\n", tmp_path, args=["-var", "kTnoise", "-0.5", "-var", "nprep", "20", "-var", "nrun", "20"],
-                   check=False)    # (short stages: were the check gone, it would fail fast)
+    # (short stages: were the check gone, the test would fail fast)
+    args = ["-var", "kTnoise", "-0.5", "-var", "nprep", "20", "-var", "nrun", "20"]
+    proc = run_lmp(f"include {IN_SLAB}\n", tmp_path, args=args, check=False)
     assert "in.slab: kTnoise = -0.5 is negative" in proc.stdout
     assert "Step" not in proc.stdout
