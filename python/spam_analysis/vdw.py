@@ -190,7 +190,7 @@ def inertial_density(rho, rho_outer=0.0, dim=2, l=2):
     inviscid fluid of density rho_outer (Lamb, Hydrodynamics, Sec. 275, and its 2d analogue).
     The potential flows r^l cos(l phi) inside and r^-l outside (2d), r^l Y_l and r^-(l+1) Y_l
     (3d), have the kinetic energies rho/l, and rho_outer/l (2d) or rho_outer/(l+1) (3d), times
-    the same R^(d-1) (da/dt)^2 / 2 for a surface amplitude a; the surface energy does not
+    the same R^d (da/dt)^2 / 2 for a surface amplitude a; the surface energy does not
     depend on rho_outer.  So rho + rho_outer in 2d, rho + l rho_outer/(l+1) in 3d."""
     return rho + rho_outer * (1.0 if dim == 2 else l / (l + 1.0))
 
