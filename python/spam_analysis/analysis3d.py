@@ -184,8 +184,15 @@ def analyse_oscillation(res):
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase))
     d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=3))
     d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3))
-    if float(res.job.var("rhog")) > 0.0:    # the drop moves its vapour, too (Lamb)
-        d["gamma_tau_vapour"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3, rho_outer=d["rho_g"]))
+    rho_outer = d["rho_g"] if float(res.job.var("rhog")) > 0.0 else 0.0
+    if rho_outer > 0.0:    # the drop moves its vapour, too (Lamb)
+        d["gamma_tau_vapour"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3, rho_outer=rho_outer))
+    if 0.0 < d["t_d"] < np.inf:    # the period and the decay of a viscous drop give gamma and nu
+        try:
+            d["gamma_tau_viscous"], d["nu_tau"] = (float(x) for x in vdw.gamma_tau_viscous(
+                fit.tau, d["t_d"], d["R"], d["rho_l"], dim=3, rho_outer=rho_outer))
+        except ValueError:
+            pass
     if "gamma_mech" in d:
         d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=3))
     d.update(late_period(blk["Time"], blk["v_gxx"], blk["v_gzz"]))
@@ -270,6 +277,20 @@ def analyse_rotation(res):
     return d
 
 
+def _against_laplace_and_theory(d, key, label):
+    """Report rows of the oscillation's d[key] against its Laplace gamma (the mechanical one with
+    thermal motion) and against the mean field (with its kinetic pressure, if any)."""
+    laplace = "gamma_mech" if d["kTnoise"] > 0.0 else "gamma"
+    of = " from the core's mechanical pressure" if laplace == "gamma_mech" else ""
+    rows = [(f"{label} (Laplace γ{of})", d[laplace], d[key], "3d")]
+    theory = "gamma_theory_kinetic" if "gamma_theory_kinetic" in d else "gamma_theory"
+    if theory in d:
+        rows.append((f"{label} (mean-field planar γ at the drop's T = {d['T']:.3f}"
+                     f"{', with ρ T_kin/m' if theory == 'gamma_theory_kinetic' else ''})",
+                     d[theory], d[key], "3d"))
+    return rows
+
+
 def analyse(by_tag):
     """All 3d results from {tag: Result}: (summary dict for results.json, report rows)."""
     drops = [analyse_drop(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_drop")]
@@ -277,7 +298,7 @@ def analyse(by_tag):
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     slabs = [analyse_slab(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_slab")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
-            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "gamma_tau_vapour", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
+            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "gamma_tau_vapour", "gamma_tau_viscous", "nu_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "gamma_raw", "gamma_raw_err", "gamma_excess",
             "p_normal", "rho_l_coex", "rho_g_coex", "p_sat", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots + slabs}
@@ -320,16 +341,13 @@ def analyse(by_tag):
             rows.append((f"3d: γ_τ at T = {T:g}{m} (as above, with the particles' kinetic pressure "
                          f"ρ T_kin/m)", d["gamma_theory_kinetic"], d["gamma_tau"], "3d"))
         if "gamma_tau_vapour" in d:
-            laplace = "gamma_mech" if d["kTnoise"] > 0.0 else "gamma"
-            theory = "gamma_theory_kinetic" if "gamma_theory_kinetic" in d else "gamma_theory"
-            lamb = f"3d: γ_τ with the inertia of the vapour (Lamb, ρ_g = {d['rho_g']:.3f}) at T = {T:g}{m}"
-            of = " from the core's mechanical pressure" if laplace == "gamma_mech" else ""
-            rows.append((f"{lamb} (Laplace γ{of})",
-                         d[laplace], d["gamma_tau_vapour"], "3d"))
-            if theory in d:
-                rows.append((f"{lamb} (mean-field planar γ at the drop's T = {d['T']:.3f}"
-                             f"{', with ρ T_kin/m' if theory == 'gamma_theory_kinetic' else ''})",
-                             d[theory], d["gamma_tau_vapour"], "3d"))
+            rows += _against_laplace_and_theory(
+                d, "gamma_tau_vapour", f"3d: γ_τ with the inertia of the vapour (Lamb, ρ_g = {d['rho_g']:.3f}) at T = {T:g}{m}")
+        if "gamma_tau_viscous" in d:
+            vapour = f", in its vapour ρ_g = {d['rho_g']:.3f}" if "gamma_tau_vapour" in d else ""
+            rows += _against_laplace_and_theory(
+                d, "gamma_tau_viscous", f"3d: γ_τ of a viscous drop (period and decay time; "
+                f"ν = {d['nu_tau']:.3g}{vapour}) at T = {T:g}{m}")
         if "tau_late" in d:
             rows.append((f"3d: l = 2 period of the late swings at T = {T:g}{m} (Rayleigh, as above)",
                          d["tau_rayleigh"], d["tau_late"], "3d"))

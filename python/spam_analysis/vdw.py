@@ -209,6 +209,79 @@ def gamma_tau(tau, R, rho, dim=2, rho_outer=0.0):
     return 4.0 * np.pi ** 2 * R ** 3 * rho_eff / (rayleigh_factor(dim) * tau ** 2)
 
 
+def _viscous_mode_matrix(s, nu, R, dim, l, rho_ratio):
+    """The linear modes of a viscous drop (radius R, kinematic viscosity nu) in an inviscid
+    fluid of rho_ratio times its density, time dependence exp(s t): u = grad phi (phi ~ r^l) plus
+    a vortical flow with the radial function f = I_l(qr) (2d) or i_l(qr) (3d), q^2 = s/nu.  Rows:
+    the tangential stress and the normal stress at r = R; columns: the potential and the vortical
+    amplitudes.  The normal-stress row is P + omega_0^2 Q, omega_0 Rayleigh's frequency in vacuum
+    (rayleigh_factor gamma / (rho R^3)).  Derivation and checks: doc/oscillation.md."""
+    from scipy.special import ive
+    x = np.sqrt(complex(s) / nu) * R
+    order = l + 0.5 * (dim - 2)                      # i_l(x) = sqrt(pi / 2x) I_(l+1/2)(x)
+    g = ive(order - 1.0, x) / ive(order, x) - (l + dim - 2) / x     # f'(x) / f(x)
+    n_out = l if dim == 2 else l + 1                 # the outer potential goes as r^-n_out
+    if dim == 2:                                     # u_r = (l A r^(l-1) + l B f / r) cos(l phi)
+        TA, TB = 2.0 * l * (l - 1) * R ** l, (x * x + 2.0 * l * l) - 2.0 * x * g
+    else:                                            # the poloidal field, B scaled by 1/(l + 1)
+        TA, TB = 2.0 * l * (l - 1) * R ** l, l / (l + 1.0) * ((x * x + 2.0 * (l * l + l - 1)) - 2.0 * x * g)
+    UA, UB = l * R ** (l - 1), l / R                 # u_r(R), B per unit f(x)
+    dUA, dUB = l * (l - 1) * R ** (l - 2), l * (x * g - 1.0) / R ** 2
+    PA = s * s * R ** l + 2.0 * nu * s * dUA + rho_ratio * s * s * R * UA / n_out
+    PB = 2.0 * nu * s * dUB + rho_ratio * s * s * R * UB / n_out
+    QA, QB = R * UA / l, R * UB / l
+    return TA, TB, PA, PB, QA, QB
+
+
+def _viscous_omega0_sq(s, nu, R, dim, l, rho_ratio):
+    """omega_0^2 for which exp(s t) is a mode: the determinant is linear in omega_0^2"""
+    TA, TB, PA, PB, QA, QB = _viscous_mode_matrix(s, nu, R, dim, l, rho_ratio)
+    return -(TA * PB - TB * PA) / (TA * QB - TB * QA)
+
+
+def viscous_mode(R, rho, gamma, nu, dim=2, rho_outer=0.0, l=2):
+    """The complex rate s = -1/t_d + i 2 pi / tau of the least damped oscillating mode l of a
+    viscous drop (Lamb, Sec. 355; Chandrasekhar, Hydrodynamic and Hydromagnetic Stability,
+    Sec. 98) in an inviscid fluid of density rho_outer.  Tends to Rayleigh's (with
+    inertial_density) as nu -> 0, with the damping rate (l - 1)(2l + 1) nu / R^2 (3d) or
+    2 l (l - 1) nu / R^2 (2d) over rho_eff / rho."""
+    from scipy.optimize import fsolve
+    w0sq = rayleigh_factor(dim, l) * gamma / (rho * R ** 3)
+    ratio = rho_outer / rho
+    lamb = ((l - 1) * (2 * l + 1) if dim == 3 else 2 * l * (l - 1)) * nu / R ** 2
+
+    def residual(v):
+        r = _viscous_omega0_sq(complex(v[0], v[1]), nu, R, dim, l, ratio) / w0sq - 1.0
+        return [r.real, r.imag]
+    rho_eff = inertial_density(rho, rho_outer, dim, l) / rho
+    v, _, ok, msg = fsolve(residual, [-lamb / rho_eff, np.sqrt(w0sq / rho_eff)], xtol=1e-13, full_output=True)
+    if ok != 1:
+        raise ValueError(f"viscous_mode: no oscillating mode found ({msg})")
+    return complex(v[0], v[1])
+
+
+def gamma_tau_viscous(tau, t_d, R, rho, dim=2, rho_outer=0.0, l=2):
+    """(gamma, nu) of the viscous drop whose mode l has the period tau and the amplitude decay
+    time t_d: viscous_mode inverted.  For a given nu the mode equation fixes a complex
+    omega_0^2; nu is where it is real (one root below the overdamped limit), and gamma follows from
+    it.  Raises ValueError if no nu in 1e-8 ... 1e4 R^2 / tau fits."""
+    s = complex(-1.0 / t_d, 2.0 * np.pi / tau)
+    ratio = rho_outer / rho
+    scale = R * R / tau
+
+    def imag(ln_nu):
+        w = _viscous_omega0_sq(s, scale * math.exp(ln_nu), R, dim, l, ratio)
+        return w.imag / abs(w)
+    grid = np.linspace(math.log(1e-8), math.log(1e4), 241)
+    values = [imag(x) for x in grid]
+    for lo, hi, f_lo, f_hi in zip(grid, grid[1:], values, values[1:]):
+        if f_lo * f_hi < 0.0:
+            nu = scale * math.exp(brentq(imag, lo, hi, xtol=1e-14))
+            w0sq = _viscous_omega0_sq(s, nu, R, dim, l, ratio).real
+            return w0sq * rho * R ** 3 / rayleigh_factor(dim, l), nu
+    raise ValueError(f"gamma_tau_viscous: no viscosity gives tau = {tau:g} and t_d = {t_d:g}")
+
+
 def liquid_density(p, T, a=A, b=B, k=K):
     """The liquid-branch density at pressure p and temperature T < T_c (e.g. the Laplace-
     compressed liquid inside a drop, p = p_sat + (d - 1) gamma / R)."""

@@ -649,6 +649,56 @@ def test_vapour_inertia_from_the_kinetic_energy_of_the_potential_flows(dim, l):
         assert vdw.gamma_tau(tau, 19.0, 1.5, dim, rho_outer=0.1) == pytest.approx(1.8, rel=1e-12)
 
 
+@pytest.mark.parametrize("dim,l", [(2, 2), (2, 3), (3, 2), (3, 3)])
+def test_viscous_drop_mode_tends_to_lamb_at_small_viscosity(dim, l):
+    """As nu -> 0 the mode of the viscous drop is Rayleigh's frequency (with the vapour's
+    inertia) and Lamb's damping rate from the dissipation of the potential flow,
+    (l - 1)(2l + 1) nu / R^2 in 3d (Lamb, Sec. 355), 2 l (l - 1) nu / R^2 in 2d (the same
+    integral, eta times the flux of grad |u|^2 through the circle, over twice the energy),
+    slowed by rho / rho_eff in a vapour.  The boundary layer corrects the rate by a relative
+    O(sqrt(nu / (omega R^2))): 3e-5 here."""
+    R, rho, gamma, nu, rho_g = 19.0, 1.5, 1.8, 1e-8, 0.1
+    lamb = ((l - 1) * (2 * l + 1) if dim == 3 else 2 * l * (l - 1)) * nu / R ** 2
+    for outer in (0.0, rho_g):
+        rho_eff = vdw.inertial_density(rho, outer, dim, l)
+        s = vdw.viscous_mode(R, rho, gamma, nu, dim, rho_outer=outer, l=l)
+        omega = np.sqrt(vdw.rayleigh_factor(dim, l) * gamma / (rho_eff * R ** 3))
+        assert s.imag == pytest.approx(omega, rel=1e-10)
+        assert -s.real == pytest.approx(lamb * rho / rho_eff, rel=1e-4)
+
+
+@pytest.mark.parametrize("dim,rate", [(2, 1.0), (3, 20.0 / 19.0)])
+def test_viscous_drop_relaxes_as_stokes_at_large_viscosity(dim, rate):
+    """As nu -> oo the l = 2 shape relaxes without inertia at s = -rate gamma / (eta R): 2d,
+    l gamma / (2 eta R) from the biharmonic stream function (r^l + c r^(l+2)) sin(l phi) with
+    a free tangential stress (doc/theory.md); 3d, 20/19, the inviscid-outside limit of Taylor's
+    40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) for the viscosity ratio lambda -> oo."""
+    from scipy.optimize import brentq
+    R, rho, gamma, nu = 19.0, 1.5, 1.8, 1e5
+    w0sq = vdw.rayleigh_factor(dim) * gamma / (rho * R ** 3)
+    scale = gamma / (rho * nu * R)
+    s = brentq(lambda x: vdw._viscous_omega0_sq(-x * scale, nu, R, dim, 2, 0.0).real - w0sq, 0.5, 1.5,
+               xtol=1e-12)
+    assert s == pytest.approx(rate, rel=1e-4)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_gamma_tau_viscous_inverts_the_mode(dim):
+    """The period and decay time of viscous_mode give back its gamma and nu, in a vapour too;
+    a heavily damped mode (t_d / tau = 0.6, as the T = 0.8 drops) lies well above Rayleigh's
+    gamma from the period alone."""
+    R, rho, rho_g = 18.6, 1.47, 0.11
+    for gamma, nu in ((1.8, 0.9), (1.8, 0.01), (4.0, 0.2)):
+        s = vdw.viscous_mode(R, rho, gamma, nu, dim, rho_outer=rho_g)
+        tau, t_d = 2 * np.pi / s.imag, -1.0 / s.real
+        g, n = vdw.gamma_tau_viscous(tau, t_d, R, rho, dim, rho_outer=rho_g)
+        assert (g, n) == pytest.approx((gamma, nu), rel=1e-8)
+    g, _ = vdw.gamma_tau_viscous(176.2, 106.0, 18.65, 1.474, 3, rho_outer=0.111)
+    assert g > 1.1 * vdw.gamma_tau(176.2, 18.65, 1.474, 3, rho_outer=0.111)
+    with pytest.raises(ValueError, match="no viscosity"):
+        vdw.gamma_tau_viscous(176.2, np.inf, 18.65, 1.474, 3)
+
+
 def test_equimolar_radius_of_a_ball():
     r = np.linspace(0.05, 30.0, 600)
     rho = np.where(r < 12.0, 1.6, 0.02)
@@ -755,7 +805,17 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
     # the drop in its seeded vapour moves it: gamma_tau with rho_l + 2 rho_g / 3 (Lamb), against
     # the mechanical Laplace gamma and the mean field with the kinetic pressure
     lamb = [r for r in report_rows if "inertia of the vapour" in r[0]]
-    report_rows = [r for r in report_rows if r not in lamb]
+    viscous = [r for r in report_rows if "of a viscous drop" in r[0]]
+    report_rows = [r for r in report_rows if r not in lamb + viscous]
+    # the record's period and decay (t_d = 250) as a viscous drop's: against the mechanical
+    # Laplace gamma in the vapour, against the EOS one without (2 rows each, with the mean field)
+    quiet = summary["3d_oscillation_T0.6_noise0.0"]
+    assert len(viscous) == 4 and sum("ρ_g = 0.080" in r[0] for r in viscous) == 2
+    for run, outer, laplace_gamma in ((summary["3d_oscillation_T0.6_noise3.0"], 0.08, gamma_mech),
+                                      (quiet, 0.0, (p_eos - pg_eos) * R / 2)):
+        expected = vdw.gamma_tau_viscous(tau, 250.0, R, rho, 3, rho_outer=outer)
+        assert (run["gamma_tau_viscous"], run["nu_tau"]) == pytest.approx(expected, rel=0.02)
+        assert [r[1] for r in viscous if r[2] == run["gamma_tau_viscous"]][0] == pytest.approx(laplace_gamma, rel=1e-9)
     noisy = summary["3d_oscillation_T0.6_noise3.0"]
     assert noisy["gamma_tau_vapour"] == pytest.approx(noisy["gamma_tau"] * (1 + 2 * 0.08 / (3 * rho)), rel=1e-12)
     assert len(lamb) == 2 and "ρ_g = 0.080" in lamb[0][0] and "gamma_tau_vapour" not in summary["3d_oscillation_T0.6_noise0.0"]
