@@ -102,9 +102,10 @@ def jobs(mode, add):
             add(f"3d_oscillation_T0.8_m3_vapour_thermal_s{s:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with thermal motion",
                 T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_OSC)
-        add("3d_oscillation_T0.8_m3_vapour_thermal_half_s1.1", "oscillation3d",
-            "3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = 1.1, with half the thermal motion",
-            T=0.8, s=1.1, rhog=vdw.coexistence(0.8).rho_gas, **HALF_NOISE_OSC)
+        for s in (1.03, 1.1):    # s = 1.03: is the half-noise mode linear in its amplitude?
+            add(f"3d_oscillation_T0.8_m3_vapour_thermal_half_s{s:g}", "oscillation3d",
+                f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with half the thermal motion",
+                T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **HALF_NOISE_OSC)
         for tag, (T, theta, v) in THERMAL_SLABS.items():
             coex = vdw.coexistence(T, theta=theta)
             add(tag, "slab", f"3d planar slab at T = {T:g}, m = {v['m']:g}, with thermal motion "
@@ -187,7 +188,9 @@ def analyse_oscillation(res):
     rho_outer = d["rho_g"] if float(res.job.var("rhog")) > 0.0 else 0.0
     if rho_outer > 0.0:    # the drop moves its vapour, too (Lamb)
         d["gamma_tau_vapour"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3, rho_outer=rho_outer))
-    if 0.0 < d["t_d"] < np.inf:    # the period and the decay of a viscous drop give gamma and nu
+    if 0.0 < d["t_d"] < np.inf:    # the undamped frequency; the mode of a viscous drop (gamma, nu)
+        d["gamma_tau_damped"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3, rho_outer=rho_outer,
+                                                    t_d=d["t_d"]))
         try:
             d["gamma_tau_viscous"], d["nu_tau"] = (float(x) for x in vdw.gamma_tau_viscous(
                 fit.tau, d["t_d"], d["R"], d["rho_l"], dim=3, rho_outer=rho_outer))
@@ -298,7 +301,7 @@ def analyse(by_tag):
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     slabs = [analyse_slab(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_slab")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
-            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "gamma_tau_vapour", "gamma_tau_viscous", "nu_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
+            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "gamma_tau_vapour", "gamma_tau_damped", "gamma_tau_viscous", "nu_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "gamma_raw", "gamma_raw_err", "gamma_excess",
             "p_normal", "rho_l_coex", "rho_g_coex", "p_sat", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots + slabs}
@@ -343,8 +346,12 @@ def analyse(by_tag):
         if "gamma_tau_vapour" in d:
             rows += _against_laplace_and_theory(
                 d, "gamma_tau_vapour", f"3d: γ_τ with the inertia of the vapour (Lamb, ρ_g = {d['rho_g']:.3f}) at T = {T:g}{m}")
+        vapour = f", in its vapour ρ_g = {d['rho_g']:.3f}" if "gamma_tau_vapour" in d else ""
+        if "gamma_tau_damped" in d:
+            rows += _against_laplace_and_theory(
+                d, "gamma_tau_damped", f"3d: γ_τ of a damped oscillator (ω₀² = ω² + 1/t_d², t_d = "
+                f"{d['t_d']:.3g}{vapour}) at T = {T:g}{m}")
         if "gamma_tau_viscous" in d:
-            vapour = f", in its vapour ρ_g = {d['rho_g']:.3f}" if "gamma_tau_vapour" in d else ""
             rows += _against_laplace_and_theory(
                 d, "gamma_tau_viscous", f"3d: γ_τ of a viscous drop (period and decay time; "
                 f"ν = {d['nu_tau']:.3g}{vapour}) at T = {T:g}{m}")

@@ -202,11 +202,16 @@ def rayleigh_period(R, rho, gamma, dim=2, rho_outer=0.0):
     return 2.0 * np.pi * np.sqrt(R ** 3 * rho_eff / (rayleigh_factor(dim) * gamma))
 
 
-def gamma_tau(tau, R, rho, dim=2, rho_outer=0.0):
+def gamma_tau(tau, R, rho, dim=2, rho_outer=0.0, t_d=np.inf):
     """Surface tension from the l = 2 period, rayleigh_period inverted:
-    gamma = 4 pi^2 R^3 rho / (f tau^2) (rho -> inertial_density in a vapour of rho_outer)."""
+    gamma = 4 pi^2 R^3 rho / (f tau^2) (rho -> inertial_density in a vapour of rho_outer).
+    With a decay time t_d of the amplitude, the undamped frequency of a damped oscillator,
+    omega_0^2 = (2 pi / tau)^2 + 1 / t_d^2, stands for 2 pi / tau: a friction on the mode
+    proportional to its velocity, whatever its origin (gamma_tau_viscous: that of a viscous
+    drop, which shifts the frequency more)."""
     rho_eff = inertial_density(rho, rho_outer, dim)
-    return 4.0 * np.pi ** 2 * R ** 3 * rho_eff / (rayleigh_factor(dim) * tau ** 2)
+    omega0_sq = (2.0 * np.pi / tau) ** 2 + 1.0 / t_d ** 2
+    return omega0_sq * R ** 3 * rho_eff / rayleigh_factor(dim)
 
 
 def _viscous_mode_matrix(s, nu, R, dim, l, rho_ratio):

@@ -624,6 +624,10 @@ def test_laplace_and_rayleigh_in_3d():
     tau = vdw.rayleigh_period(19.0, 1.7, 4.2, dim=3)
     assert (2 * np.pi / tau) ** 2 == pytest.approx(8 * 4.2 / (1.7 * 19.0 ** 3), rel=1e-12)
     assert vdw.gamma_tau(tau, 19.0, 1.7, dim=3) == pytest.approx(4.2, rel=1e-12)
+    # a damped oscillator x'' + 2 x'/t_d + omega_0^2 x = 0 swings at omega^2 = omega_0^2 - 1/t_d^2
+    t_d = 90.0
+    damped = 2 * np.pi / np.sqrt((2 * np.pi / tau) ** 2 - 1 / t_d ** 2)
+    assert vdw.gamma_tau(damped, 19.0, 1.7, dim=3, t_d=t_d) == pytest.approx(4.2, rel=1e-12)
     assert vdw.rayleigh_factor(2) == 6 and vdw.rayleigh_factor(3) == 8
 
 
@@ -806,16 +810,24 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
     # the mechanical Laplace gamma and the mean field with the kinetic pressure
     lamb = [r for r in report_rows if "inertia of the vapour" in r[0]]
     viscous = [r for r in report_rows if "of a viscous drop" in r[0]]
-    report_rows = [r for r in report_rows if r not in lamb + viscous]
-    # the record's period and decay (t_d = 250) as a viscous drop's: against the mechanical
-    # Laplace gamma in the vapour, against the EOS one without (2 rows each, with the mean field)
+    damped = [r for r in report_rows if "of a damped oscillator" in r[0]]
+    report_rows = [r for r in report_rows if r not in lamb + viscous + damped]
+    # the record's exact period and decay (t_d = 250; the fit finds both to 1e-7) as a viscous
+    # drop's and a damped oscillator's: against the mechanical Laplace gamma in the vapour,
+    # against the EOS one without (2 rows each, with the mean field)
     quiet = summary["3d_oscillation_T0.6_noise0.0"]
     assert len(viscous) == 4 and sum("ρ_g = 0.080" in r[0] for r in viscous) == 2
     for run, outer, laplace_gamma in ((summary["3d_oscillation_T0.6_noise3.0"], 0.08, gamma_mech),
                                       (quiet, 0.0, (p_eos - pg_eos) * R / 2)):
         expected = vdw.gamma_tau_viscous(tau, 250.0, R, rho, 3, rho_outer=outer)
-        assert (run["gamma_tau_viscous"], run["nu_tau"]) == pytest.approx(expected, rel=0.02)
+        assert (run["gamma_tau_viscous"], run["nu_tau"]) == pytest.approx(expected, rel=1e-5)
         assert [r[1] for r in viscous if r[2] == run["gamma_tau_viscous"]][0] == pytest.approx(laplace_gamma, rel=1e-9)
+        # the record swings at Rayleigh's period for gamma_mech, so as a damped oscillator's
+        inertia = vdw.inertial_density(rho, outer, 3) / rho
+        assert run["gamma_tau_damped"] == pytest.approx(gamma_mech * inertia * (1 + (tau / (2 * np.pi * 250)) ** 2),
+                                                        rel=1e-5)
+        assert [r[1] for r in damped if r[2] == run["gamma_tau_damped"]][0] == pytest.approx(laplace_gamma, rel=1e-9)
+    assert len(damped) == 4 and sum("ρ_g = 0.080" in r[0] for r in damped) == 2
     noisy = summary["3d_oscillation_T0.6_noise3.0"]
     assert noisy["gamma_tau_vapour"] == pytest.approx(noisy["gamma_tau"] * (1 + 2 * 0.08 / (3 * rho)), rel=1e-12)
     assert len(lamb) == 2 and "ρ_g = 0.080" in lamb[0][0] and "gamma_tau_vapour" not in summary["3d_oscillation_T0.6_noise0.0"]
