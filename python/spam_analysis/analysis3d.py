@@ -49,6 +49,7 @@ VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, k
 # gammas to the mean field?  (doc/reproduce.md, "T = 0.8 with half the noise": the mechanical
 # Laplace gamma, yes; the period, no)
 HALF_NOISE_OSC = dict(VAPOUR_OSC, kTnoise=VAPOUR_OSC["kTnoise"] / 2.0)
+HALF_NOISE_THETA = 0.028    # its drop's T_kin/m (doc/reproduce.md, "T = 0.8 with half the noise")
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 # planar slabs of the thermal drops' particles (the same mass, noise, friction and inviscid
 # stage 2): is the noisy model's planar gamma the mean field's, with its kinetic pressure?  Liquid
@@ -57,7 +58,7 @@ LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 _SLAB_T08 = dict(m=3.0, dt=0.075, Lx=25, kTnoise=VAPOUR_OSC["kTnoise"], gdpd=VAPOUR_OSC["gdpd"])
 THERMAL_SLABS = {"3d_slab_T0.6_m12_thermal": (0.6, 0.052, dict(m=12.0, Lx=20, kTnoise=THERMAL_KT, gdpd=0.5)),
                  "3d_slab_T0.8_m3_thermal": (0.8, 0.056, _SLAB_T08),
-                 "3d_slab_T0.8_m3_thermal_half": (0.8, 0.028, dict(_SLAB_T08, kTnoise=HALF_NOISE_OSC["kTnoise"]))}
+                 "3d_slab_T0.8_m3_thermal_half": (0.8, HALF_NOISE_THETA, dict(_SLAB_T08, kTnoise=HALF_NOISE_OSC["kTnoise"]))}
 SLAB_STAGES = dict(dim=3, Lnormal=110, width=50, nprep=1000, nrun=3000, nblock=500, nprofile=1000)
 SLAB_MARGIN = 15.0    # the bulk bins' distance from the dividing surfaces (as the 2d slab's)
 
@@ -102,10 +103,15 @@ def jobs(mode, add):
             add(f"3d_oscillation_T0.8_m3_vapour_thermal_s{s:g}", "oscillation3d",
                 f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with thermal motion",
                 T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_OSC)
-        for s in (1.03, 1.1):    # s = 1.03: is the half-noise mode linear in its amplitude?
-            add(f"3d_oscillation_T0.8_m3_vapour_thermal_half_s{s:g}", "oscillation3d",
-                f"3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = {s:g}, with half the thermal motion",
-                T=0.8, s=s, rhog=vdw.coexistence(0.8).rho_gas, **HALF_NOISE_OSC)
+        add("3d_oscillation_T0.8_m3_vapour_thermal_half_s1.1", "oscillation3d",
+            "3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = 1.1, with half the thermal motion",
+            T=0.8, s=1.1, rhog=vdw.coexistence(0.8).rho_gas, **HALF_NOISE_OSC)
+        # the same in the vapour of the noisy model's coexistence (theta = 0.028), which the
+        # drop does not evaporate into: its R stays that of the Laplace averages
+        add("3d_oscillation_T0.8_m3_saturated_thermal_half_s1.1", "oscillation3d",
+            "3d l = 2 oscillation at T = 0.8, m = 3, s = 1.1, half the thermal motion, in the vapour of "
+            f"the coexistence with theta = {HALF_NOISE_THETA:g}",
+            T=0.8, s=1.1, rhog=vdw.coexistence(0.8, theta=HALF_NOISE_THETA).rho_gas, **HALF_NOISE_OSC)
         for tag, (T, theta, v) in THERMAL_SLABS.items():
             coex = vdw.coexistence(T, theta=theta)
             add(tag, "slab", f"3d planar slab at T = {T:g}, m = {v['m']:g}, with thermal motion "
