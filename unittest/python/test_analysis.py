@@ -675,7 +675,7 @@ def test_viscous_drop_mode_tends_to_lamb_at_small_viscosity(dim, l):
 def test_viscous_drop_relaxes_as_stokes_at_large_viscosity(dim, rate):
     """As nu -> oo the l = 2 shape relaxes without inertia at s = -rate gamma / (eta R): 2d,
     l gamma / (2 eta R) from the biharmonic stream function (r^l + c r^(l+2)) sin(l phi) with
-    a free tangential stress (doc/theory.md); 3d, 20/19, the inviscid-outside limit of Taylor's
+    a free tangential stress (doc/oscillation.md); 3d, 20/19, the inviscid-outside limit of Taylor's
     40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) for the viscosity ratio lambda -> oo."""
     from scipy.optimize import brentq
     R, rho, gamma, nu = 19.0, 1.5, 1.8, 1e5
