@@ -107,7 +107,7 @@ def jobs(mode, add):
             "3d l = 2 oscillation at T = 0.8, m = 3 in its vapour, s = 1.1, with half the thermal motion",
             T=0.8, s=1.1, rhog=vdw.coexistence(0.8).rho_gas, **HALF_NOISE_OSC)
         # the same in the vapour of the noisy model's coexistence (theta = 0.028), which the
-        # drop does not evaporate into: its R stays that of the Laplace averages
+        # drop should not evaporate into: its R should stay that of the Laplace averages
         add("3d_oscillation_T0.8_m3_saturated_thermal_half_s1.1", "oscillation3d",
             "3d l = 2 oscillation at T = 0.8, m = 3, s = 1.1, half the thermal motion, in the vapour of "
             f"the coexistence with theta = {HALF_NOISE_THETA:g}",

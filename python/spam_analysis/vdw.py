@@ -245,8 +245,8 @@ def _viscous_omega0_sq(s, nu, R, dim, l, rho_ratio):
 
 
 def viscous_mode(R, rho, gamma, nu, dim=2, rho_outer=0.0, l=2):
-    """The complex rate s = -1/t_d + i 2 pi / tau of the least damped oscillating mode l of a
-    viscous drop (Lamb, Sec. 355; Chandrasekhar, Hydrodynamic and Hydromagnetic Stability,
+    """The complex rate s = -1/t_d + i 2 pi / tau of the oscillating mode l (the root nearest
+    Lamb's) of a viscous drop (Lamb, Sec. 355; Chandrasekhar, Hydrodynamic and Hydromagnetic Stability,
     Sec. 98) in an inviscid fluid of density rho_outer.  Tends to Rayleigh's (with
     inertial_density) as nu -> 0, with the damping rate (l - 1)(2l + 1) nu / R^2 (3d) or
     2 l (l - 1) nu / R^2 (2d) over rho_eff / rho."""
@@ -281,7 +281,10 @@ def gamma_tau_viscous(tau, t_d, R, rho, dim=2, rho_outer=0.0, l=2):
     values = [imag(x) for x in grid]
     for lo, hi, f_lo, f_hi in zip(grid, grid[1:], values, values[1:]):
         if f_lo * f_hi < 0.0:
-            nu = scale * math.exp(brentq(imag, lo, hi, xtol=1e-14))
+            ln_nu = brentq(imag, lo, hi, xtol=1e-14)
+            if abs(imag(ln_nu)) > 1e-8:    # a sign change across a pole, not a root
+                continue
+            nu = scale * math.exp(ln_nu)
             w0sq = _viscous_omega0_sq(s, nu, R, dim, l, ratio).real
             return w0sq * rho * R ** 3 / rayleigh_factor(dim, l), nu
     raise ValueError(f"gamma_tau_viscous: no viscosity gives tau = {tau:g} and t_d = {t_d:g}")

@@ -671,26 +671,29 @@ def test_viscous_drop_mode_tends_to_lamb_at_small_viscosity(dim, l):
         assert -s.real == pytest.approx(lamb * rho / rho_eff, rel=1e-4)
 
 
-@pytest.mark.parametrize("dim,rate", [(2, 1.0), (3, 20.0 / 19.0)])
-def test_viscous_drop_relaxes_as_stokes_at_large_viscosity(dim, rate):
-    """As nu -> oo the l = 2 shape relaxes without inertia at s = -rate gamma / (eta R): 2d,
-    l gamma / (2 eta R) from the biharmonic stream function (r^l + c r^(l+2)) sin(l phi) with
-    a free tangential stress (doc/oscillation.md); 3d, 20/19, the inviscid-outside limit of Taylor's
-    40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) for the viscosity ratio lambda -> oo."""
+@pytest.mark.parametrize("dim,l,rate", [(2, 2, 1.0), (2, 3, 1.5), (2, 4, 2.0),
+                                         (3, 2, 20.0 / 19.0), (3, 3, 35.0 / 22.0)])
+def test_viscous_drop_relaxes_as_stokes_at_large_viscosity(dim, l, rate):
+    """As nu -> oo the mode l relaxes without inertia at s = -rate gamma / (eta R): in 2d
+    l/2, from the biharmonic stream function (r^l + c r^(l+2)) sin(l phi) with a free
+    tangential stress; in 3d l(l + 2)(2l + 1) / (2(2l^2 + 4l + 3)), from Lamb's general
+    solution of the Stokes equations (doc/oscillation.md), whose l = 2 value 20/19 is also the
+    lambda -> oo limit of Taylor's 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) for a
+    drop of lambda times the outer viscosity."""
     from scipy.optimize import brentq
     R, rho, gamma, nu = 19.0, 1.5, 1.8, 1e5
-    w0sq = vdw.rayleigh_factor(dim) * gamma / (rho * R ** 3)
+    w0sq = vdw.rayleigh_factor(dim, l) * gamma / (rho * R ** 3)
     scale = gamma / (rho * nu * R)
-    s = brentq(lambda x: vdw._viscous_omega0_sq(-x * scale, nu, R, dim, 2, 0.0).real - w0sq, 0.5, 1.5,
-               xtol=1e-12)
+    s = brentq(lambda x: vdw._viscous_omega0_sq(-x * scale, nu, R, dim, l, 0.0).real - w0sq,
+               0.5 * rate, 1.5 * rate, xtol=1e-12)
     assert s == pytest.approx(rate, rel=1e-4)
 
 
 @pytest.mark.parametrize("dim", [2, 3])
 def test_gamma_tau_viscous_inverts_the_mode(dim):
     """The period and decay time of viscous_mode give back its gamma and nu, in a vapour too;
-    a heavily damped mode (t_d / tau = 0.6, as the T = 0.8 drops) lies well above Rayleigh's
-    gamma from the period alone."""
+    a heavily damped mode (t_d / tau = 0.6, as the T = 0.8 drops) means a larger gamma than
+    the damped oscillator's reading, whose frequency falls less."""
     R, rho, rho_g = 18.6, 1.47, 0.11
     for gamma, nu in ((1.8, 0.9), (1.8, 0.01), (4.0, 0.2)):
         s = vdw.viscous_mode(R, rho, gamma, nu, dim, rho_outer=rho_g)
@@ -698,7 +701,8 @@ def test_gamma_tau_viscous_inverts_the_mode(dim):
         g, n = vdw.gamma_tau_viscous(tau, t_d, R, rho, dim, rho_outer=rho_g)
         assert (g, n) == pytest.approx((gamma, nu), rel=1e-8)
     g, _ = vdw.gamma_tau_viscous(176.2, 106.0, 18.65, 1.474, 3, rho_outer=0.111)
-    assert g > 1.1 * vdw.gamma_tau(176.2, 18.65, 1.474, 3, rho_outer=0.111)
+    damped = vdw.gamma_tau(176.2, 18.65, 1.474, 3, rho_outer=0.111, t_d=106.0)
+    assert g > 1.03 * damped > 1.03 * vdw.gamma_tau(176.2, 18.65, 1.474, 3, rho_outer=0.111)
     with pytest.raises(ValueError, match="no viscosity"):
         vdw.gamma_tau_viscous(176.2, np.inf, 18.65, 1.474, 3)
 
