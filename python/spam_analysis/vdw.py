@@ -226,10 +226,11 @@ def _viscous_mode_matrix(s, nu, R, dim, l, rho_ratio):
     order = l + 0.5 * (dim - 2)                      # i_l(x) = sqrt(pi / 2x) I_(l+1/2)(x)
     g = ive(order - 1.0, x) / ive(order, x) - (l + dim - 2) / x     # f'(x) / f(x)
     n_out = l if dim == 2 else l + 1                 # the outer potential goes as r^-n_out
-    if dim == 2:                                     # u_r = (l A r^(l-1) + l B f / r) cos(l phi)
-        TA, TB = 2.0 * l * (l - 1) * R ** l, (x * x + 2.0 * l * l) - 2.0 * x * g
+    TA = 2.0 * l * (l - 1) * R ** l                  # u_r = (l A r^(l-1) + l B f / r) Y
+    if dim == 2:
+        TB = (x * x + 2.0 * l * l) - 2.0 * x * g
     else:                                            # the poloidal field, B scaled by 1/(l + 1)
-        TA, TB = 2.0 * l * (l - 1) * R ** l, l / (l + 1.0) * ((x * x + 2.0 * (l * l + l - 1)) - 2.0 * x * g)
+        TB = l / (l + 1.0) * ((x * x + 2.0 * (l * l + l - 1)) - 2.0 * x * g)
     UA, UB = l * R ** (l - 1), l / R                 # u_r(R), B per unit f(x)
     dUA, dUB = l * (l - 1) * R ** (l - 2), l * (x * g - 1.0) / R ** 2
     PA = s * s * R ** l + 2.0 * nu * s * dUA + rho_ratio * s * s * R * UA / n_out
