@@ -11,6 +11,7 @@ SURVIVED and the script exits 1.  Not part of tools/test.sh (it rebuilds several
     python3 tools/mutate.py harness    # LAMMPS's force-style harness (YAML tests)
 """
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -39,8 +40,8 @@ LONG_TALLY = ("          del[c] = near_del[c][k];\n        }\n"
 
 MUTATIONS = [
     # name, file, original text, broken text, tests that must fail
-    ("kernel normalisation 5/pi -> 6/pi", KERNEL, "norm = 5.0 / (MathConst::MY_PI * h * h);",
-     "norm = 6.0 / (MathConst::MY_PI * h * h);", ["ctest"]),
+    ("kernel normalisation 5/pi -> 6/pi", KERNEL, "NUM[NKERNEL][2] = {{5.0, 105.0},",
+     "NUM[NKERNEL][2] = {{6.0, 105.0},", ["ctest"]),
     ("transposed velocity gradient", PAIR, "g[a * DIM + b] = dv * gw[b];",
      "g[b * DIM + a] = dv * gw[b];", [PY + "test_gradients.py"]),
     ("3d: transposed velocity gradient", PAIR, "g[a * DIM + b] = dv * gw[b];",
@@ -56,8 +57,8 @@ MUTATIONS = [
     ("attraction (A4) twice as strong as its potential", PAIR, "const double s_h2 = sattr / (cut_h * cut_h);",
      "const double s_h2 = 2.0 * sattr / (cut_h * cut_h);", [PY + "test_cohesion.py"]),
     ("cohesive energy share with the h-range density", PAIR,
-     "near_coh[k] = a * wH + s_half * kH.omega(r);",
-     "near_coh[k] = a * kernel_h.w(r) * (r < cut_h) + s_half * kH.omega(r);",
+     "near_coh[k] = a * wH + s_half * kH.omega<KERNEL>(r);",
+     "near_coh[k] = a * kernel_h.w(r) * (r < cut_h) + s_half * kH.omega<KERNEL>(r);",
      [PY + "test_cohesion.py"]),
     ("caloric local with half the cohesive energy", PAIR,
      "return (caloric == CALORIC_PAIR) ? ecoh[i] : -avdw * atom->rho[i];",
@@ -152,8 +153,9 @@ MUTATIONS = [
     ("3d radial: Laplace dp = gamma / R instead of 2 gamma / R", RADIAL,
      "values[5] = (p_l - p_g) * radius / (dim - 1);", "values[5] = (p_l - p_g) * radius;",
      [PY + "test_3d_analysis.py"]),
-    ("3d radial: interpolation with the 2d kernel", RADIAL, "kernel.set_range(h, domain->dimension);",
-     "kernel.set_range(h);", [PY + "test_3d_analysis.py"]),
+    ("3d radial: interpolation with the 2d kernel", RADIAL,
+     "kernel.set(h, domain->dimension, pair->kernel_kind());", "kernel.set(h, 2, pair->kernel_kind());",
+     [PY + "test_3d_analysis.py"]),
     ("radial: interpolation with range H instead of h", RADIAL, 'pair->extract("h", dim)',
      'pair->extract("H", dim)', [PY + "test_radial.py"]),
     ("radial: profiles cached across runs at the same step", RADIAL, "  computed_step = -1;\n", "",
@@ -172,11 +174,53 @@ MUTATIONS = [
     ("3d shape: displacement without z", CENTER, "d[2] = (lmp->domain->dimension == 3) ? x[2] - wrapped[2] : 0.0;",
      "d[2] = 0.0;", [PY + "test_3d_analysis.py"]),
     ("3d kernel constant 105/(16 pi) -> 105/(15 pi)", KERNEL,
-     "omega_norm = 105.0 / (16.0 * MathConst::MY_PI * h);", "omega_norm = 105.0 / (15.0 * MathConst::MY_PI * h);",
-     ["ctest"]),
+     "DEN[NKERNEL][2] = {{1.0, 16.0},", "DEN[NKERNEL][2] = {{1.0, 15.0},", ["ctest"]),
     ("3d kernel constant, physics tests", KERNEL,
-     "omega_norm = 105.0 / (16.0 * MathConst::MY_PI * h);", "omega_norm = 105.0 / (15.0 * MathConst::MY_PI * h);",
+     "DEN[NKERNEL][2] = {{1.0, 16.0},", "DEN[NKERNEL][2] = {{1.0, 15.0},",
      [PY + "test_3d.py::test_interior_density_is_the_lattice_density"]),
+    # the Wendland kernels: each broken in the header, caught by the kernel's C++ unit tests and
+    # by the physics tests of test_kernels.py
+    ("wendland/c2 2d normalisation 7/pi -> 8/pi", KERNEL, "{7.0, 21.0}", "{8.0, 21.0}", ["ctest"]),
+    ("wendland/c2 2d normalisation, lattice density", KERNEL, "{7.0, 21.0}", "{8.0, 21.0}",
+     [PY + "test_kernels.py::test_interior_density_is_the_lattice_density"]),
+    ("wendland/c4 3d normalisation 495/(32 pi) -> 495/(31 pi)", KERNEL, "{1.0, 2.0}, {1.0, 32.0}}",
+     "{1.0, 2.0}, {1.0, 31.0}}", [PY + "test_kernels.py::test_interior_density_is_the_lattice_density"]),
+    ("wendland/c2 derivative -20 -> -19", KERNEL, "DFACTOR[NKERNEL] = {12.0, 20.0, 56.0 / 3.0};",
+     "DFACTOR[NKERNEL] = {12.0, 19.0, 56.0 / 3.0};", ["ctest"]),
+    # a gradient that is not the derivative of w conserves the energy (the work the forces do
+    # is taken from u whatever grad w is) but not the thermodynamics: the adiabat, and the
+    # temperature of two particles that only feel the cohesion
+    ("wendland/c2 derivative, adiabat", KERNEL, "DFACTOR[NKERNEL] = {12.0, 20.0, 56.0 / 3.0};",
+     "DFACTOR[NKERNEL] = {12.0, 19.0, 56.0 / 3.0};",
+     [PY + "test_work.py::test_work_own_keeps_the_adiabat_with_each_kernel"]),
+    ("wendland/c4 derivative without its factor (1 + 5q)", KERNEL,
+     "return dnorm * s2 * s2 * s * (1.0 + 5.0 * r * hinv);", "return dnorm * s2 * s2 * s;",
+     [PY + "test_cohesion.py"]),
+    ("wendland/c4 derivative, lattice gradients", KERNEL,
+     "return dnorm * s2 * s2 * s * (1.0 + 5.0 * r * hinv);", "return dnorm * s2 * s2 * s * (1.0 + 4.0 * r * hinv);",
+     [PY + "test_kernels.py::test_gradients_of_linear_fields_are_exact"]),
+    ("wendland/c2 potential omega 4/7 -> 5/7", KERNEL, "(1.0 + s * (-1.5 + s * (4.0 / 7.0)))",
+     "(1.0 + s * (-1.5 + s * (5.0 / 7.0)))", ["ctest"]),
+    ("wendland/c2 potential omega, temperature of the attraction", KERNEL,
+     "(1.0 + s * (-1.5 + s * (4.0 / 7.0)))", "(1.0 + s * (-1.5 + s * (5.0 / 7.0)))", [PY + "test_cohesion.py"]),
+    ("wendland/c4 potential omega 41/3 -> 40/3", KERNEL, "(8.0 + s * (-18.0 + s * (41.0 / 3.0 - 3.5 * s)))",
+     "(8.0 + s * (-18.0 + s * (40.0 / 3.0 - 3.5 * s)))", [PY + "test_cohesion.py"]),
+    ("kernel keyword ignored", PAIR, "  kernel = (nkernel < 0) ? SPAM::KERNEL_LUCY : nkernel;",
+     "  kernel = SPAM::KERNEL_LUCY;", [PY + "test_kernels.py::test_the_kernel_keyword_acts"]),
+    ("kernel not read from restart files", PAIR, "  kernel = ints[RI_KERNEL];\n", "",
+     [PY + "test_kernels.py::test_restart_mid_run_keeps_the_kernel"]),
+    ("long-range pass: wendland/c2 evaluated as Lucy's", PAIR,
+     "      long_range_pass<DIM, SPAM::KERNEL_WENDLAND_C2>(iifrom, iito, with_forces, sums);",
+     "      long_range_pass<DIM, SPAM::KERNEL_LUCY>(iifrom, iito, with_forces, sums);",
+     [PY + "test_kernels.py::test_interior_density_is_the_lattice_density"]),
+    ("radial: Lucy's kernel whatever the pair style's", RADIAL,
+     "kernel.set(h, domain->dimension, pair->kernel_kind());", "kernel.set(h, domain->dimension, 0);",
+     [PY + "test_radial.py::test_matches_direct_evaluation"]),
+    ("restart: a version 2 record with a kernel that is not Lucy's", PAIR,
+     "    ints[RI_KERNEL] = SPAM::KERNEL_LUCY;\n    utils::sfread", "    ints[RI_KERNEL] = 1;\n    utils::sfread",
+     [PY + "test_restart.py::test_version_2_record_reads_as_lucy"]),
+    ("kernel given twice accepted", PAIR, "      if (nkernel >= 0)\n", "      if (false)\n",
+     [PY + "test_errors.py"]),
     ("3d: shear stress with 2/d = 1 as in 2d", PAIR,
      "const double diagonal = p - eta_v * div + eta * (2.0 / DIM) * div;",
      "const double diagonal = p - eta_v * div + eta * (2.0 / 2) * div;",
@@ -225,8 +269,8 @@ MUTATIONS = [
      "for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa * gt[c] * rhosqinv;",
      "for (int c = 0; c < DIM; c++) qflux[i][c] = kappa * gt[c] * rhosqinv;", ["harness"]),
     ("harness: cohesive force a instead of 2a", PAIR,
-     "near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;",
-     "near_fcentral[k] = avdw * kH.dw_over_r(r) - s_h2 * wH;", ["harness"]),
+     "near_fcentral[k] = two_a * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;",
+     "near_fcentral[k] = avdw * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;", ["harness"]),
     ("harness: reaction forces not put on ghosts (newton off)", PAIR, SHORT_REACTION,
      SHORT_REACTION.replace("NEWTON_PAIR || ", ""), ["harness"]),
     ("harness: /omp thread copies summed over one thread too few", OMP,
@@ -241,6 +285,8 @@ def run(cmd):
 
 
 def main():
+    # a terminated run still restores the source it broke (the finally clause below)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
     selected = [m for m in MUTATIONS if len(sys.argv) < 2 or sys.argv[1] in m[0]]
     survived = []
     for name, rel, old, new, tests in selected:

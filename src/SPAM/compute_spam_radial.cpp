@@ -130,7 +130,7 @@ void ComputeSPAMRadial::find_pair()
   if (!pair) error->all(FLERR, "Compute spam/radial requires pair_style spam/vdw");
   int dim;
   h = *static_cast<double *>(pair->extract("h", dim));
-  kernel.set_range(h, domain->dimension);
+  kernel.set(h, domain->dimension, pair->kernel_kind());
   rfar = (rfar_user >= 0.0) ? rfar_user : std::max(0.0, rmax - h);
 }
 

@@ -39,7 +39,7 @@ class ComputeSPAMRadial : public Compute {
 
  private:
   class PairSPAMVdw *pair;
-  SPAM::LucyKernel kernel;
+  SPAM::Kernel kernel;    // the pair style's kernel of range h
   double h;              // smoothing length of the pair, the range of the interpolation
   double rmax, dr;       // profile range and bin width
   int nbins;

@@ -56,8 +56,9 @@ const char *const COEFF_NAMES[] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "ka
 
 // the restart record (see write_restart)
 constexpr int RESTART_MAGIC = 0x4d415053;    // "SPAM"
-constexpr int RESTART_VERSION = 2;
-enum RestartInt { RI_EOS, RI_CALORIC, RI_WORK, NRESTART_INT };
+constexpr int RESTART_VERSION = 3;
+// version 2 ends at RI_KERNEL: its records read as Lucy's kernel, as those of version 1
+enum RestartInt { RI_EOS, RI_CALORIC, RI_WORK, RI_KERNEL, NRESTART_INT };
 enum RestartDouble { RD_CUT_H, RD_CUT_HLONG, RD_COEFF, NRESTART_DOUBLE = RD_COEFF + PairSPAMVdw::NCOEFF };
 
 // communication stages: forward (owners to ghosts) and, with newton on, reverse (ghost sums)
@@ -136,6 +137,8 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   near_scratch.resize(1);
 
   cut_h = cut_H = 0.0;
+  kernel = SPAM::KERNEL_LUCY;
+  kernel_echo = 0;
   eos = EOS_VDW;
   avdw = bvdw = aquad = sattr = 0.0;
   kboltz = 1.0;
@@ -283,16 +286,31 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &
 template <int DIM>
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums)
 {
+  switch (kernel) {
+    case SPAM::KERNEL_WENDLAND_C2:
+      long_range_pass<DIM, SPAM::KERNEL_WENDLAND_C2>(iifrom, iito, with_forces, sums);
+      break;
+    case SPAM::KERNEL_WENDLAND_C4:
+      long_range_pass<DIM, SPAM::KERNEL_WENDLAND_C4>(iifrom, iito, with_forces, sums);
+      break;
+    default:
+      long_range_pass<DIM, SPAM::KERNEL_LUCY>(iifrom, iito, with_forces, sums);
+  }
+}
+
+template <int DIM, int KERNEL>
+void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums)
+{
   const int newton_pair = force->newton_pair;
   if (!with_forces) {
-    if (newton_pair) long_range_pass<DIM, 0, 0, 1>(iifrom, iito, sums);
-    else long_range_pass<DIM, 0, 0, 0>(iifrom, iito, sums);
+    if (newton_pair) long_range_pass<DIM, KERNEL, 0, 0, 1>(iifrom, iito, sums);
+    else long_range_pass<DIM, KERNEL, 0, 0, 0>(iifrom, iito, sums);
   } else if (evflag) {
-    if (newton_pair) long_range_pass<DIM, 1, 1, 1>(iifrom, iito, sums);
-    else long_range_pass<DIM, 1, 1, 0>(iifrom, iito, sums);
+    if (newton_pair) long_range_pass<DIM, KERNEL, 1, 1, 1>(iifrom, iito, sums);
+    else long_range_pass<DIM, KERNEL, 1, 1, 0>(iifrom, iito, sums);
   } else {
-    if (newton_pair) long_range_pass<DIM, 1, 0, 1>(iifrom, iito, sums);
-    else long_range_pass<DIM, 1, 0, 0>(iifrom, iito, sums);
+    if (newton_pair) long_range_pass<DIM, KERNEL, 1, 0, 1>(iifrom, iito, sums);
+    else long_range_pass<DIM, KERNEL, 1, 0, 0>(iifrom, iito, sums);
   }
 }
 
@@ -348,9 +366,10 @@ PairSPAMVdw::NearSplit PairSPAMVdw::split_neighbours(const double *x, const doub
    attraction -s/h^2 w_H r_ij (Eq. A4)
 ------------------------------------------------------------------------- */
 
+template <int KERNEL>
 void PairSPAMVdw::h_range_terms(NearNeighbours &near, int kfrom, int kto) const
 {
-  const SPAM::LucyKernel kH = kernel_H;
+  const SPAM::Kernel kH = kernel_H;
   const double a = avdw;
   const double two_a = 2.0 * avdw;
   const double s_half = 0.5 * sattr / (cut_h * cut_h);
@@ -359,13 +378,13 @@ void PairSPAMVdw::h_range_terms(NearNeighbours &near, int kfrom, int kto) const
   double *near_coh = near.coh.data(), *near_fcentral = near.fcentral.data();
   for (int k = kfrom; k < kto; k++) {
     const double r = near_r[k];
-    const double wH = kH.w(r);
-    near_coh[k] = a * wH + s_half * kH.omega(r);
-    near_fcentral[k] = two_a * kH.dw_over_r(r) - s_h2 * wH;
+    const double wH = kH.w<KERNEL>(r);
+    near_coh[k] = a * wH + s_half * kH.omega<KERNEL>(r);
+    near_fcentral[k] = two_a * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;
   }
 }
 
-template <int DIM, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
 {
   // flat views (rows of 3: one load less per access) of arrays that do not overlap
@@ -380,9 +399,10 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
   NearNeighbours &near = near_scratch[sums.tid];
 
   // local copy: the compiler cannot keep members in registers across the stores below
-  const SPAM::LucyKernel kh = kernel_h;
-  const double rho_self = kh.w(0.0);
-  const double coh_self = avdw * kernel_H.w(0.0) + 0.5 * sattr / (cut_h * cut_h) * kernel_H.omega(0.0);
+  const SPAM::Kernel kh = kernel_h;
+  const double rho_self = kh.w<KERNEL>(0.0);
+  const double coh_self = avdw * kernel_H.w<KERNEL>(0.0) +
+      0.5 * sattr / (cut_h * cut_h) * kernel_H.omega<KERNEL>(0.0);
 
   int npairs = 0;
   for (int ii = iifrom; ii < iito; ii++) {
@@ -396,8 +416,8 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     const int jnum = list->numneigh[i];
     if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
     const NearSplit split = split_neighbours<DIM>(x, xi, list->firstneigh[i], jnum, near);
-    h_range_terms(near, 0, split.ninner);
-    h_range_terms(near, split.outer_first, split.outer_last);
+    h_range_terms<KERNEL>(near, 0, split.ninner);
+    h_range_terms<KERNEL>(near, split.outer_first, split.outer_last);
     const int *near_j = near.j.data();
     const double *near_r = near.r.data(), *near_coh = near.coh.data();
     const double *near_fcentral = near.fcentral.data();
@@ -412,10 +432,10 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     for (int k = 0; k < split.ninner; k++) {
       const int j = near_j[k];
       const double r = near_r[k];
-      const double wh = kh.w(r);
+      const double wh = kh.w<KERNEL>(r);
       rhoi += at.mass[at.type[j]] * wh;
       if (NEWTON_PAIR || j < at.nlocal) rho[j] += mi * wh;
-      const double dw = kh.dw_over_r(r);
+      const double dw = kh.dw_over_r<KERNEL>(r);
       short_j[k] = j;
       for (int c = 0; c < DIM; c++) short_grad[DIM * k + c] = dw * near_del[c][k];
     }
@@ -1007,25 +1027,35 @@ void PairSPAMVdw::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style spam/vdw h <h> [H <H>]
+   pair_style spam/vdw h <h> [H <H>] [kernel lucy|wendland/c2|wendland/c4]
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::settings(int narg, char **arg)
 {
   double h = 0.0, hlong = 0.0;
+  int nkernel = -1;
   int iarg = 0;
   while (iarg < narg) {
+    const bool known = !strcmp(arg[iarg], "h") || !strcmp(arg[iarg], "H") ||
+        !strcmp(arg[iarg], "kernel");
+    if (!known) error->all(FLERR, iarg + 1, "Unknown pair_style spam/vdw keyword: {}", arg[iarg]);
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, fmt::format("pair_style spam/vdw {}", arg[iarg]), error);
     if (strcmp(arg[iarg], "h") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style spam/vdw h", error);
       h = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (h <= 0.0) error->all(FLERR, iarg + 2, "Pair style spam/vdw h must be > 0, got {}", h);
     } else if (strcmp(arg[iarg], "H") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style spam/vdw H", error);
       hlong = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (hlong <= 0.0)
         error->all(FLERR, iarg + 2, "Pair style spam/vdw H must be > 0, got {}", hlong);
-    } else
-      error->all(FLERR, iarg + 1, "Unknown pair_style spam/vdw keyword: {}", arg[iarg]);
+    } else if (strcmp(arg[iarg], "kernel") == 0) {
+      if (nkernel >= 0)
+        error->all(FLERR, iarg + 1, "Pair style spam/vdw keyword kernel is given twice");
+      nkernel = SPAM::kernel_kind(arg[iarg + 1]);
+      if (nkernel < 0)
+        error->all(FLERR, iarg + 2, "Unknown pair_style spam/vdw kernel {}: use one of {}",
+                   arg[iarg + 1], SPAM::kernel_names());
+    }
     iarg += 2;
   }
   if (h == 0.0) error->all(FLERR, "Pair style spam/vdw needs the keyword h (smoothing length)");
@@ -1034,6 +1064,8 @@ void PairSPAMVdw::settings(int narg, char **arg)
 
   cut_h = h;
   cut_H = hlong;
+  kernel = (nkernel < 0) ? SPAM::KERNEL_LUCY : nkernel;
+  kernel_echo = 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -1158,8 +1190,12 @@ void PairSPAMVdw::init_style()
                       "fix viscous to relax a configuration");
   // the layout of the per-atom arrays follows the dimension, fixed once the box exists
   dim = domain->dimension;
-  kernel_h.set_range(cut_h, dim);
-  kernel_H.set_range(cut_H, dim);
+  kernel_h.set(cut_h, dim, kernel);
+  kernel_H.set(cut_H, dim, kernel);
+  if (kernel_echo && comm->me == 0)
+    utils::logmesg(lmp, "Pair spam/vdw: kernel {}, h = {}, H = {}, self-density w(0) h^{} = {:.4g}\n",
+                   kernel_h.name(), cut_h, cut_H, dim, kernel_h.w(0.0) * pow(cut_h, dim));
+  kernel_echo = 0;
   if (!atom->rho_flag || !atom->esph_flag)
     error->all(FLERR, "Pair style spam/vdw requires atom attributes rho and esph (atom_style sph)");
   if (atom->rmass_flag) error->all(FLERR, "Pair style spam/vdw requires per-type masses");
@@ -1197,10 +1233,11 @@ double PairSPAMVdw::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   restart record, version 2: RESTART_MAGIC, the version, the counts of the
+   restart record, version 3: RESTART_MAGIC, the version, the counts of the
    integer and the floating-point fields, then the fields in the order of
-   RestartInt and RestartDouble.  Version 1 (13 doubles, no header: h, H,
-   eos, a, b, A, s, kB, eta, eta_v, kappa, caloric, work) is still read.
+   RestartInt and RestartDouble.  Version 2 (the same without the kernel)
+   and version 1 (13 doubles, no header: h, H, eos, a, b, A, s, kB, eta,
+   eta_v, kappa, caloric, work) are still read, with Lucy's kernel.
    The record holds settings and coefficients alike: the one fluid has no
    per-type coefficients.  Alone (pair_style spam/vdw) it makes all types
    fluid; as a sub-style of hybrid the pair_coeff commands are re-issued.
@@ -1228,6 +1265,7 @@ void PairSPAMVdw::write_restart_settings(FILE *fp)
   ints[RI_EOS] = eos;
   ints[RI_CALORIC] = caloric;
   ints[RI_WORK] = work_split;
+  ints[RI_KERNEL] = kernel;
   double doubles[NRESTART_DOUBLE];
   doubles[RD_CUT_H] = cut_h;
   doubles[RD_CUT_HLONG] = cut_H;
@@ -1256,13 +1294,15 @@ void PairSPAMVdw::read_restart_settings(FILE *fp)
   eos = ints[RI_EOS];
   caloric = ints[RI_CALORIC];
   work_split = ints[RI_WORK];
+  kernel = ints[RI_KERNEL];
+  kernel_echo = 1;
   cut_h = doubles[RD_CUT_H];
   cut_H = doubles[RD_CUT_HLONG];
   for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = doubles[RD_COEFF + k];
 }
 
 /* ----------------------------------------------------------------------
-   rank 0: the fields of a version 2 or version 1 record; returns the
+   rank 0: the fields of a version 3, 2 or 1 record; returns the
    version, -1 for a record it cannot recognise, -(v + 1) for a version
    v newer than RESTART_VERSION
 ------------------------------------------------------------------------- */
@@ -1277,8 +1317,10 @@ int PairSPAMVdw::read_restart_record(FILE *fp, int *ints, double *doubles)
     if (version > RESTART_VERSION) return -(version + 1);
     int counts[2];
     utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
-    if (counts[0] != NRESTART_INT || counts[1] != NRESTART_DOUBLE) return -1;
-    utils::sfread(FLERR, ints, sizeof(int), NRESTART_INT, fp, nullptr, error);
+    const int nints = (version >= 3) ? NRESTART_INT : RI_KERNEL;
+    if (counts[0] != nints || counts[1] != NRESTART_DOUBLE) return -1;
+    ints[RI_KERNEL] = SPAM::KERNEL_LUCY;
+    utils::sfread(FLERR, ints, sizeof(int), nints, fp, nullptr, error);
     utils::sfread(FLERR, doubles, sizeof(double), NRESTART_DOUBLE, fp, nullptr, error);
   } else {
     // version 1, 13 doubles: h H eos, the NCOEFF coefficients, caloric work; the two ints just
@@ -1289,12 +1331,14 @@ int PairSPAMVdw::read_restart_record(FILE *fp, int *ints, double *doubles)
     doubles[RD_CUT_H] = v1[0];
     doubles[RD_CUT_HLONG] = v1[1];
     for (int k = 0; k < NCOEFF; k++) doubles[RD_COEFF + k] = v1[3 + k];
-    const double v1_int[NRESTART_INT] = {v1[2], v1[11], v1[12]};
-    for (int k = 0; k < NRESTART_INT; k++) {
+    const double v1_int[RI_KERNEL] = {v1[2], v1[11], v1[12]};
+    for (int k = 0; k < RI_KERNEL; k++) {
       if (v1_int[k] != 0.0 && v1_int[k] != 1.0) return -1;
       ints[k] = (int) v1_int[k];
     }
+    ints[RI_KERNEL] = SPAM::KERNEL_LUCY;
   }
+  if (ints[RI_KERNEL] < 0 || ints[RI_KERNEL] >= SPAM::NKERNEL) return -1;
   if (!(doubles[RD_CUT_H] > 0.0) || !(doubles[RD_CUT_HLONG] >= doubles[RD_CUT_H])) return -1;
   return version;
 }

@@ -69,6 +69,7 @@ class PairSPAMVdw : public Pair {
   double boltzmann() const { return kboltz; }
   const double *temperature_array() const { return temperature; }
   int dimension() const { return dim; }
+  int kernel_kind() const { return kernel; }
   // per atom, ngradient() columns: dv_a/dx_b at grad_v(a, b), then dT/dx_b at grad_T(b)
   const double *const *gradients() const { return gradient; }
   int ngradient() const { return dim * (dim + 1); }
@@ -79,7 +80,9 @@ class PairSPAMVdw : public Pair {
  protected:
   int dim;                    // 2 or 3, from the dimension command
   double cut_h, cut_H;        // short range h of all SPAM terms, long range H of the cohesion
-  SPAM::LucyKernel kernel_h, kernel_H;
+  int kernel;                 // SPAM::KernelKind of both ranges, the pair_style keyword kernel
+  SPAM::Kernel kernel_h, kernel_H;
+  int kernel_echo;            // 1 until init_style has printed the kernel
   int eos;                    // EOS_VDW or EOS_QUADRATIC
   int caloric;                // CALORIC_PAIR or CALORIC_LOCAL: which cohesive energy u holds
   int work_split;             // WORK_SYMMETRIC or WORK_OWN: how a pair shares P:grad v
@@ -142,7 +145,7 @@ class PairSPAMVdw : public Pair {
   template <int DIM>
   NearSplit split_neighbours(const double *x, const double *xi, const int *jlist, int jnum,
                              NearNeighbours &near) const;
-  void h_range_terms(NearNeighbours &near, int kfrom, int kto) const;
+  template <int KERNEL> void h_range_terms(NearNeighbours &near, int kfrom, int kto) const;
 
   // what every pass reads of the atoms besides x and v
   struct PassAtoms {
@@ -159,7 +162,9 @@ class PairSPAMVdw : public Pair {
   void clear_sums(Sums &sums, int which, int first, int last);
   void long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums);
   template <int DIM> void long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums);
-  template <int DIM, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+  template <int DIM, int KERNEL>
+  void long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums);
+  template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
   void long_range_pass(int iifrom, int iito, Sums &sums);
   void sum_ghost_contributions(int stage, int nvalues);
   void finish_densities();

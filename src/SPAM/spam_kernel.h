@@ -13,7 +13,8 @@
 
 /* ----------------------------------------------------------------------
    Contributing authors: the SPAM package developers
-   Lucy's smoothing function in 2d and 3d, the one kernel of the SPAM package
+   The smoothing functions of the SPAM package in 2d and 3d: Lucy's and
+   Wendland's C2 and C4, the one place where a kernel is evaluated
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_SPAM_KERNEL_H
@@ -21,65 +22,157 @@
 
 #include "math_const.h"
 
+#include <cstring>
+#include <string>
+
 namespace LAMMPS_NS {
 namespace SPAM {
 
-  /* Lucy's quartic spline, Nugent & Posch Eq. (11), in d = 2 or 3 dimensions, with q = r/h < 1:
-       w(r)       = C_d/h^d (1 + 3q) (1 - q)^3 = C_d/h^d (1 - 6q^2 + 8q^3 - 3q^4),
-                    C_2 = 5/pi, C_3 = 105/(16 pi), so that w integrates to one over R^d
-       (dw/dr)/r  = -12 C_d/h^(d+2) (1 - q)^2     -> grad_i w_ij = (dw/dr)/r * (r_i - r_j)
-       omega(r)   = int_r^h r' w(r') dr' = C_d/h^(d-2) (1/10 - G(q)),
-                    G(q) = q^2/2 - 3q^4/2 + 8q^5/5 - q^6/2  -> potential of the central force r w(r)
-     All vanish for r >= h; callers check r < h. */
+  /* With q = r/h < 1 and W(q) the shape, each kernel is w(r) = C_d/h^d W(q), normalised so that
+     it integrates to one over R^d (d = 2 or 3):
+       lucy         W = (1 + 3q)(1 - q)^3 = 1 - 6q^2 + 8q^3 - 3q^4       C_2 = 5/pi, C_3 = 105/(16 pi)
+                    (Nugent & Posch Eq. (11); the 1d Wendland C2 function)
+       wendland/c2  W = (1 - q)^4 (1 + 4q)                                C_2 = 7/pi, C_3 = 21/(2 pi)
+       wendland/c4  W = (1 - q)^6 (1 + 6q + 35q^2/3)                      C_2 = 9/pi, C_3 = 495/(32 pi)
+     (the Wendland functions of 3d, positive definite in 2d and 3d: their Fourier transform is
+     positive, so they do not pair particles; Dehnen & Aly, MNRAS 425, 1068 (2012)).
+     What the package uses of a kernel, each vanishing for r >= h (callers check r < h):
+       w(r)
+       (dw/dr)/r   -> grad_i w_ij = (dw/dr)/r (r_i - r_j)
+                    lucy -12 C/h^(d+2) (1-q)^2, c2 -20 C/h^(d+2) (1-q)^3,
+                    c4 -(56/3) C/h^(d+2) (1 + 5q)(1-q)^5
+       omega(r)    = int_r^h r' w(r') dr', the potential of the central force r w(r):
+                    C/h^(d-2) times, with s = 1 - q,
+                    lucy 1/10 - (q^2/2 - 3q^4/2 + 8q^5/5 - q^6/2),
+                    c2 s^5 (1 - 3s/2 + 4s^2/7), c4 s^7 (8 - 18s + 41s^2/3 - 7s^3/2)/3
+     The hot loops call w<KIND>() and the like, compiled once per kernel with its branches
+     resolved; other code calls the run-time forms w(), dw_over_r(), omega(). */
 
-  class LucyKernel {
+  enum KernelKind { KERNEL_LUCY, KERNEL_WENDLAND_C2, KERNEL_WENDLAND_C4, NKERNEL };
+
+  // the names the pair_style keyword kernel takes, in the order of KernelKind
+  inline const char *kernel_name(int kind)
+  {
+    static const char *const names[NKERNEL] = {"lucy", "wendland/c2", "wendland/c4"};
+    return (kind >= 0 && kind < NKERNEL) ? names[kind] : "unknown";
+  }
+
+  // the kind of a kernel name, -1 if there is none of that name
+  inline int kernel_kind(const char *name)
+  {
+    for (int k = 0; k < NKERNEL; k++)
+      if (strcmp(name, kernel_name(k)) == 0) return k;
+    return -1;
+  }
+
+  // the valid names, for error messages: "lucy, wendland/c2, wendland/c4"
+  inline std::string kernel_names()
+  {
+    std::string all;
+    for (int k = 0; k < NKERNEL; k++) all += std::string(k ? ", " : "") + kernel_name(k);
+    return all;
+  }
+
+  class Kernel {
    public:
-    explicit LucyKernel(double range = 1.0, int dimension = 2) { set_range(range, dimension); }
-
-    void set_range(double range, int dimension = 2)
+    explicit Kernel(double range = 1.0, int dimension = 2, int kind = KERNEL_LUCY)
     {
+      set(range, dimension, kind);
+    }
+
+    void set(double range, int dimension, int kind)
+    {
+      // C_d = NUM/(DEN pi), by kind and d = 2, 3; the derivative's factor
+      static constexpr double NUM[NKERNEL][2] = {{5.0, 105.0}, {7.0, 21.0}, {9.0, 495.0}};
+      static constexpr double DEN[NKERNEL][2] = {{1.0, 16.0}, {1.0, 2.0}, {1.0, 32.0}};
+      static constexpr double DFACTOR[NKERNEL] = {12.0, 20.0, 56.0 / 3.0};
       h = range;
       hinv = 1.0 / range;
       dim = dimension;
+      which = (kind >= 0 && kind < NKERNEL) ? kind : KERNEL_LUCY;
+      const double num = NUM[which][dim == 3], den = DEN[which][dim == 3];
       if (dim == 3) {
-        omega_norm = 105.0 / (16.0 * MathConst::MY_PI * h);
+        omega_norm = num / (den * MathConst::MY_PI * h);
         norm = omega_norm / (h * h);
       } else {
-        omega_norm = 5.0 / MathConst::MY_PI;
-        norm = 5.0 / (MathConst::MY_PI * h * h);
+        omega_norm = num / (den * MathConst::MY_PI);
+        norm = num / (den * MathConst::MY_PI * h * h);
       }
-      dnorm = -12.0 * norm * hinv * hinv;
+      dnorm = -DFACTOR[which] * norm * hinv * hinv;
     }
 
     double range() const { return h; }
     int dimension() const { return dim; }
+    int kind() const { return which; }
+    const char *name() const { return kernel_name(which); }
 
     // w(r) for r < h
-    double w(double r) const
+    template <int KIND> double w(double r) const
     {
       const double q = r * hinv;
-      return norm * (1.0 + q * q * (-6.0 + q * (8.0 - 3.0 * q)));
+      if (KIND == KERNEL_LUCY) return norm * (1.0 + q * q * (-6.0 + q * (8.0 - 3.0 * q)));
+      const double s = 1.0 - q;
+      const double s2 = s * s;
+      if (KIND == KERNEL_WENDLAND_C2) return norm * s2 * s2 * (1.0 + 4.0 * q);
+      return norm * s2 * s2 * s2 * (1.0 + q * (6.0 + q * (35.0 / 3.0)));
     }
 
     // (dw/dr)/r for r < h
-    double dw_over_r(double r) const
+    template <int KIND> double dw_over_r(double r) const
     {
-      const double omq = 1.0 - r * hinv;
-      return dnorm * omq * omq;
+      const double s = 1.0 - r * hinv;
+      const double s2 = s * s;
+      if (KIND == KERNEL_LUCY) return dnorm * s2;
+      if (KIND == KERNEL_WENDLAND_C2) return dnorm * s2 * s;
+      return dnorm * s2 * s2 * s * (1.0 + 5.0 * r * hinv);
     }
 
     // omega(r) = int_r^h r' w(r') dr' for r < h
-    double omega(double r) const
+    template <int KIND> double omega(double r) const
     {
       const double q = r * hinv;
-      const double q2 = q * q;
-      const double g = q2 * (0.5 + q2 * (-1.5 + q * (1.6 - 0.5 * q)));
-      return omega_norm * (0.1 - g);
+      if (KIND == KERNEL_LUCY) {
+        const double q2 = q * q;
+        const double g = q2 * (0.5 + q2 * (-1.5 + q * (1.6 - 0.5 * q)));
+        return omega_norm * (0.1 - g);
+      }
+      const double s = 1.0 - q;
+      const double s2 = s * s;
+      if (KIND == KERNEL_WENDLAND_C2)
+        return omega_norm * s2 * s2 * s * (1.0 + s * (-1.5 + s * (4.0 / 7.0)));
+      return omega_norm * s2 * s2 * s2 * s *
+          ((8.0 + s * (-18.0 + s * (41.0 / 3.0 - 3.5 * s))) * (1.0 / 3.0));
     }
 
-  private:
+    // the same, for the kernel chosen at run time (outside the hot loops)
+    double w(double r) const
+    {
+      switch (which) {
+        case KERNEL_WENDLAND_C2: return w<KERNEL_WENDLAND_C2>(r);
+        case KERNEL_WENDLAND_C4: return w<KERNEL_WENDLAND_C4>(r);
+        default: return w<KERNEL_LUCY>(r);
+      }
+    }
+    double dw_over_r(double r) const
+    {
+      switch (which) {
+        case KERNEL_WENDLAND_C2: return dw_over_r<KERNEL_WENDLAND_C2>(r);
+        case KERNEL_WENDLAND_C4: return dw_over_r<KERNEL_WENDLAND_C4>(r);
+        default: return dw_over_r<KERNEL_LUCY>(r);
+      }
+    }
+    double omega(double r) const
+    {
+      switch (which) {
+        case KERNEL_WENDLAND_C2: return omega<KERNEL_WENDLAND_C2>(r);
+        case KERNEL_WENDLAND_C4: return omega<KERNEL_WENDLAND_C4>(r);
+        default: return omega<KERNEL_LUCY>(r);
+      }
+    }
+
+   private:
     double h, hinv, norm, dnorm, omega_norm;
-    int dim;
+    int dim, which;
   };
 
 }    // namespace SPAM

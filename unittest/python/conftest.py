@@ -36,7 +36,7 @@ region          square block 10 29.9 10 29.9 -0.5 0.5 units box
 create_atoms    1 region square
 mass            * 1.0
 reset_atoms     id sort yes
-pair_style      spam/vdw h {h} H {H}
+pair_style      spam/vdw h {h} H {H}{kernel}
 pair_coeff      * * {coeff}
 neighbor        1.0 bin
 timestep        {dt}
@@ -61,20 +61,27 @@ region          cube block 8 {top} 8 {top} 8 {top} units box
 create_atoms    1 region cube
 mass            * 1.0
 reset_atoms     id sort yes
-pair_style      spam/vdw h {h} H {H}
+pair_style      spam/vdw h {h} H {H}{kernel}
 pair_coeff      * * {coeff}
 neighbor        0.8 bin
 timestep        {dt}
 """
 
 
-def system(boundary="p p p", newton="on", h=3.0, H=6.0, coeff=VDW, dt=0.05):
-    return SYSTEM.format(boundary=boundary, newton=newton, h=h, H=H, coeff=coeff, dt=dt)
+def kernel_keyword(kernel):
+    """The pair_style words that choose `kernel` (none for the default, Lucy's)."""
+    return f" kernel {kernel}" if kernel else ""
 
 
-def system3d(boundary="p p p", newton="on", h=2.5, H=5.0, coeff=VDW, dt=0.05, side=8):
+def system(boundary="p p p", newton="on", h=3.0, H=6.0, coeff=VDW, dt=0.05, kernel=None):
+    return SYSTEM.format(boundary=boundary, newton=newton, h=h, H=H, coeff=coeff, dt=dt,
+                         kernel=kernel_keyword(kernel))
+
+
+def system3d(boundary="p p p", newton="on", h=2.5, H=5.0, coeff=VDW, dt=0.05, side=8,
+             kernel=None):
     return SYSTEM3D.format(boundary=boundary, newton=newton, h=h, H=H, coeff=coeff, dt=dt,
-                           top=8 + side - 0.1)
+                           top=8 + side - 0.1, kernel=kernel_keyword(kernel))
 
 
 def new_lammps():

@@ -47,12 +47,13 @@ def lattice_sum3(h):
 
 # ---- conservation
 
-def run_cube(dt, coeff=VDW, boundary="p p p", spin=(0.0, 0.0, 0.0), kick=0.0, t_end=10.0, nout=50):
+def run_cube(dt, coeff=VDW, boundary="p p p", spin=(0.0, 0.0, 0.0), kick=0.0, t_end=10.0, nout=50,
+             kernel=None):
     """The 512-particle cube at T = 0.54 (+ random velocities, a rigid rotation with angular
     velocity spin and a drift); returns the fix vector [ke, u, e, Lz, T, Lx, Ly] and the total
     momentum at nout+1 times."""
     lmp = new_lammps()
-    commands(lmp, system3d(boundary=boundary, dt=dt, coeff=coeff))
+    commands(lmp, system3d(boundary=boundary, dt=dt, coeff=coeff, kernel=kernel))
     commands(lmp, "fix int all spam/rk4 temp 0.54")
     n = lmp.extract_global("nlocal")
     x = lmp.numpy.extract_atom("x")[:n]

@@ -19,10 +19,10 @@ boundary f f p
 comm_modify vel yes
 region box block 0 20 0 20 -0.5 0.5 units box
 create_box 1 box
-create_atoms 1 single 7.5 10.0 0.0 units box
-create_atoms 1 single 12.5 10.0 0.0 units box
+create_atoms 1 single {xleft} 10.0 0.0 units box
+create_atoms 1 single {xright} 10.0 0.0 units box
 mass * 1.0
-pair_style spam/vdw h 3.0 H 6.0
+pair_style spam/vdw h 3.0 H 6.0 kernel {kernel}
 pair_coeff * * {coeff}
 fix int all spam/rk4 temp 0.5
 compute spam all spam/atom
@@ -30,15 +30,21 @@ timestep 0.05
 """
 
 
+@pytest.mark.parametrize("kernel", ["lucy", "wendland/c2", "wendland/c4"])
 @pytest.mark.parametrize("coeff", ["eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 kappa 5.0",
                                    "eos quadratic A 1.0 s 20.0 kB 1.0 eta 1.0 kappa 5.0"])
-def test_long_range_forces_do_not_change_temperature(coeff):
+def test_long_range_forces_do_not_change_temperature(coeff, kernel):
+    """With each kernel: the force 2a grad w_H (and -s/h^2 w_H r) is the gradient of the
+    potential a w_H (and s/(2h^2) Omega_H) that the temperature is computed with."""
     lmp = new_lammps()
-    commands(lmp, TWO.format(coeff=coeff))
+    # 5 apart for t = 10, or 4.5 for t = 7.5 for the Wendland kernels, whose cohesion is weaker
+    # near H and stronger inside: they move as much and stay outside each other's h range
+    half, chunk = (2.5, 20) if kernel == "lucy" else (2.25, 15)
+    commands(lmp, TWO.format(coeff=coeff, kernel=kernel, xleft=10.0 - half, xright=10.0 + half))
     lmp.command("run 0")
     e0 = lmp.extract_fix("int", 0, 1, 2)
     for _ in range(10):
-        lmp.command("run 20 pre no post no")
+        lmp.command(f"run {chunk} pre no post no")
         x = gather(lmp, "x", 3)[:, 0]
         assert x[1] - x[0] > 3.0                  # still outside each other's h range
         np.testing.assert_allclose(gather(lmp, "c_spam", 10)[:, 1], 0.5, rtol=1e-9)

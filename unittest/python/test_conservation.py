@@ -15,11 +15,12 @@ T_END = 20.0
 DTS = (0.1, 0.05, 0.025)
 
 
-def run_drop(dt, coeff=VDW, boundary="p p p", spin=0.0, kick=0.0, t_end=T_END, nout=100):
+def run_drop(dt, coeff=VDW, boundary="p p p", spin=0.0, kick=0.0, t_end=T_END, nout=100,
+             kernel=None):
     """Square of 400 particles at T = 0.54 (+ random velocities / rigid rotation); returns
     the fix spam/rk4 vector [ke, u, e, Lz, T] and the total momentum at nout+1 times."""
     lmp = new_lammps()
-    commands(lmp, system(boundary=boundary, dt=dt, coeff=coeff))
+    commands(lmp, system(boundary=boundary, dt=dt, coeff=coeff, kernel=kernel))
     commands(lmp, "fix int all spam/rk4 temp 0.54")
     n = lmp.extract_global("nlocal")
     x = lmp.numpy.extract_atom("x")

@@ -13,11 +13,13 @@ Eqs. (16)-(17).
 - input errors
 """
 import re
+from functools import partial
 
 import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps, run_lmp, system, thermo_table
+from test_kernels import kernel_w
 
 H = 3.0
 RUN = """
@@ -40,8 +42,8 @@ def extract(lmp, cid):
     return vec, arr
 
 
-def reference(x, xu, m, rho, temp, press, box, h, rmax, nbins, nangle=None, far=None):
-    """The documented definition of compute spam/radial, evaluated directly.
+def reference(x, xu, m, rho, temp, press, box, h, rmax, nbins, nangle=None, far=None, w=lucy_w):
+    """The documented definition of compute spam/radial, evaluated directly with the kernel w.
     box: per dimension the period, or None if not periodic."""
     period = np.array([np.inf if b is None else b for b in box])
 
@@ -63,7 +65,7 @@ def reference(x, xu, m, rho, temp, press, box, h, rmax, nbins, nangle=None, far=
 
     def at(points):
         dist = np.linalg.norm(minimg(points[:, None, :] - d[None, :, :]), axis=2)
-        return lucy_w(dist, h) @ weights
+        return w(dist, h) @ weights
 
     dr = rmax / nbins
     r = (np.arange(nbins) + 0.5) * dr
@@ -90,23 +92,24 @@ def reference(x, xu, m, rho, temp, press, box, h, rmax, nbins, nangle=None, far=
     return vec, np.column_stack([r, prof]), c
 
 
-def drop_state(boundary, displace, extra):
+def drop_state(boundary, displace, extra, kernel=None):
     """The standard square after 20 RK4 steps, moved across the boundaries if displace."""
     lmp = new_lammps()
-    commands(lmp, system(boundary=boundary, h=H, H=2 * H))
+    commands(lmp, system(boundary=boundary, h=H, H=2 * H, kernel=kernel))
     if displace:
         lmp.command("displace_atoms all move 15.3 12.7 0 units box")
     commands(lmp, RUN + extra + "\nrun 20")
     return lmp
 
 
-@pytest.mark.parametrize("boundary,displace,options,nangle,far", [
-    ("p p p", True, "rmax 30 nbins 30", None, None),      # rings beyond L/2 and beyond the corners
-    ("p p p", True, "rmax 18 nbins 24 nangle 40 far 8", 40, 8.0),
-    ("s s p", False, "rmax 25 nbins 20 far 3", None, 3.0),
+@pytest.mark.parametrize("boundary,displace,options,nangle,far,kernel", [
+    ("p p p", True, "rmax 30 nbins 30", None, None, None),   # rings beyond L/2 and the corners
+    ("p p p", True, "rmax 18 nbins 24 nangle 40 far 8", 40, 8.0, None),
+    ("s s p", False, "rmax 25 nbins 20 far 3", None, 3.0, None),
+    ("s s p", False, "rmax 25 nbins 20", None, None, "wendland/c4"),   # the pair style's kernel
 ])
-def test_matches_direct_evaluation(boundary, displace, options, nangle, far):
-    lmp = drop_state(boundary, displace, f"compute rad all spam/radial {options}")
+def test_matches_direct_evaluation(boundary, displace, options, nangle, far, kernel):
+    lmp = drop_state(boundary, displace, f"compute rad all spam/radial {options}", kernel)
     vec, arr = extract(lmp, "rad")
     x = gather(lmp, "x", 3)[:, :2]
     xu = gather(lmp, "c_xu", 2)
@@ -117,7 +120,8 @@ def test_matches_direct_evaluation(boundary, displace, options, nangle, far):
     opts = dict(zip(options.split()[::2], options.split()[1::2]))
     ref_vec, ref_arr, _ = reference(x, xu, np.ones(len(x)), fields[:, 0], fields[:, 1], fields[:, 2],
                                     [box[k] if periodic[k] else None for k in range(2)], H,
-                                    float(opts["rmax"]), int(opts["nbins"]), nangle, far)
+                                    float(opts["rmax"]), int(opts["nbins"]), nangle, far,
+                                    w=lucy_w if kernel is None else partial(kernel_w, kernel, dim=2))
     # the test system is not trivial: T and rho vary, the far field is not empty everywhere
     assert np.ptp(fields[:, 1]) > 1e-3 and np.ptp(fields[:, 0]) > 0.1
     np.testing.assert_array_equal(np.isnan(arr), np.isnan(ref_arr))

@@ -1,8 +1,9 @@
-"""The restart record of pair_style spam/vdw: version 2 (a header with magic number, version and
-field counts, integers stored as integers) is written and read back; a version 1 record (13
-doubles, written before the record was versioned; data/pair_spam_vdw_v1.restart, made by
-data/in.pair_spam_vdw_v1) is still read; a newer or unknown record is refused with a message
-that names the version."""
+"""The restart record of pair_style spam/vdw: version 3 (a header with magic number, version and
+field counts, integers stored as integers, the kernel among them) is written and read back; a
+version 2 record (the same without the kernel) and a version 1 record (13 doubles, written
+before the record was versioned; data/pair_spam_vdw_v1.restart, made by
+data/in.pair_spam_vdw_v1) are still read, with Lucy's kernel; a newer or unknown record is
+refused with a message that names the version."""
 import re
 import shutil
 import struct
@@ -12,7 +13,7 @@ import numpy as np
 from conftest import REPO, run_lmp
 
 DATA = REPO / "unittest" / "python" / "data"
-MAGIC = struct.pack("<ii", 0x4D415053, 2)
+MAGIC = struct.pack("<ii", 0x4D415053, 3)
 LEGACY_SETUP = (DATA / "in.pair_spam_vdw_v1").read_text().replace("write_restart   legacy_v1.restart\n", "")
 CONTINUE = """
 comm_modify     vel yes
@@ -46,42 +47,62 @@ def test_version_1_record_is_read(tmp_path):
     assert MAGIC not in (DATA / "pair_spam_vdw_v1.restart").read_bytes()
 
 
-def write_v2(tmp_path):
-    run_lmp(LEGACY_SETUP + "write_restart v2.restart\n", tmp_path)
-    data = (tmp_path / "v2.restart").read_bytes()
+def write_v3(tmp_path):
+    run_lmp(LEGACY_SETUP + "write_restart v3.restart\n", tmp_path)
+    data = (tmp_path / "v3.restart").read_bytes()
     assert data.count(MAGIC) == 1
     return data
 
 
-def test_version_2_record_round_trip(tmp_path):
-    data = write_v2(tmp_path)
+def fresh_run(tmp_path):
+    (tmp_path / "fresh").mkdir()
+    run_lmp(LEGACY_SETUP.replace("fix             int all spam/rk4 temp 0.54\nrun             0\n", "")
+            + CONTINUE.replace("comm_modify     vel yes\nneighbor        1.0 bin\n", ""), tmp_path / "fresh")
+    return final_state(tmp_path / "fresh/final.dump")
+
+
+def test_version_3_record_round_trip(tmp_path):
+    data = write_v3(tmp_path)
     head = data.index(MAGIC) + 8
     nint, ndouble = struct.unpack("<ii", data[head:head + 8])
     ints = struct.unpack(f"<{nint}i", data[head + 8:head + 8 + 4 * nint])
     doubles = struct.unpack(f"<{ndouble}d", data[head + 8 + 4 * nint:head + 8 + 4 * nint + 8 * ndouble])
-    assert (nint, ndouble) == (3, 10)
-    assert ints == (0, 1, 1)                     # eos vdw, caloric local, work own
+    assert (nint, ndouble) == (4, 10)
+    assert ints == (0, 1, 1, 0)                  # eos vdw, caloric local, work own, kernel lucy
     assert doubles == (3.0, 6.0, 2.0, 0.5, 0.0, 0.0, 1.0, 1.0, 0.1, 5.0)
-    (tmp_path / "fresh").mkdir()
-    run_lmp(LEGACY_SETUP.replace("fix             int all spam/rk4 temp 0.54\nrun             0\n", "")
-            + CONTINUE.replace("comm_modify     vel yes\nneighbor        1.0 bin\n", ""), tmp_path / "fresh")
+    run_lmp("read_restart v3.restart\n" + CONTINUE, tmp_path)
+    np.testing.assert_allclose(final_state(tmp_path / "final.dump"), fresh_run(tmp_path),
+                               rtol=1e-10, atol=1e-11)
+
+
+def test_version_2_record_reads_as_lucy(tmp_path):
+    """A version 2 record is a version 3 one without its last integer, the kernel."""
+    data = write_v3(tmp_path)
+    head = data.index(MAGIC)
+    fields = head + 16
+    v2 = (data[:head] + struct.pack("<iiii", 0x4D415053, 2, 3, 10) + data[fields:fields + 12]
+          + data[fields + 16:])
+    (tmp_path / "v2.restart").write_bytes(v2)
     run_lmp("read_restart v2.restart\n" + CONTINUE, tmp_path)
-    np.testing.assert_allclose(final_state(tmp_path / "final.dump"), final_state(tmp_path / "fresh/final.dump"),
+    assert "Pair spam/vdw: kernel lucy, h = 3, H = 6" in (tmp_path / "log.lammps").read_text()
+    np.testing.assert_allclose(final_state(tmp_path / "final.dump"), fresh_run(tmp_path),
                                rtol=1e-10, atol=1e-11)
 
 
 def test_newer_version_is_refused(tmp_path):
-    data = write_v2(tmp_path)
-    (tmp_path / "v3.restart").write_bytes(data.replace(MAGIC, struct.pack("<ii", 0x4D415053, 3)))
-    proc = run_lmp("read_restart v3.restart\nrun 0\n", tmp_path, check=False)
+    data = write_v3(tmp_path)
+    (tmp_path / "v4.restart").write_bytes(data.replace(MAGIC, struct.pack("<ii", 0x4D415053, 4)))
+    proc = run_lmp("read_restart v4.restart\nrun 0\n", tmp_path, check=False)
     assert re.search(r"ERROR: Pair style spam/vdw cannot read this restart file: its pair record is "
-                     r"of version 3, newer than this code's 2", error_line(proc)), proc.stdout[-2000:]
+                     r"of version 4, newer than this code's 3", error_line(proc)), proc.stdout[-2000:]
 
 
 def test_unknown_record_is_refused(tmp_path):
-    data = write_v2(tmp_path)
+    data = write_v3(tmp_path)
     head = data.index(MAGIC)
-    bad = data[:head + 8] + struct.pack("<ii", 4, 10) + data[head + 16:]     # a wrong field count
-    (tmp_path / "bad.restart").write_bytes(bad)
-    proc = run_lmp("read_restart bad.restart\nrun 0\n", tmp_path, check=False)
-    assert "its pair record is of an unknown format" in error_line(proc), proc.stdout[-2000:]
+    wrong_count = data[:head + 8] + struct.pack("<ii", 5, 10) + data[head + 16:]
+    wrong_kernel = data[:head + 16 + 12] + struct.pack("<i", 7) + data[head + 16 + 16:]
+    for name, bad in (("count", wrong_count), ("kernel", wrong_kernel)):
+        (tmp_path / f"{name}.restart").write_bytes(bad)
+        proc = run_lmp(f"read_restart {name}.restart\nrun 0\n", tmp_path, check=False)
+        assert "its pair record is of an unknown format" in error_line(proc), proc.stdout[-2000:]

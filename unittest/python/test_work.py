@@ -9,6 +9,7 @@ T_i (1/rho_i - b) = const per particle, so no particle can cool below T = 0 by c
 Both forms conserve the total energy (test_conservation.py); the bad value: test_errors.py.
 """
 import numpy as np
+import pytest
 
 from conftest import commands, gather, new_lammps, system
 
@@ -16,11 +17,11 @@ B = 0.5
 ADIABATIC = "eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.0 kappa 0.0"
 
 
-def adiabat_change(work, steps=400):
+def adiabat_change(work, steps=400, kernel=None, dt=0.02):
     """Largest relative change of T_i (1/rho_i - b) over any particle, for a square at
     T = 0.54 given random velocities (compression and expansion everywhere)."""
     lmp = new_lammps()
-    commands(lmp, system(boundary="s s p", coeff=f"{ADIABATIC} work {work}", dt=0.02))
+    commands(lmp, system(boundary="s s p", coeff=f"{ADIABATIC} work {work}", dt=dt, kernel=kernel))
     commands(lmp, "fix int all spam/rk4 temp 0.54\ncompute s all spam/atom")
     n = lmp.extract_global("nlocal")
     v = lmp.numpy.extract_atom("v")
@@ -44,6 +45,15 @@ def adiabat_change(work, steps=400):
 def test_work_own_keeps_every_particle_on_its_adiabat():
     # measured 2.1e-7 at dt = 0.02, t = 8: RK4 error (2.5e-6 at dt = 0.04, 2.6e-8 at 0.01)
     assert adiabat_change("own") < 1e-6
+
+
+@pytest.mark.parametrize("kernel", ["wendland/c2", "wendland/c4"])
+def test_work_own_keeps_the_adiabat_with_each_kernel(kernel):
+    """d rho_i/dt = sum_j m_j v_ij . grad_i w_ij holds only if the kernel's gradient is the
+    derivative of the w that sums the density: a wrong w'(r) leaves the adiabat.  Measured at
+    dt = 0.04, 0.02, 0.01 (t = 8): c2 1.5e-5, 5.9e-7, 2.5e-8; c4 7.8e-5, 2.8e-6, 1.0e-7, the
+    RK4 error of the stiffer kernels."""
+    assert adiabat_change("own", kernel=kernel, dt=0.01, steps=800) < 1e-6
 
 
 def test_work_symmetric_does_not():
