@@ -20,6 +20,9 @@ interleaved repetitions:
            rho = 1.5: 65 neighbours within h = 5, 524 within H = 10 = the peer's cutoff)
   ranks3d  1 and 2 MPI ranks on the 3d lattice at N = 103823 (47^3)
   scaling3d CPU time and peak memory per particle in 3d, N = 8000 ... 10^6
+  kernels  one spam/vdw force evaluation with each kernel (lucy, wendland/c2, wendland/c4) on the
+           same particles and neighbour list (2d liquid at rho = 1.69, the 3d lattice), against
+           Lucy's and the SPH peer's step, and its instructions (callgrind) against Lucy's
 """
 import argparse
 import os
@@ -417,9 +420,63 @@ def bench_scaling3d(quick):
                          lambda n: 2 if n < 100 else 1, rk4_script3d, "the 3d lattice above")
 
 
+KERNELS = ("lucy", "wendland/c2", "wendland/c4")
+
+
+def kernel_force(kernel):
+    return SPAM_FORCE.replace(f"H {H_LONG}\n", f"H {H_LONG} kernel {kernel}\n", 1)
+
+
+def instructions_per_evaluation(script, evaluations):
+    """callgrind's count of the instructions in PairSPAMVdw::compute per force evaluation:
+    repeatable whatever else the machine runs"""
+    work = Path(tempfile.mkdtemp(dir=LOGS))
+    (work / "in.bench").write_text(script)
+    out = work / "callgrind.out"
+    proc = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+                           "--toggle-collect=LAMMPS_NS::PairSPAMVdw::compute(int, int)",
+                           str(LMP), "-in", "in.bench", "-log", "none", "-screen", "none"],
+                          cwd=work, capture_output=True, text=True, env=lammpsrun.clean_env())
+    found = re.search(r"Collected : (\d+)", proc.stderr)
+    return int(found.group(1)) / evaluations if proc.returncode == 0 and found else float("nan")
+
+
+def kernel_rows(label, base, rho, reps, steps, count_steps):
+    cases = {k: (lammps_instance(base + kernel_force(k)), steps) for k in KERNELS}
+    cases["peer"] = (lammps_instance(base + PEER.format(rho=rho)), steps)
+    natoms = cases["peer"][0].get_natoms()
+    times = {name: [] for name in cases}
+    for _ in range(reps):
+        for name, (lmp, nsteps) in cases.items():
+            wall, pair = seconds_per_step(lmp, nsteps)
+            times[name].append(wall if name == "peer" else pair)
+    med = {name: statistics.median(t) for name, t in times.items()}
+    for lmp, _ in cases.values():
+        lmp.close()
+    have_valgrind = shutil.which("valgrind") is not None
+    counts = {k: instructions_per_evaluation(base + kernel_force(k) + f"run {count_steps}\n",
+                                             1 + count_steps) if have_valgrind else float("nan")
+              for k in KERNELS}
+    return [[f"{label} (N = {natoms})", k, f"{1e3 * med[k]:.2f}", f"**{med[k] / med['lucy']:.3f}**",
+             f"{med[k] / med['peer']:.2f}", f"{counts[k] / 1e6:.1f}", f"**{counts[k] / counts['lucy']:.3f}**"]
+            for k in KERNELS]
+
+
+def bench_kernels(quick):
+    reps, steps = (3, 10) if quick else (9, 20)
+    rows = kernel_rows("2d liquid, rho = 1.69", SYSTEM.format(rho=1.69, L=50), 1.69, reps, steps, 2)
+    rows += kernel_rows("3d, rho = 1.5", system3d(14 if quick else 20), 1.5, reps, max(1, steps // 5), 1)
+    header = ["system", "kernel", "force (ms)", "/ lucy", "/ SPH peer step", "instructions (10^6)", "/ lucy"]
+    return table(header, rows) + (
+        f"\n\nserial, median of {reps} interleaved repetitions of the time in pair spam/vdw of a step "
+        "without integrator (one force evaluation, no neighbour-list build), the same particles and "
+        "neighbour list for each kernel; instructions: callgrind's count in PairSPAMVdw::compute per "
+        "evaluation, independent of the machine's load")
+
+
 SECTIONS = {"peer": bench_peer, "rate": bench_rate, "scaling": bench_scaling, "ranks": bench_ranks,
             "threads": bench_threads, "timestep": bench_timestep, "peer3d": bench_peer3d,
-            "ranks3d": bench_ranks3d, "scaling3d": bench_scaling3d}
+            "ranks3d": bench_ranks3d, "scaling3d": bench_scaling3d, "kernels": bench_kernels}
 
 
 def main():

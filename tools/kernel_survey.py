@@ -1,0 +1,238 @@
+#!/usr/bin/python3
+"""What the kernel changes: the measurements of doc/kernels.md for each of pair_style spam/vdw's
+kernels (lucy, wendland/c2, wendland/c4), at the same h = 5, H = 10 and particle masses as
+Lucy's reference runs, in 2d and 3d.
+
+Runs (each serial, two at a time; a run whose log ends with "Total wall time" is kept):
+- rest_fresh_{2,3}d, rest_aged_{2,3}d: tools/in.packing_shear at T = 0.6 (2d: m = 1, rho = 1.633,
+  the vdW liquid at coexistence, 1600 particles; 3d: its defaults, m = 12, rho = 1.65, 1728
+  particles), relaxed for t = 200 (fresh) or aged to t = 1000 (aged): the packing's residual
+  anisotropic stress N1, its shear modulus G at once and after t = 50 free, the rms velocity
+  of the flow at rest, and the positions at rest (rest.dump) for the pairing fraction and g(r);
+- drop_2d: examples/drops at T = 0.6 with the paper's N = 2500 (full mode's stage lengths),
+  drop_3d: examples/drop3d at T = 0.6, m = 12 (full mode's stage lengths): the Laplace gamma
+  (EOS and, in 3d, mechanical pressure of the core) against the mean-field theory of that kernel.
+
+    /usr/bin/python3 tools/kernel_survey.py run OUTDIR [--kernels lucy,wendland/c2] [--only rest]
+    /usr/bin/python3 tools/kernel_survey.py analyse OUTDIR     # the tables, from OUTDIR's runs
+
+The pairing fraction is the share of particles whose nearest neighbour is closer than half the
+mean spacing a0 = (m/rho)^(1/d); a Poisson (random) arrangement of the same density has
+1 - exp(-pi/4) = 0.544 in 2d and 1 - exp(-pi/6) = 0.408 in 3d, and the same analysis of a
+random arrangement with the run's box and N is printed beside it.
+"""
+import argparse
+import math
+import re
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "python"))
+from spam_analysis import lammpsrun, vdw  # noqa: E402
+from spam_analysis.lammpsio import read_ave_time_scalar, read_dump, read_log  # noqa: E402
+
+KERNELS = ("lucy", "wendland/c2", "wendland/c4")
+T_REST = 0.6
+REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_REST)}
+AGE_STEPS = 8000                     # t = 800 after the t = 200 of the relaxation
+PACKING = REPO / "tools" / "in.packing_shear"
+DROP_2D = dict(T=0.6, N=2500, dt=0.1, nprep=5000, nrun=10000, nave=5000, ndump=2500)
+DROP_3D = dict(T=0.6, image="no", nprep=1000, nrun=3000, nave=2000)
+
+
+def runs(kernels, only=None):
+    """(name, kernel, script, variables) of every run, the runs at rest first."""
+    out = []
+    for dim in (3, 2):
+        for kernel in kernels:
+            out.append((f"rest_aged_{dim}d", kernel, PACKING, dict(REST[dim], nage=AGE_STEPS)))
+            out.append((f"rest_fresh_{dim}d", kernel, PACKING, dict(REST[dim])))
+    for kernel in kernels:
+        out.append(("drop_3d", kernel, REPO / "examples/drop3d/in.drop3d", dict(DROP_3D)))
+    for kernel in kernels:
+        out.append(("drop_2d", kernel, REPO / "examples/drops/in.drops", dict(DROP_2D)))
+    return [r for r in out if only is None or r[0].startswith(only)]
+
+
+def run_dir(outdir, name, kernel):
+    return Path(outdir) / kernel.replace("/", "_") / name
+
+
+def finished(path):
+    log = path / "log.lammps"
+    return log.exists() and "Total wall time" in log.read_text()
+
+
+def launch(outdir, name, kernel, script, variables):
+    path = run_dir(outdir, name, kernel)
+    if finished(path):
+        return f"kept     {path}"
+    path.mkdir(parents=True, exist_ok=True)
+    args = ["-log", "log.lammps", "-screen", "none", "-var", "kernel", kernel]
+    for key, value in variables.items():
+        args += ["-var", key, str(value)]
+    proc = lammpsrun.run_lmp(script, path, 1, args, capture_output=True, text=True)
+    return f"{'done' if proc.returncode == 0 else 'FAILED'}     {path}"
+
+
+# --- analysis ---------------------------------------------------------------------------------
+
+POISSON = {2: 1.0 - math.exp(-math.pi / 4.0), 3: 1.0 - math.exp(-math.pi / 6.0)}
+
+
+def nearest_distances(x, box):
+    tree = cKDTree(np.mod(x, box), boxsize=box)
+    dist, _ = tree.query(np.mod(x, box), k=2)
+    return dist[:, 1]
+
+
+def pair_distribution(x, box, a0, rmax=3.0, nbins=60):
+    """g(r) against r/a0 up to rmax a0, from all pairs (periodic)."""
+    tree = cKDTree(np.mod(x, box), boxsize=box)
+    edges = np.linspace(0.0, rmax * a0, nbins + 1)
+    counts = np.diff(tree.count_neighbors(tree, edges).astype(float))
+    dim = len(box)
+    shell = np.diff(math.pi * edges ** 2 if dim == 2 else 4.0 / 3.0 * math.pi * edges ** 3)
+    density = len(x) / np.prod(box)
+    return 0.5 * (edges[1:] + edges[:-1]) / a0, counts / (len(x) * density * shell)
+
+
+def box_of(log_text, dim):
+    m = re.search(r"Created orthogonal box = \(([^)]*)\) to \(([^)]*)\)", log_text)
+    lo, hi = (np.array(g.split(), float) for g in m.groups())
+    return (hi - lo)[:dim]
+
+
+def structure(path, dim, mass):
+    """Pairing fraction, nearest-neighbour quantiles, the first peak of g(r), of rest.dump."""
+    snap = read_dump(path / "rest.dump")[-1]
+    x = np.column_stack([snap[c] for c in "xyz"[:dim]])
+    box = box_of((path / "log.lammps").read_text(), dim)
+    a0 = (np.prod(box) / len(x)) ** (1.0 / dim)
+    nn = nearest_distances(x, box) / a0
+    r, g = pair_distribution(x, box, a0)
+    rng = np.random.default_rng(1)
+    random_x = rng.random((len(x), dim)) * box
+    peak = int(np.argmax(g))
+    return dict(paired=float(np.mean(nn < 0.5)),
+                paired_random=float(np.mean(nearest_distances(random_x, box) / a0 < 0.5)),
+                nn_median=float(np.median(nn)), nn_p5=float(np.percentile(nn, 5)),
+                g_peak_r=float(r[peak]), g_peak=float(g[peak]),
+                g_below_half=float(np.mean(g[r < 0.5])))
+
+
+def packing_numbers(path, dim):
+    text = (path / "log.lammps").read_text()
+    residual = re.search(r"^residual: N1 = (\S+) N2 = (\S+) pressure = (\S+)", text, re.M)
+    affine = re.search(r"^affine: G = (\S+)", text, re.M)
+    after = re.search(r"^after t = \S+: G = (\S+)", text, re.M)
+    blocks = read_log(text)
+    # the flow at rest: rms velocity over the runs after the damped relaxation (blocks 2 ...)
+    n = len(read_dump(path / "rest.dump")[-1]["x"])
+    mass = float(REST[dim].get("m", 12.0))
+    vrms = []
+    for blk in blocks[1:-1]:
+        if "KinEng" in blk and blk["Step"].size > 1:
+            vrms.append(np.sqrt(2.0 * np.asarray(blk["KinEng"]) / (n * mass)))
+    vrms = np.concatenate(vrms) if vrms else np.array([np.nan])
+    return dict(N1=float(residual.group(1)), N2=float(residual.group(2)),
+                pressure=float(residual.group(3)), G_affine=float(affine.group(1)),
+                G_after=float(after.group(1)), vrms_mean=float(np.mean(vrms)),
+                vrms_last=float(vrms[-1]), mass=mass)
+
+
+def laplace(path, name):
+    a = read_ave_time_scalar(path / name)
+    d = {k: float(a[f"c_rad[{j}]"][-1]) for j, k in enumerate(("rho_l", "rho_g", "R", "p_l", "p_g", "gamma"), 1)}
+    d["T"] = float(a["v_Tc"][-1])
+    if "v_pcore" in a:
+        d["gamma_mech"] = float(vdw.gamma_laplace(float(a["v_pcore"][-1]), d["p_g"], d["R"], dim=3))
+    return d
+
+
+def theory_gamma(T, dim, kernel):
+    from spam_analysis import theory
+    try:
+        return float(theory.surface_tension(T, h=5.0, H=10.0, dim=dim, kernel=kernel))
+    except TypeError:          # a theory without kernels
+        return float("nan") if kernel != "lucy" else float(theory.surface_tension(T, h=5.0, H=10.0, dim=dim))
+
+
+def analyse(outdir, kernels):
+    rows = {}
+    for kernel in kernels:
+        row = {}
+        for dim in (2, 3):
+            for age in ("fresh", "aged"):
+                path = run_dir(outdir, f"rest_{age}_{dim}d", kernel)
+                if finished(path):
+                    row[f"rest_{age}_{dim}d"] = dict(structure(path, dim, None), **packing_numbers(path, dim))
+        for dim, name in ((2, "drops.laplace"), (3, "drop3d.laplace")):
+            path = run_dir(outdir, f"drop_{dim}d", kernel)
+            if finished(path):
+                d = laplace(path, name)
+                d["gamma_theory"] = theory_gamma(0.6, dim, kernel)
+                row[f"drop_{dim}d"] = d
+        rows[kernel] = row
+    return rows
+
+
+def report(rows):
+    def fmt(v, spec=".3g"):
+        return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, spec)
+
+    print("| quantity | " + " | ".join(rows) + " |")
+    print("|---|" + "---|" * len(rows))
+
+    def line(label, key, field, spec=".3g"):
+        print(f"| {label} | " + " | ".join(fmt(rows[k].get(key, {}).get(field), spec) for k in rows) + " |")
+
+    for dim in (2, 3):
+        for age, t in (("fresh", 200), ("aged", 1000)):
+            key = f"rest_{age}_{dim}d"
+            line(f"{dim}d paired (< a0/2) at t = {t} (Poisson: {POISSON[dim]:.3f})", key, "paired")
+            line(f"{dim}d paired, a random arrangement of the same box and N", key, "paired_random")
+            line(f"{dim}d nearest neighbour / a0, median (5 %) at t = {t}", key, "nn_median")
+            line(f"{dim}d nearest neighbour / a0, 5 % quantile at t = {t}", key, "nn_p5")
+            line(f"{dim}d g(r) first peak at r/a0 (t = {t})", key, "g_peak_r")
+            line(f"{dim}d g(r) first peak height (t = {t})", key, "g_peak")
+            line(f"{dim}d mean g(r) below a0/2 (t = {t}; random 1)", key, "g_below_half")
+            line(f"{dim}d G affine (t = {t})", key, "G_affine")
+            line(f"{dim}d G after t = 50 free (t = {t})", key, "G_after")
+            line(f"{dim}d residual N1 = pxx - pyy (t = {t})", key, "N1")
+            line(f"{dim}d rms flow velocity, mean over the run to t = {t}", key, "vrms_mean")
+            line(f"{dim}d rms flow velocity at t = {t}", key, "vrms_last")
+    for dim in (2, 3):
+        key = f"drop_{dim}d"
+        line(f"{dim}d drop T (core)", key, "T", ".4g")
+        line(f"{dim}d drop R", key, "R", ".4g")
+        line(f"{dim}d drop Laplace γ (EOS pressure)", key, "gamma", ".4g")
+        if dim == 3:
+            line("3d drop Laplace γ (mechanical pressure of the core)", key, "gamma_mech", ".4g")
+        line(f"{dim}d mean-field planar γ of the kernel, T = 0.6", key, "gamma_theory", ".4g")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("action", choices=("run", "analyse"))
+    ap.add_argument("outdir")
+    ap.add_argument("--kernels", default=",".join(KERNELS))
+    ap.add_argument("--only", default=None, help="runs whose name starts with this")
+    ap.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+    kernels = args.kernels.split(",")
+    if args.action == "run":
+        with ThreadPoolExecutor(args.jobs) as pool:
+            for line in pool.map(lambda r: launch(args.outdir, *r), runs(kernels, args.only)):
+                print(line, flush=True)
+    else:
+        report(analyse(args.outdir, kernels))
+
+
+if __name__ == "__main__":
+    main()
