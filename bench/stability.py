@@ -3,11 +3,12 @@ step"): a uniform 2d fluid (square lattice of the given density, random displace
 h = 5, H = 10) run for t = 100 at each time step; prints the energy drift or the error that
 stopped the run, and the estimate the fix printed.  Not a timing; not run by the tests.
 
-    python3 bench/stability.py RHO N T "PAIR_COEFF" DT1,DT2,...
+    python3 bench/stability.py RHO N T "PAIR_COEFF" DT1,DT2,... [KERNEL]
     python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0" 0.6,0.8,1.0,1.3      # sound
     python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0 kappa 500.0" 0.05,0.06  # heat
     python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0 eta 50.0" 0.5,0.7       # viscosity
     python3 bench/stability.py 0.1 8 0.54 "eos vdw a 2.0 b 0.5 kB 1.0 kappa 5.0" 0.3,0.5        # gas
+    python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0" 0.8,1.0,1.3 wendland/c2
 """
 import os
 import re
@@ -31,7 +32,7 @@ variable dx atom 0.05*sin(12.9898*x+78.233*y)
 variable dy atom 0.05*cos(39.346*x+11.135*y)
 displace_atoms all move v_dx v_dy 0 units box
 velocity all create 0.01 4712 dist gaussian loop geom
-pair_style spam/vdw h {h} H {H}
+pair_style spam/vdw h {h} H {H} kernel {kernel}
 pair_coeff * * {coeff}
 neighbor 2.0 bin
 fix int all spam/rk4 temp {T}
@@ -59,7 +60,8 @@ def run(dt, tend=100.0, **kw):
 
 
 if __name__ == "__main__":
-    kw = dict(rho=float(sys.argv[1]), n=int(sys.argv[2]), h=5.0, H=10.0, T=float(sys.argv[3]), coeff=sys.argv[4])
+    kw = dict(rho=float(sys.argv[1]), n=int(sys.argv[2]), h=5.0, H=10.0, T=float(sys.argv[3]), coeff=sys.argv[4],
+              kernel=sys.argv[6] if len(sys.argv) > 6 else "lucy")
     for dt in map(float, sys.argv[5].split(",")):
         est, err, drift = run(dt, **kw)
         print(f"dt={dt}: drift={drift} {err}\n   est: {est}", flush=True)

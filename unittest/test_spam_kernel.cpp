@@ -118,6 +118,17 @@ TEST_P(KernelTest, OmegaIsThePotentialOfRw)
   }
 }
 
+TEST_P(KernelTest, RmsWidthIsTheSecondMoment)
+{
+  const double h = 2.0;
+  Kernel k(h, dim(), kind());
+  const double second = integrate([&](double r) { return shell(dim(), r) * r * r * k.w(r); }, h);
+  EXPECT_NEAR(k.rms_width(), std::sqrt(second), 1e-12) << k.name();
+  const Kernel lucy(h, dim(), KERNEL_LUCY);
+  EXPECT_DOUBLE_EQ(k.width_over_lucy(), k.rms_width() / lucy.rms_width());
+  if (kind() == KERNEL_LUCY) EXPECT_EQ(k.width_over_lucy(), 1.0);
+}
+
 TEST_P(KernelTest, RunTimeFormIsTheTemplate)
 {
   Kernel k(3.0, dim(), kind());

@@ -66,8 +66,9 @@ enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM };
 constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
 constexpr int MAXFLUX = 9;      // forward: P/rho^2 (6 in 3d), Q/rho^2 (3 in 3d)
 
-// the time step limits of RK4 for this kernel, measured on uniform fluids (doc, "Time step"):
-// dt < C h/c, C rho h^2/(eta + eta_v), C rho k h^2/kappa, C sqrt(h/|f/m|)
+// the time step limits of RK4 with Lucy's kernel, measured on uniform fluids (doc, "Time step"):
+// dt < C h/c, C rho h^2/(eta + eta_v), C rho k h^2/kappa, C sqrt(h/|f/m|); another kernel's
+// scale with its rms width sigma (measured too): h sigma/sigma_lucy in place of h
 constexpr double CFL_ACOUSTIC = 0.5;
 constexpr double CFL_VISCOUS = 0.35;
 constexpr double CFL_THERMAL = 0.3;
@@ -682,7 +683,7 @@ PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits() const
   double global[3];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);
   const double rho_min = -global[2];
-  const double h = cut_h;
+  const double h = cut_h * kernel_h.width_over_lucy();
   TimestepLimits limits;
   limits.acoustic = global[0] > 0.0 ? CFL_ACOUSTIC * h / global[0] : BIG;
   limits.viscous = eta + eta_v > 0.0 ? CFL_VISCOUS * rho_min * h * h / (eta + eta_v) : BIG;

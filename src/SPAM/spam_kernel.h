@@ -22,6 +22,7 @@
 
 #include "math_const.h"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -45,6 +46,9 @@ namespace SPAM {
                     C/h^(d-2) times, with s = 1 - q,
                     lucy 1/10 - (q^2/2 - 3q^4/2 + 8q^5/5 - q^6/2),
                     c2 s^5 (1 - 3s/2 + 4s^2/7), c4 s^7 (8 - 18s + 41s^2/3 - 7s^3/2)/3
+     The rms width sigma = (int r^2 w d^d r)^(1/2) sets how stiff a kernel is at a given h (the
+     stable RK4 time step of sound scales with sigma, that of diffusion with sigma^2):
+     sigma^2/h^2 = lucy 5/28 (2d), 1/4 (3d); c2 5/36, 1/5; c4 7/66, 2/13.
      The hot loops call w<KIND>() and the like, compiled once per kernel with its branches
      resolved; other code calls the run-time forms w(), dw_over_r(), omega(). */
 
@@ -86,6 +90,8 @@ namespace SPAM {
       static constexpr double NUM[NKERNEL][2] = {{5.0, 105.0}, {7.0, 21.0}, {9.0, 495.0}};
       static constexpr double DEN[NKERNEL][2] = {{1.0, 16.0}, {1.0, 2.0}, {1.0, 32.0}};
       static constexpr double DFACTOR[NKERNEL] = {12.0, 20.0, 56.0 / 3.0};
+      static constexpr double WIDTH2[NKERNEL][2] = {
+          {5.0 / 28.0, 1.0 / 4.0}, {5.0 / 36.0, 1.0 / 5.0}, {7.0 / 66.0, 2.0 / 13.0}};
       h = range;
       hinv = 1.0 / range;
       dim = dimension;
@@ -99,12 +105,17 @@ namespace SPAM {
         norm = num / (den * MathConst::MY_PI * h * h);
       }
       dnorm = -DFACTOR[which] * norm * hinv * hinv;
+      width = h * std::sqrt(WIDTH2[which][dim == 3]);
+      width_lucy = h * std::sqrt(WIDTH2[KERNEL_LUCY][dim == 3]);
     }
 
     double range() const { return h; }
     int dimension() const { return dim; }
     int kind() const { return which; }
     const char *name() const { return kernel_name(which); }
+    // the rms width sigma, and its ratio to Lucy's at the same h and d
+    double rms_width() const { return width; }
+    double width_over_lucy() const { return width / width_lucy; }
 
     // w(r) for r < h
     template <int KIND> double w(double r) const
@@ -171,7 +182,7 @@ namespace SPAM {
     }
 
    private:
-    double h, hinv, norm, dnorm, omega_norm;
+    double h, hinv, norm, dnorm, omega_norm, width, width_lucy;
     int dim, which;
   };
 

@@ -11,7 +11,7 @@ from conftest import REPO, run_lmp, system
 
 ESTIMATE = re.compile(r"Fix spam/rk4 stable timestep estimate (\S+) \(sound (\S+), viscosity (\S+), "
                       r"heat conduction (\S+), acceleration (\S+), thermostat (\S+)\); timestep (\S+)")
-SETUP = system() + """
+SETUP_TEXT = """
 fix             int all spam/rk4 temp 0.54
 velocity        all create 0.2 4928 dist gaussian loop geom
 compute         spam all spam/atom rho temp
@@ -19,6 +19,10 @@ timestep        {dt}
 run             0
 write_dump      all custom state.dump id mass c_spam[1] c_spam[2] fx fy modify sort id format float %.17g
 """
+SETUP = system() + SETUP_TEXT
+# a kernel's rms width relative to Lucy's, in 2d: sigma^2/h^2 = 5/28 (lucy), 5/36 (wendland/c2),
+# 7/66 (wendland/c4); the time step limits scale with h sigma/sigma_lucy
+WIDTH_RATIO = {"lucy": 1.0, "wendland/c2": np.sqrt(28 / 36), "wendland/c4": np.sqrt(7 / 66 * 28 / 5)}
 
 
 def estimate(stdout):
@@ -27,12 +31,14 @@ def estimate(stdout):
     return [float(x) if x != "-" else np.inf for x in match.groups()]
 
 
-def test_estimate_follows_the_formulas(tmp_path):
-    """h = 3, a = 2, b = 0.5, k = 1, eta = 1, eta_v = 0.1, kappa = 5, from the state of run 0"""
-    out = run_lmp(SETUP.format(dt=0.05), tmp_path).stdout
+@pytest.mark.parametrize("kernel", ["lucy", "wendland/c2", "wendland/c4"])
+def test_estimate_follows_the_formulas(tmp_path, kernel):
+    """h = 3, a = 2, b = 0.5, k = 1, eta = 1, eta_v = 0.1, kappa = 5, from the state of run 0;
+    another kernel than Lucy's: h scaled by its rms width (measured limits: doc/fix_spam_rk4.rst)"""
+    out = run_lmp(system(kernel=kernel) + SETUP_TEXT.format(dt=0.05), tmp_path).stdout
     dtmax, sound, viscous, thermal, accel, thermostat, dt = estimate(out)
     _, mass, rho, temp, fx, fy = np.loadtxt(tmp_path / "state.dump", skiprows=9).T
-    h = 3.0
+    h = 3.0 * WIDTH_RATIO[kernel]
     expected = {
         "sound": 0.5 * h / np.max(np.sqrt(2.0 * temp) / (1.0 - 0.5 * rho)),
         "viscosity": 0.35 * rho.min() * h * h / (1.0 + 0.1),
