@@ -11,7 +11,11 @@ Runs (each serial, two at a time; a run whose log ends with "Total wall time" is
   of the flow at rest, and the positions at rest (rest.dump) for the pairing fraction and g(r);
 - drop_2d: examples/drops at T = 0.6 with the paper's N = 2500 (full mode's stage lengths),
   drop_3d: examples/drop3d at T = 0.6, m = 12 (full mode's stage lengths): the Laplace gamma
-  (EOS and, in 3d, mechanical pressure of the core) against the mean-field theory of that kernel.
+  (EOS and, in 3d, mechanical pressure of the core) against the mean-field theory of that kernel;
+- slab_2d: examples/slab at T = 0.8, L_x = 10, as the reproduction's full mode: gamma_excess and
+  the raw (L_y/2)(P_yy - P_xx) against that theory;
+- oscillation_3d: examples/oscillation3d at T = 0.6 without thermal motion (full mode's stage
+  lengths): the l = 2 period's gamma_tau against the same drop's Laplace gamma.
 
     /usr/bin/python3 tools/kernel_survey.py run OUTDIR [--kernels lucy,wendland/c2] [--only rest]
     /usr/bin/python3 tools/kernel_survey.py analyse OUTDIR     # the tables, from OUTDIR's runs
@@ -33,16 +37,22 @@ from scipy.spatial import cKDTree
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis import lammpsrun, vdw  # noqa: E402
+from spam_analysis import analysis3d, analysis_slab, jobs, lammpsrun, running, vdw  # noqa: E402
 from spam_analysis.lammpsio import read_ave_time_scalar, read_dump, read_log  # noqa: E402
 
 KERNELS = ("lucy", "wendland/c2", "wendland/c4")
 T_REST = 0.6
-REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_REST)}
+# 3d: the lattice displaced by 0.15 spacings, not 0.3: at m = 12 (65 neighbours within h) the
+# Wendland kernels start from 0.3 with rho b > 1 where two particles land close
+REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_REST, disp=0.15)}
 AGE_STEPS = 8000                     # t = 800 after the t = 200 of the relaxation
 PACKING = REPO / "tools" / "in.packing_shear"
 DROP_2D = dict(T=0.6, N=2500, dt=0.1, nprep=5000, nrun=10000, nave=5000, ndump=2500)
 DROP_3D = dict(T=0.6, image="no", nprep=1000, nrun=3000, nave=2000)
+_COEX08 = vdw.coexistence(0.8)
+SLAB_2D = dict(T=0.8, Lx=10, rhol=repr(_COEX08.rho_liquid), rhog=repr(_COEX08.rho_gas),
+               **analysis_slab.FULL_STEPS)
+OSC_3D = dict(T=0.6, **analysis3d.FULL_OSC)
 
 
 def runs(kernels, only=None):
@@ -56,6 +66,10 @@ def runs(kernels, only=None):
         out.append(("drop_3d", kernel, REPO / "examples/drop3d/in.drop3d", dict(DROP_3D)))
     for kernel in kernels:
         out.append(("drop_2d", kernel, REPO / "examples/drops/in.drops", dict(DROP_2D)))
+    for kernel in kernels:
+        out.append(("slab_2d", kernel, REPO / "examples/slab/in.slab", dict(SLAB_2D)))
+    for kernel in kernels:
+        out.append(("oscillation_3d", kernel, REPO / "examples/oscillation3d/in.oscillation3d", dict(OSC_3D)))
     return [r for r in out if only is None or r[0].startswith(only)]
 
 
@@ -163,6 +177,12 @@ def theory_gamma(T, dim, kernel):
         return float("nan") if kernel != "lucy" else float(theory.surface_tension(T, h=5.0, H=10.0, dim=dim))
 
 
+def result(path, example, variables):
+    """The run at path as the reproduction's Result, for its analysis functions"""
+    job = jobs.Job(path.name, example, {k: str(v) for k, v in variables.items()})
+    return running.Result(job=job, dir=path, rc=0, wall=0.0)
+
+
 def analyse(outdir, kernels):
     rows = {}
     for kernel in kernels:
@@ -178,6 +198,14 @@ def analyse(outdir, kernels):
                 d = laplace(path, name)
                 d["gamma_theory"] = theory_gamma(0.6, dim, kernel)
                 row[f"drop_{dim}d"] = d
+        path = run_dir(outdir, "slab_2d", kernel)
+        if finished(path):
+            d = analysis_slab.analyse_slab(result(path, "slab", SLAB_2D))
+            d["gamma_theory"] = theory_gamma(0.8, 2, kernel)
+            row["slab_2d"] = d
+        path = run_dir(outdir, "oscillation_3d", kernel)
+        if finished(path):
+            row["oscillation_3d"] = analysis3d.analyse_oscillation(result(path, "oscillation3d", OSC_3D))
         rows[kernel] = row
     return rows
 
@@ -215,6 +243,18 @@ def report(rows):
         if dim == 3:
             line("3d drop Laplace γ (mechanical pressure of the core)", key, "gamma_mech", ".4g")
         line(f"{dim}d mean-field planar γ of the kernel, T = 0.6", key, "gamma_theory", ".4g")
+    line("2d slab T = 0.8: γ_excess", "slab_2d", "gamma_excess", ".4g")
+    line("2d slab T = 0.8: γ_excess spread of the late blocks", "slab_2d", "gamma_excess_err", ".2g")
+    line("2d slab T = 0.8: raw (L_y/2)(P_yy − P_xx)", "slab_2d", "gamma_raw", ".4g")
+    line("2d slab T = 0.8: mean-field planar γ of the kernel", "slab_2d", "gamma_theory", ".4g")
+    line("2d slab T = 0.8: P_N", "slab_2d", "p_normal", ".4g")
+    line("2d slab T = 0.8: p_sat", "slab_2d", "p_sat", ".4g")
+    for field, label in (("gamma", "Laplace γ (EOS)"), ("gamma_mech", "Laplace γ (mechanical)"),
+                         ("R", "R"), ("tau", "l = 2 period τ"), ("tau_err", "its error"),
+                         ("tau_rayleigh", "Rayleigh period with the Laplace γ"),
+                         ("gamma_tau", "γ_τ (Rayleigh)"), ("gamma_tau_damped", "γ_τ (damped oscillator)"),
+                         ("t_d", "decay time t_d"), ("cycles", "cycles fitted")):
+        line(f"3d oscillation T = 0.6: {label}", "oscillation_3d", field, ".4g")
 
 
 def main():

@@ -10,6 +10,7 @@ about 3 min on one core.  Results and their reading: doc/reproduce.md, "tau(omeg
 
     /usr/bin/python3 tools/tau_omega.py OUTDIR [--omega 0.0005,0.001,0.002,0.005,0.01,0.02]
     /usr/bin/python3 tools/tau_omega.py OUTDIR --analyse   # tables from the logs in OUTDIR
+    /usr/bin/python3 tools/tau_omega.py OUTDIR --omega 0.002,0.01 --kernel wendland/c2
 """
 import argparse
 import sys
@@ -31,11 +32,11 @@ def log_path(outdir, omega):
     return Path(outdir) / f"log.rotation.{omega:g}"
 
 
-def run(outdir, omega):
+def run(outdir, omega, kernel="lucy"):
     path = log_path(outdir, omega)
     if path.exists():
         return
-    args = [f"-var {k} {v}" for k, v in dict(SETTINGS, omega=omega).items()]
+    args = [f"-var {k} {v}" for k, v in dict(SETTINGS, omega=omega, kernel=kernel).items()]
     args = " ".join(args).split() + ["-log", path.name + ".part", "-screen", "none"]
     proc = lammpsrun.run_lmp(REPO / "examples/rotation/in.rotation", outdir, args=args)
     if proc.returncode != 0:
@@ -74,12 +75,13 @@ def main():
     parser.add_argument("outdir")
     parser.add_argument("--omega", default="0.0005,0.001,0.002,0.005,0.01,0.02")
     parser.add_argument("--analyse", action="store_true", help="only the tables, from existing logs")
+    parser.add_argument("--kernel", default="lucy", help="pair_style spam/vdw kernel (one per OUTDIR)")
     opts = parser.parse_args()
     omegas = [float(w) for w in opts.omega.split(",")]
     Path(opts.outdir).mkdir(parents=True, exist_ok=True)
     if not opts.analyse:
         for omega in [0.0] + omegas:
-            run(opts.outdir, omega)
+            run(opts.outdir, omega, opts.kernel)
     analyse(opts.outdir, omegas)
 
 
