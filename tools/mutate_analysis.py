@@ -19,6 +19,7 @@ REPO = Path(__file__).resolve().parents[1]
 PKG = "python/spam_analysis/"
 VDW, IO, FITS, REPORT = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "report.py"
 SLAB, FIG6, A3D = PKG + "slab.py", PKG + "analysis_fig6.py", PKG + "analysis3d.py"
+TH, TEST_TH = PKG + "theory.py", "unittest/python/test_theory.py"
 TEST = "unittest/python/test_analysis.py"
 
 MUTATIONS = [
@@ -97,6 +98,44 @@ MUTATIONS = [
      "unittest/python/test_analysis.py"),
     ("3d rotation: c = tau h", A3D, "c=fit.tau * d[\"h\"] ** 2", "c=fit.tau * d[\"h\"]",
      "unittest/python/test_analysis.py"),
+    # the mean-field theory's kernels (kernel=)
+    ("theory kernels: Lucy 3d normalisation 105/15", TH, "norm={2: (5.0, 1.0), 3: (105.0, 16.0)}",
+     "norm={2: (5.0, 1.0), 3: (105.0, 15.0)}", TEST_TH),
+    ("theory kernels: C2 2d normalisation 6/pi", TH, "norm={2: (7.0, 1.0), 3: (21.0, 2.0)}",
+     "norm={2: (6.0, 1.0), 3: (21.0, 2.0)}", TEST_TH),
+    ("theory kernels: C4 3d normalisation 495/30", TH, "norm={2: (9.0, 1.0), 3: (495.0, 32.0)}",
+     "norm={2: (9.0, 1.0), 3: (495.0, 30.0)}", TEST_TH),
+    ("theory kernels: C4 polynomial 35q^2/3 -> 35q^2/4", TH, "(1.0 + q * (6.0 + 35.0 / 3.0 * q))",
+     "(1.0 + q * (6.0 + 35.0 / 4.0 * q))", TEST_TH),
+    ("theory kernels: C2 2d projection, log coefficient 35/2 -> 17", TH,
+     "+ 17.5 * (t ** 4 * (6.0 + t * t) * lg)", "+ 17.0 * (t ** 4 * (6.0 + t * t) * lg)", TEST_TH),
+    ("theory kernels: C4 2d projection, t^8 term dropped", TH, "(2639.0 + 256.0 * t * t)",
+     "(2639.0 + 0.0 * t * t)", TEST_TH),
+    ("theory kernels: C2 3d projection (1 - t)^4", TH, "1.5 / h * (1.0 - t) ** 5",
+     "1.5 / h * (1.0 - t) ** 4", TEST_TH),
+    ("theory kernels: C4 3d projection 21t^3 -> 20t^3", TH, "(19.0 + 21.0 * t)))",
+     "(19.0 + 20.0 * t)))", TEST_TH),
+    ("theory kernels: C2 3d second moment h^2/16", TH, "m2={2: (5.0, 72.0), 3: (1.0, 15.0)}",
+     "m2={2: (5.0, 72.0), 3: (1.0, 16.0)}", TEST_TH),
+    ("theory kernels: C4 2d second moment 7/130", TH, "m2={2: (7.0, 132.0), 3: (2.0, 39.0)}",
+     "m2={2: (7.0, 130.0), 3: (2.0, 39.0)}", TEST_TH),
+    ("theory kernels: unknown names are Lucy's", TH, "        return _KERNELS[kernel]",
+     "        return _KERNELS.get(kernel, _KERNELS[\"lucy\"])", TEST_TH),
+    ("theory kernels: Wendland's 3d band at Lucy's kh = 9", TH,
+     "band={2: 12.0, 3: 12.0}),             # W-hat > 0", "band={2: 12.0, 3: 9.0}),", TEST_TH),
+    ("theory kernels: w_h always Lucy's in the planar solver", TH,
+     "self.Wh = kernel_transform(self.k, h, dim, kernel=kernel)",
+     "self.Wh = kernel_transform(self.k, h, dim)", TEST_TH),
+    ("theory kernels: w_H always Lucy's in the planar solver", TH,
+     "self.WH = kernel_transform(self.k, H, dim, kernel=kernel)",
+     "self.WH = kernel_transform(self.k, H, dim)", TEST_TH),
+    ("theory kernels: Tolman's first moments with Lucy's kernel", TH,
+     "derivative=True, kernel=it.kernel)", "derivative=True)", TEST_TH),
+    ("theory kernels: square gradient's m2(h) Lucy's", TH, "- second_moment(h, dim, kernel) * kB",
+     "- second_moment(h, dim) * kB", TEST_TH),
+    ("theory kernels: the drop's kernels Lucy's", TH,
+     "Wh, WH = kernel_transform(k, h, 3, kernel=kernel), kernel_transform(k, H, 3, kernel=kernel)",
+     "Wh, WH = kernel_transform(k, h, 3), kernel_transform(k, H, 3)", TEST_TH),
 ]
 
 

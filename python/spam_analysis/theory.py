@@ -3,7 +3,9 @@ tension, Tolman length.  The derivation, the numerical method and the tables are
 doc/theory.md; this docstring is the summary.
 
 Model (per unit mass, reduced units, d = 2 or 3): particle i carries rho_i = sum_j m_j w_h(r_ij)
-(Lucy's kernel, range h), the short-range pressure p_h = rho kT/(1 - b rho), and the cohesion is
+(kernel w of range h, the same function for the range H; kernel="lucy", the paper's, by
+default, or the pair style's "wendland/c2" and "wendland/c4": KERNELS, smoothing_kernel), the
+short-range pressure p_h = rho kT/(1 - b rho), and the cohesion is
 the pair potential -2a sum_{i<j} m_i m_j w_H(r_ij) (range H), whose force is the pair style's
 2a m_i m_j grad w_H and whose share per particle is -a rho^H_i (doc/pair_spam_vdw.rst).  At
 uniform T a static state (v = 0) is in force balance iff it is stationary for
@@ -33,21 +35,33 @@ Planar interface, rho = rho(y): the kernels act through their planar projections
 gamma = int [omega(y) + p_coex] dy, omega = rho psi(rhobar) - a rho (W_H * rho) - mu_coex rho.
 
 Short wavelengths.  Lucy's kernel is not positive definite in 2d or 3d: its Fourier transform
-W-hat(k) is negative for 15.78 < kh < 16.65 (2d; it also nearly vanishes, 8.6e-4 of W-hat(0),
-at kh = 9.83) and for 9.55 < kh < 11.22 (3d).  There the second variation of F about a uniform
-fluid, 2 psi' W-hat_h + rho psi'' W-hat_h^2 - 2a W-hat_H, is ~0 or < 0: rho (not rhobar) is
-undetermined or unstable on the scale 0.4-0.65 h, where the continuum picture of the particles
-fails anyway.  So ln rho is expanded in the cosine modes of a reflecting box (half a period of
-a symmetric slab) with kh < 12 (2d) or 9 (3d), and modes above kh_c = 8 are damped smoothly by
-F_filter = (kT rho_l/2) sum_k (kh/kh_c)^12 int phi_k^2 (phi = ln rho), the stiffness of an
-ideal-gas entropy at kh = kh_c.  The filter energy is < 1e-5 gamma for T >= 0.8; gamma moves
-by <= 1.2e-4 (T >= 0.7) and 0.2 % (T = 0.5) between kh_c = 6 and 8 (doc/theory.md).  Without it
-a sharp band edge makes cold profiles depend on the box size, and without any band the
-cold profiles fill with density waves of wavelength 0.4-0.65 h.
+W-hat(k) is negative for 15.79 < kh < 16.65 (2d, the first of several bands; it also nearly
+vanishes, 8.6e-4 of W-hat(0), at kh = 9.83) and for 9.56 < kh < 11.22 (3d).  There the
+second variation of F about a uniform fluid, 2 psi' W-hat_h + rho psi'' W-hat_h^2 - 2a W-hat_H,
+is ~0 or < 0: rho (not rhobar) is undetermined or unstable on the scale 0.4-0.65 h, where the
+continuum picture of the particles fails anyway.  So ln rho is expanded in the cosine modes of
+a reflecting box (half a period of a symmetric slab) with kh < 12 (2d) or 9 (3d), and modes
+above kh_c = 8 are damped smoothly by F_filter = (kT rho_l/2) sum_k (kh/kh_c)^12 int phi_k^2
+(phi = ln rho), the stiffness of an ideal-gas entropy at kh = kh_c.  The filter energy is
+< 1e-5 gamma for T >= 0.8; gamma moves by <= 1.2e-4 (T >= 0.7) and 0.2 % (T = 0.5) between
+kh_c = 6 and 8 (doc/theory.md).  Without it a sharp band edge makes cold profiles depend on the
+box size, and without any band the cold profiles fill with density waves of wavelength
+0.4-0.65 h.
 
-Public: planar_kernel, lucy_kernel, kernel_transform, second_moment, planar_interface,
-surface_tension, tolman_length, gamma_of_radius, square_gradient_tension, spherical_drop,
-bulk_chemical_potential, bulk_pressure.
+The Wendland functions C2 and C4 are positive definite in 2d and 3d (W-hat > 0; Wendland 1995,
+Dehnen & Aly 2012), so the second variation about the coexisting bulks is > 0 at all k and the
+problem without band or filter is well posed (the unfiltered gamma converges with the band;
+at T = 0.6 in 3d its minimiser empties a thin layer on the vapour side).  They keep kh < 12 in
+3d too: W-hat(9/h) is still 5 % of W-hat(0) for them (0.6 % for Lucy), and a band edge there
+rings through the box (bulk ends off by up to 1e-5, gamma by 4e-5).  The filter is the same;
+it raises gamma by <= 7e-4 (T = 0.6) and 2e-5 (T >= 0.8) above the unfiltered value and gamma
+moves by <= 1.9e-3 (T = 0.6) between kh_c = 6 and 8 (doc/theory.md, "Other kernels").
+
+Public: KERNELS, smoothing_kernel, lucy_kernel, planar_kernel, kernel_transform, second_moment,
+planar_interface, surface_tension, tolman_length, gamma_of_radius, square_gradient_tension,
+square_gradient_coefficient, spherical_drop, bulk_chemical_potential, bulk_pressure.  Those that
+depend on the kernel take kernel= (a name of KERNELS; "lucy" by default; unknown names raise
+ValueError); tolman_length uses the interface's.
 """
 import math
 from collections import namedtuple
@@ -62,41 +76,120 @@ from . import vdw
 
 A, B, K = vdw.A, vdw.B, vdw.K
 KH_C = 8.0                       # filter scale, k h
-KH_BAND = {2: 12.0, 3: 9.0}      # modes kept, k h: below the first zero of W-hat (15.8, 9.55)
 
 
 # --- kernels --------------------------------------------------------------------------------
 
-def lucy_kernel(r, h, dim=2):
-    """Lucy's kernel normalised in `dim` dimensions (2d: Eq. (11) of the paper, as
-    src/SPAM/spam_kernel.h): w = C (1 + 3q)(1 - q)^3 for q = r/h < 1, C = 5/(pi h^2) in 2d and
-    105/(16 pi h^3) in 3d."""
+# The pair style's kernels (keyword `kernel`, doc/pair_spam_vdw.rst), w = C_d f(q) for
+# q = r/h < 1, support h, used for both ranges h and H.  One entry per kernel, the only copy of
+# its formulas (doc/theory.md §3 derives them):
+#   f        the polynomial, f(0) = 1
+#   norm     {d: (n, m)}: C_d = n / (m pi h^d), so that int w d^d r = 1
+#   planar   {2: W(t, s, lg, h), 3: W(t, h)}: the planar projection W(y) = int w d^{d-1} r_perp
+#            for t = |y|/h <= 1, s = sqrt(1 - t^2), lg = ln((1 + s)/t) (0 at t = 0)
+#   m2       {d: (n, m)}: second moment int y^2 W(y) dy = (1/d) int r^2 w d^d r = n h^2 / m
+#   band     {d: kh}: the modes planar_interface keeps by default, k h < band (module docstring)
+_Kernel = namedtuple("_Kernel", "f norm planar m2 band")
+_KERNELS = {
+    "lucy": _Kernel(                           # (1 + 3q)(1 - q)^3: the paper's Eq. (11)
+        f=lambda q: (1.0 + 3.0 * q) * (1.0 - q) ** 3,
+        norm={2: (5.0, 1.0), 3: (105.0, 16.0)},
+        planar={
+            2: lambda t, s, lg, h: (2.0 * s * (2.0 - 9.0 * t * t - 8.0 * t ** 4)
+                                    + 30.0 * (t ** 4 * lg)) / (math.pi * h),
+            3: lambda t, h: 21.0 / (16.0 * h) * (1.0 - t) ** 4 * (1.0 + t * (4.0 + 5.0 * t))},
+        m2={2: (5.0, 56.0), 3: (1.0, 12.0)},
+        band={2: 12.0, 3: 9.0}),              # below the first zero of W-hat (15.79, 9.56)
+    "wendland/c2": _Kernel(                    # (1 - q)^4 (1 + 4q)
+        f=lambda q: (1.0 - q) ** 4 * (1.0 + 4.0 * q),
+        norm={2: (7.0, 1.0), 3: (21.0, 2.0)},
+        planar={
+            2: lambda t, s, lg, h: (7.0 / 6.0 * s * (4.0 - t * t * (28.0 + 81.0 * t * t))
+                                    + 17.5 * (t ** 4 * (6.0 + t * t) * lg)) / (math.pi * h),
+            3: lambda t, h: 1.5 / h * (1.0 - t) ** 5 * (1.0 + t * (5.0 + 8.0 * t))},
+        m2={2: (5.0, 72.0), 3: (1.0, 15.0)},
+        band={2: 12.0, 3: 12.0}),             # W-hat > 0 (positive definite)
+    "wendland/c4": _Kernel(                    # (1 - q)^6 (1 + 6q + 35q^2/3)
+        f=lambda q: (1.0 - q) ** 6 * (1.0 + q * (6.0 + 35.0 / 3.0 * q)),
+        norm={2: (9.0, 1.0), 3: (495.0, 32.0)},
+        planar={
+            2: lambda t, s, lg, h: (
+                s * (16.0 + t * t * (-136.0 + t * t * (690.0 + t * t * (2639.0 + 256.0 * t * t))))
+                / 3.0 - 105.0 * (t ** 6 * (8.0 + 3.0 * t * t) * lg)) / (math.pi * h),
+            3: lambda t, h: 55.0 / (32.0 * h) * (1.0 - t) ** 7
+            * (1.0 + t * (7.0 + t * (19.0 + 21.0 * t)))},
+        m2={2: (7.0, 132.0), 3: (2.0, 39.0)},
+        band={2: 12.0, 3: 12.0}),
+}
+KERNELS = tuple(_KERNELS)        # the valid names of kernel=
+KH_BAND = _KERNELS["lucy"].band  # modes kept by default for Lucy's kernel, k h
+
+
+def _kernel(kernel):
+    try:
+        return _KERNELS[kernel]
+    except (KeyError, TypeError):
+        raise ValueError(f"unknown kernel {kernel!r}: valid are {', '.join(KERNELS)}") from None
+
+
+def _check_dim(dim):
+    if dim not in (2, 3):
+        raise ValueError("dim must be 2 or 3")
+
+
+def smoothing_kernel(r, h, dim=2, kernel="lucy"):
+    """The kernel w(r) of range h normalised in `dim` dimensions (as src/SPAM/spam_kernel.h):
+    w = C f(q) for q = r/h < 1, 0 beyond.
+
+        lucy:        f = (1 + 3q)(1 - q)^3               C = 5/(pi h^2), 105/(16 pi h^3)
+        wendland/c2: f = (1 - q)^4 (1 + 4q)              C = 7/(pi h^2), 21/(2 pi h^3)
+        wendland/c4: f = (1 - q)^6 (1 + 6q + 35q^2/3)    C = 9/(pi h^2), 495/(32 pi h^3)
+
+    (2d, 3d.)  Lucy's is the paper's Eq. (11) in 2d."""
+    kn = _kernel(kernel)
+    _check_dim(dim)
+    n, m = kn.norm[dim]
     q = np.abs(np.asarray(r, float)) / h
-    norm = {2: 5.0 / (math.pi * h * h), 3: 105.0 / (16.0 * math.pi * h ** 3)}[dim]
-    return np.where(q < 1.0, norm * (1.0 + 3.0 * q) * (1.0 - q) ** 3, 0.0)
+    return np.where(q < 1.0, n / (m * math.pi * h ** dim) * kn.f(q), 0.0)
 
 
-def planar_kernel(y, h, dim=2):
-    """Planar projection W(y) = int w(|r|) over the directions transverse to y; t = |y|/h < 1:
+def lucy_kernel(r, h, dim=2):
+    """Lucy's kernel normalised in `dim` dimensions: smoothing_kernel(r, h, dim, "lucy")."""
+    return smoothing_kernel(r, h, dim, "lucy")
 
-        2d: W = [2 s (2 - 9t^2 - 8t^4) + 30 t^4 ln((1 + s)/t)] / (pi h),  s = sqrt(1 - t^2)
-        3d: W = 2 pi int_|y|^h w(r) r dr = 21/(16 h) (1 - t)^4 (1 + 4t + 5t^2)
 
-    Both integrate to one over y; W(0) = 4/(pi h) (2d), 21/(16 h) (3d)."""
+def planar_kernel(y, h, dim=2, kernel="lucy"):
+    """Planar projection W(y) = int w(|r|) over the directions transverse to y; t = |y|/h < 1,
+    s = sqrt(1 - t^2), L = ln((1 + s)/t):
+
+        lucy        2d: W = [2 s (2 - 9t^2 - 8t^4) + 30 t^4 L] / (pi h)
+                    3d: W = 2 pi int_|y|^h w(r) r dr = 21/(16 h) (1 - t)^4 (1 + 4t + 5t^2)
+        wendland/c2 2d: W = [(7/6) s (4 - 28t^2 - 81t^4) + (35/2) t^4 (6 + t^2) L] / (pi h)
+                    3d: W = 3/(2 h) (1 - t)^5 (1 + 5t + 8t^2)
+        wendland/c4 2d: W = [(s/3)(16 - 136t^2 + 690t^4 + 2639t^6 + 256t^8)
+                             - 105 t^6 (8 + 3t^2) L] / (pi h)
+                    3d: W = 55/(32 h) (1 - t)^7 (1 + 7t + 19t^2 + 21t^3)
+
+    All integrate to one over y; W(0) h = 4/pi, 14/(3 pi), 16/(3 pi) (2d) and 21/16, 3/2, 55/32
+    (3d).  (The 2d forms: the odd powers of q leave the logarithm; doc/theory.md §3.)"""
+    kn = _kernel(kernel)
+    _check_dim(dim)
     t = np.minimum(np.abs(np.asarray(y, float)) / h, 1.0)
     if dim == 3:
-        return 21.0 / (16.0 * h) * (1.0 - t) ** 4 * (1.0 + t * (4.0 + 5.0 * t))
-    if dim != 2:
-        raise ValueError("dim must be 2 or 3")
+        return kn.planar[3](t, h)
     s = np.sqrt(1.0 - t * t)
     tpos = np.where(t > 0.0, t, 1.0)
-    log_term = np.where(t > 0.0, t ** 4 * np.log((1.0 + s) / tpos), 0.0)
-    return (2.0 * s * (2.0 - 9.0 * t * t - 8.0 * t ** 4) + 30.0 * log_term) / (math.pi * h)
+    lg = np.where(t > 0.0, np.log((1.0 + s) / tpos), 0.0)
+    return kn.planar[2](t, s, lg, h)
 
 
-def second_moment(h, dim=2):
-    """int y^2 W(y) dy = (1/d) int r^2 w d^d r: 5 h^2/56 (2d), h^2/12 (3d)."""
-    return {2: 5.0 * h * h / 56.0, 3: h * h / 12.0}[dim]
+def second_moment(h, dim=2, kernel="lucy"):
+    """int y^2 W(y) dy = (1/d) int r^2 w d^d r: 5 h^2/56, 5 h^2/72, 7 h^2/132 (2d) and h^2/12,
+    h^2/15, 2 h^2/39 (3d) for lucy, wendland/c2, wendland/c4."""
+    kn = _kernel(kernel)
+    _check_dim(dim)
+    n, m = kn.m2[dim]
+    return n * h * h / m
 
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
@@ -110,12 +203,12 @@ def _half_line_nodes(h, panels=64):
     return (half * _GL_X + mid).ravel(), (half * _GL_W).ravel()
 
 
-def kernel_transform(k, h, dim=2, derivative=False):
+def kernel_transform(k, h, dim=2, derivative=False, kernel="lucy"):
     """W-hat(k) = int W(y) cos(k y) dy (= the d-dimensional Fourier transform of w at |k|),
     by Gauss-Legendre quadrature of planar_kernel (error ~1e-14).  With derivative=True,
     dW-hat/dk = -int y W(y) sin(k y) dy (used by tolman_length)."""
     y, wq = _half_line_nodes(h)
-    wy = 2.0 * planar_kernel(y, h, dim) * wq
+    wy = 2.0 * planar_kernel(y, h, dim, kernel) * wq
     if derivative:
         wy = -wy * y
     k = np.asarray(k, float)
@@ -185,7 +278,8 @@ class PlanarInterface:
     are not imposed); mu: the Lagrange multiplier of the mass; mu_coex and coexistence:
     vdw's Maxwell values (omega uses mu_coex, which makes gamma variational).
     filter_energy: F_filter at the solution (not part of gamma; module docstring).  theta: the
-    particles' kinetic pressure per density (module docstring)."""
+    particles' kinetic pressure per density (module docstring).  kernel: the name of w
+    (KERNELS)."""
     T: float
     h: float
     H: float
@@ -216,6 +310,7 @@ class PlanarInterface:
     residual: float
     box: object = field(repr=False, default=None)
     theta: float = 0.0
+    kernel: str = "lucy"
 
 
 def _width_10_90(y, f, lo, hi):
@@ -240,7 +335,7 @@ class _Box:
     of a symmetric slab).  The kernels act as multipliers W-hat(k_m) on all N modes (exact for
     the trigonometric interpolant); the unknowns are the modes with k_m < kh_band/h."""
 
-    def __init__(self, h, H, dim, dy, L, kh_band):
+    def __init__(self, h, H, dim, dy, L, kh_band, kernel="lucy"):
         self.n = n = int(math.ceil(L / dy))
         self.N = N = 2 * n + 1
         self.L = n * dy
@@ -248,8 +343,8 @@ class _Box:
         self.y = -self.L + dy * np.arange(N)
         self.k = math.pi * np.arange(N) / (2.0 * self.L)
         self.K = int(np.searchsorted(self.k, kh_band / h))
-        self.Wh = kernel_transform(self.k, h, dim)
-        self.WH = kernel_transform(self.k, H, dim)
+        self.Wh = kernel_transform(self.k, h, dim, kernel=kernel)
+        self.WH = kernel_transform(self.k, H, dim, kernel=kernel)
         self.Wh[0] = self.WH[0] = 1.0          # exact; the quadrature gives 1 +- 1e-15
         self.tau = np.ones(N)                  # trapezoid weights: dy * sum(tau f) = int f
         self.tau[0] = self.tau[-1] = 0.5
@@ -297,7 +392,8 @@ def _minimise(F_grad_hess, x, ok, tol, max_iter):
     return x, max_iter, float(np.max(np.abs(F_grad_hess(x)[1])))
 
 
-def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_iter, guess):
+def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_iter, guess,
+                  kernel="lucy"):
     """Minimise F + F_filter at fixed mass over rho = M exp(phi) / int exp(phi), phi in the
     cosine modes 1 .. K-1 of the box with k < kh_band/h.  rho > 0 and the mass M (equimolar
     surface at y = 0) hold by construction.  F_filter = (kT rho_l / 2) int [(k h/kh_c)^6 phi_k]^2
@@ -308,7 +404,7 @@ def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_
     rl, rg = co.rho_liquid, co.rho_gas
     psi = lambda r: _psi(r, T, b, kB, theta)      # noqa: E731
     dpsi = lambda r: _dpsi(r, T, b, kB, theta)    # noqa: E731
-    bx = _Box(h, H, dim, dy, L, kh_band)
+    bx = _Box(h, H, dim, dy, L, kh_band, kernel)
     y, tau, Kb = bx.y, bx.tau, bx.K
     Phi = bx.basis[:, 1:]                      # mode 0 (a constant in phi) drops out
     alpha = 1.0 / (bx.N - 1)                   # phi_m = alpha x_m cos_m, int phi_m^2 = .. L
@@ -371,33 +467,35 @@ def _rescaled(prev):
 
 
 def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
-                     kh_c=KH_C, kh_band=None, tol=1e-14, max_iter=40, theta=0.0):
+                     kh_c=KH_C, kh_band=None, tol=1e-14, max_iter=40, theta=0.0, kernel="lucy"):
     """Solve the mean-field planar liquid-vapour interface at temperature T.
 
     A reflecting box [-L, L] (half a period of a symmetric slab; liquid at y < 0) at fixed
     mass, with the equimolar surface at y = 0: the mass pins the interface, and the bulk
     densities and mu come out of the solution, they are not imposed.  gamma = int (omega +
     p_coex) dy.  ln rho is expanded in the box's cosine modes with kh < kh_band (12 in 2d, 9
-    in 3d), damped above kh_c (module docstring); F is minimised at fixed mass by Newton's
-    method.  Should that fail from the tanh guess, the profile is continued down from 0.85 T_c.
-    dy defaults to h/8 (the error is spectrally small), L to 12 H + 4 H/sqrt(1 - T/T_c) (the
-    tails decay on the bulk correlation length ~ H/sqrt(1 - T/T_c)).  theta > 0 adds the
-    particles' kinetic pressure theta rho (module docstring).  Returns a PlanarInterface."""
+    in 3d for Lucy's kernel, 12 for the Wendland kernels), damped above kh_c (module
+    docstring); F is minimised at fixed mass by Newton's method.  Should that fail from the
+    tanh guess, the profile is continued down from 0.85 T_c.  dy defaults to h/8 (the error is
+    spectrally small), L to 12 H + 4 H/sqrt(1 - T/T_c) (the tails decay on the bulk correlation
+    length ~ H/sqrt(1 - T/T_c)).  theta > 0 adds the particles' kinetic pressure theta rho
+    (module docstring).  kernel: w_h and w_H (KERNELS).
+    Returns a PlanarInterface."""
     H = 2.0 * h if H is None else float(H)
     if not theta >= 0.0:
         raise ValueError(f"theta = T_kin/m must be >= 0, got {theta}")
     Tc = _check_T(T, a, b, kB, theta)
-    if dim not in (2, 3):
-        raise ValueError("dim must be 2 or 3")
+    _kernel(kernel)
+    _check_dim(dim)
     dy = h / 8.0 if dy is None else float(dy)
     L = _default_L(T, Tc, H) if L is None else float(L)
-    kh_band = KH_BAND[dim] if kh_band is None else float(kh_band)
+    kh_band = _kernel(kernel).band[dim] if kh_band is None else float(kh_band)
     if 2.0 * kh_band / h >= math.pi / dy:
         raise ValueError("dy too coarse for the band: need dy < pi h / (2 kh_band)")
 
     def solve(Tk, guess):
         return _solve_planar(Tk, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_iter,
-                             guess)
+                             guess, kernel)
 
     s = solve(T, lambda y, rl, rg: rg + (rl - rg) * 0.5 * (1.0 - np.tanh(y / (0.5 * H))))
     if not s["converged"]:                     # continue down from 0.85 T_c in steps <= 0.02 T_c
@@ -420,17 +518,17 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
         rho_l=float(s["rb"][0]), rho_g=float(s["rb"][-1]), p_coex=co.p_sat, mu=s["mu"],
         mu_coex=float(vdw.chemical_potential(co.rho_liquid, T, a, b, kB, theta)), coexistence=co,
         kh_c=kh_c, kh_band=kh_band, filter_energy=s["filter_energy"], dy=dy, L=s["L"],
-        iterations=s["it"], residual=s["res"], box=s["box"], theta=theta)
+        iterations=s["it"], residual=s["res"], box=s["box"], theta=theta, kernel=kernel)
 
 
-def surface_tension(T, h=5.0, H=None, dim=2, **kw):
+def surface_tension(T, h=5.0, H=None, dim=2, kernel="lucy", **kw):
     """gamma of the mean-field planar interface (planar_interface(...).gamma)."""
-    return planar_interface(T, h, H, dim, **kw).gamma
+    return planar_interface(T, h, H, dim, kernel=kernel, **kw).gamma
 
 
 # --- square-gradient limit -------------------------------------------------------------------
 
-def square_gradient_coefficient(rho, T, h=5.0, H=None, dim=2, a=A, b=B, kB=K):
+def square_gradient_coefficient(rho, T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, kernel="lucy"):
     """K(rho) of the gradient expansion F = int [f(rho) + K(rho) rho'^2 / 2]: with
     rhobar = rho + (m2/2) rho'' + ..., m2 = second_moment,
         K = a m2(H) - m2(h) kT b/(1 - b rho)^2.
@@ -438,10 +536,11 @@ def square_gradient_coefficient(rho, T, h=5.0, H=None, dim=2, a=A, b=B, kB=K):
     m2(h) d(rho psi')/drho).  At the critical point kT b/(1 - b rho)^2 = 2a/3."""
     H = 2.0 * h if H is None else float(H)
     rho = np.asarray(rho, float)
-    return a * second_moment(H, dim) - second_moment(h, dim) * kB * T * b / (1.0 - b * rho) ** 2
+    return a * second_moment(H, dim, kernel) \
+        - second_moment(h, dim, kernel) * kB * T * b / (1.0 - b * rho) ** 2
 
 
-def square_gradient_tension(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K):
+def square_gradient_tension(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, kernel="lucy"):
     """van der Waals' square-gradient surface tension of the same functional,
     gamma_sg = int_{rho_g}^{rho_l} sqrt(2 K(rho) domega(rho)) drho, domega = rho psi - a rho^2
     - mu_coex rho + p_coex >= 0.  The limit of planar_interface's gamma as T -> T_c, where the
@@ -451,7 +550,7 @@ def square_gradient_tension(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K):
 
     def integrand(r):
         dom = float(r * _psi(r, T, b, kB) - a * r * r - mu * r + co.p_sat)
-        kk = float(square_gradient_coefficient(r, T, h, H, dim, a, b, kB))
+        kk = float(square_gradient_coefficient(r, T, h, H, dim, a, b, kB, kernel))
         if kk <= 0.0:
             raise ValueError(f"square-gradient coefficient K <= 0 at rho = {r:.4g}, T = {T}")
         return math.sqrt(2.0 * kk * max(dom, 0.0))
@@ -471,7 +570,7 @@ def _first_moment_conv(it, kernel_range):
     X = dct(it.rho, type=1)
     alpha = np.full(bx.N, 1.0 / (bx.N - 1))
     alpha[0] = alpha[-1] = 0.5 / (bx.N - 1)
-    dW = kernel_transform(bx.k, kernel_range, it.dim, derivative=True)
+    dW = kernel_transform(bx.k, kernel_range, it.dim, derivative=True, kernel=it.kernel)
     return np.sin(np.outer(it.y + bx.L, bx.k)) @ (alpha * X * dW)
 
 
@@ -498,8 +597,8 @@ def tolman_length(interface, **kw):
     spherical_drop checks the sum against drops of the 3d functional.
 
     Returns Tolman(delta, delta_mechanical, z_tension, moment, smoothing_h = G_h,
-    smoothing_H = G_H, gamma).  `interface` is a PlanarInterface, or a temperature (then
-    planar_interface(T, **kw) is solved first)."""
+    smoothing_H = G_H, gamma).  `interface` is a PlanarInterface (its kernel is used), or a
+    temperature (then planar_interface(T, **kw) is solved first, kernel= among kw)."""
     it = interface if isinstance(interface, PlanarInterface) else planar_interface(interface, **kw)
     w = it.box.dy * it.box.tau
     moment = float(np.sum(w * it.y * it.omega_excess))
@@ -523,7 +622,7 @@ Drop = namedtuple("Drop", "mu R_e R_s gamma_s delta d_omega dp rho_l rho_g r rho
 
 
 def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
-                   kh_band=KH_BAND[3], planar=None, tol=1e-12, max_iter=40):
+                   kh_band=None, planar=None, tol=1e-12, max_iter=40, kernel=None):
     """The critical drop of the 3d functional at the chemical potential where Laplace's
     p_l - p_g = 2 gamma/R holds with the planar gamma (a saddle point of the grand potential,
     found by Newton's method from the planar profile wrapped at radius R).
@@ -533,12 +632,19 @@ def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
     k < kh_band/h (no filter: for the warm drops this is used at, it changes gamma by < 1e-6).
     From the excess grand potential d_omega = Omega + p_g V and dp = p_l(mu) - p_g(mu) at the
     drop's mu (bulk values): gamma_s = (3 d_omega dp^2 / 16 pi)^(1/3), R_s = 2 gamma_s/dp, the
-    equimolar R_e from the excess mass, and delta(R) = R_e - R_s."""
+    equimolar R_e from the excess mass, and delta(R) = R_e - R_s.  kernel: the kernel's name
+    (KERNELS); by default planar's, or Lucy's without it."""
     H = 2.0 * h if H is None else float(H)
     _check_T(T, a, b, kB)
+    if kernel is None:
+        kernel = "lucy" if planar is None else planar.kernel
+    _kernel(kernel)
+    if planar is not None and planar.kernel != kernel:
+        raise ValueError(f"spherical_drop: kernel {kernel!r} but planar has {planar.kernel!r}")
+    kh_band = _kernel(kernel).band[3] if kh_band is None else float(kh_band)
     dr = h / 8.0 if dr is None else float(dr)
-    planar = planar_interface(T, h, H, 3, a, b, kB, kh_c=math.inf, kh_band=kh_band) \
-        if planar is None else planar
+    planar = planar_interface(T, h, H, 3, a, b, kB, kh_c=math.inf, kh_band=kh_band,
+                              kernel=kernel) if planar is None else planar
     margin = 12.0 * H if margin is None else float(margin)
     co = planar.coexistence
     dp_target = 2.0 * planar.gamma / R
@@ -557,7 +663,7 @@ def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
     Rb = r[-1]
     k = math.pi * np.arange(1, n) / Rb                      # DST-I modes on r_1 .. r_{n-1}
     Kb = int(np.searchsorted(k, kh_band / h))
-    Wh, WH = kernel_transform(k, h, 3), kernel_transform(k, H, 3)
+    Wh, WH = kernel_transform(k, h, 3, kernel=kernel), kernel_transform(k, H, 3, kernel=kernel)
     ri = r[1:-1]
     S = np.sin(np.outer(ri, k[:Kb]))                        # interior points x band modes
     norm = 2.0 * n                                          # dst(idst(x)) = x; dst = norm/2 S^T
