@@ -110,11 +110,13 @@ def seconds_per_step(lmp, steps):
 
 def interleaved_medians(cases, reps, pair=False):
     """cases: name -> (lammps instance, steps per repetition); wall seconds per step (or the
-    pair style's seconds per step with pair=True), median over interleaved repetitions."""
+    pair style's seconds per step where pair, True or a predicate of the name, holds), median
+    over interleaved repetitions."""
+    use_pair = pair if callable(pair) else (lambda name: pair)
     times = {name: [] for name in cases}
     for _ in range(reps):
         for name, (lmp, steps) in cases.items():
-            times[name].append(seconds_per_step(lmp, steps)[1 if pair else 0])
+            times[name].append(seconds_per_step(lmp, steps)[1 if use_pair(name) else 0])
     return {name: statistics.median(t) for name, t in times.items()}
 
 
@@ -134,12 +136,7 @@ def peer_row(label, base, rho, reps, steps, rk4_steps):
              "rk4": (lammps_instance(base + SPAM_RK4), rk4_steps),
              "peer": (lammps_instance(base + PEER.format(rho=rho)), steps)}
     natoms = cases["peer"][0].get_natoms()
-    times = {name: [] for name in cases}
-    for _ in range(reps):
-        for name, (lmp, nsteps) in cases.items():
-            wall, pair = seconds_per_step(lmp, nsteps)
-            times[name].append(pair if name == "force" else wall)
-    med = {name: statistics.median(t) for name, t in times.items()}
+    med = interleaved_medians(cases, reps, pair=lambda name: name == "force")
     for lmp, _ in cases.values():
         lmp.close()
     peer = med["peer"]
@@ -445,12 +442,7 @@ def kernel_rows(label, base, rho, reps, steps, count_steps):
     cases = {k: (lammps_instance(base + kernel_force(k)), steps) for k in KERNELS}
     cases["peer"] = (lammps_instance(base + PEER.format(rho=rho)), steps)
     natoms = cases["peer"][0].get_natoms()
-    times = {name: [] for name in cases}
-    for _ in range(reps):
-        for name, (lmp, nsteps) in cases.items():
-            wall, pair = seconds_per_step(lmp, nsteps)
-            times[name].append(wall if name == "peer" else pair)
-    med = {name: statistics.median(t) for name, t in times.items()}
+    med = interleaved_medians(cases, reps, pair=lambda name: name != "peer")
     for lmp, _ in cases.values():
         lmp.close()
     have_valgrind = shutil.which("valgrind") is not None

@@ -17,6 +17,7 @@ import pytest
 
 import test_3d
 import test_conservation
+from test_parallel import DYNAMICS, TOL
 from conftest import VDW, commands, gather, new_lammps, run_lmp, system, system3d, thermo_table
 
 KERNELS = ["wendland/c2", "wendland/c4"]
@@ -173,13 +174,7 @@ def test_angular_momentum_is_conserved_without_shear_viscosity(spin_runs):
 
 # ---- ranks, newton, threads, restart
 
-DYNAMICS = """
-fix             int all spam/rk4 temp 0.54
-velocity        all create 0.3 4928 dist gaussian loop geom
-compute         e all property/atom esph
-"""
 DUMP = "write_dump all custom final.dump id x y z vx vy vz c_e modify sort id format float %.17g\n"
-TOL = dict(rtol=1e-10, atol=1e-11)
 
 
 def setup_text(dim, kernel, newton="on"):
