@@ -116,6 +116,18 @@ def pair_distribution(x, box, a0, rmax=3.0, nbins=60):
     return 0.5 * (edges[1:] + edges[:-1]) / a0, counts / (len(x) * density * shell)
 
 
+def hexatic_order(x, box):
+    """2d bond-orientational order psi_6 over the 6 nearest neighbours: the mean of |psi_6,i|
+    (1 on a triangular lattice; about 0.35 for random points) and |mean psi_6,i| (long-range
+    orientational order)"""
+    tree = cKDTree(np.mod(x, box), boxsize=box)
+    _, idx = tree.query(np.mod(x, box), k=7)
+    d = x[idx[:, 1:]] - x[:, None, :]
+    d -= box * np.round(d / box)
+    psi = np.exp(6j * np.arctan2(d[..., 1], d[..., 0])).mean(axis=1)
+    return float(np.mean(np.abs(psi))), float(np.abs(psi.mean()))
+
+
 def box_of(log_text, dim):
     m = re.search(r"Created orthogonal box = \(([^)]*)\) to \(([^)]*)\)", log_text)
     lo, hi = (np.array(g.split(), float) for g in m.groups())
@@ -133,7 +145,9 @@ def structure(path, dim, mass):
     rng = np.random.default_rng(1)
     random_x = rng.random((len(x), dim)) * box
     peak = int(np.argmax(g))
-    return dict(paired=float(np.mean(nn < 0.5)),
+    order = hexatic_order(x, box) if dim == 2 else (float("nan"), float("nan"))
+    order_random = hexatic_order(random_x, box) if dim == 2 else (float("nan"), float("nan"))
+    return dict(psi6_local=order[0], psi6_global=order[1], psi6_local_random=order_random[0],paired=float(np.mean(nn < 0.5)),
                 paired_random=float(np.mean(nearest_distances(random_x, box) / a0 < 0.5)),
                 nn_median=float(np.median(nn)), nn_p5=float(np.percentile(nn, 5)),
                 g_peak_r=float(r[peak]), g_peak=float(g[peak]),
@@ -230,6 +244,10 @@ def report(rows):
             line(f"{dim}d g(r) first peak at r/a0 (t = {t})", key, "g_peak_r")
             line(f"{dim}d g(r) first peak height (t = {t})", key, "g_peak")
             line(f"{dim}d mean g(r) below a0/2 (t = {t}; random 1)", key, "g_below_half")
+            if dim == 2:
+                line(f"2d mean local hexatic order |psi_6| (t = {t})", key, "psi6_local")
+                line("2d ... of a random arrangement", key, "psi6_local_random")
+                line(f"2d global hexatic order |<psi_6>| (t = {t})", key, "psi6_global")
             line(f"{dim}d G affine (t = {t})", key, "G_affine")
             line(f"{dim}d G after t = 50 free (t = {t})", key, "G_after")
             line(f"{dim}d residual N1 = pxx - pyy (t = {t})", key, "N1")
