@@ -52,10 +52,10 @@ The Wendland functions C2 and C4 are positive definite in 2d and 3d (W-hat > 0; 
 Dehnen & Aly 2012), so the second variation about the coexisting bulks is > 0 at all k and the
 problem without band or filter is well posed (the unfiltered gamma converges with the band;
 at T = 0.6 in 3d its minimiser empties a thin layer on the vapour side).  They keep kh < 12 in
-3d too: W-hat(9/h) is still 5 % of W-hat(0) for them (0.6 % for Lucy), and a band edge there
+3d too: W-hat(9/h) is still 5-10 % of W-hat(0) for them (0.6 % for Lucy), and a band edge there
 rings through the box (bulk ends off by up to 1e-5, gamma by 4e-5).  The filter is the same;
-it raises gamma by <= 7e-4 (T = 0.6) and 2e-5 (T >= 0.8) above the unfiltered value and gamma
-moves by <= 1.9e-3 (T = 0.6) between kh_c = 6 and 8 (doc/theory.md, "Other kernels").
+it raises gamma by <= 7.3e-4 (T = 0.6) and 1.4e-5 (T = 0.8) above the unfiltered value, and
+gamma moves by <= 1.9e-3 (T = 0.6) between kh_c = 6 and 8 (doc/theory.md, "Other kernels").
 
 Public: KERNELS, smoothing_kernel, lucy_kernel, planar_kernel, kernel_transform, second_moment,
 planar_interface, surface_tension, tolman_length, gamma_of_radius, square_gradient_tension,

@@ -431,7 +431,7 @@ def _mirror_convolution(N, dy, rng, dim, kernel):
     return M
 
 
-def real_space_gamma(T, dim, kernel, h=H_, H=HH, dy=None, tol=1e-11, a=2.0, b=0.5):
+def real_space_gamma(T, dim, kernel, h=H_, H=HH, dy=None, tol=1e-11, max_iter=100, a=2.0, b=0.5):
     """gamma of the planar interface by a direct minimisation of the discretised functional in
     real space: rho at every point of a grid (dy = h/8), no band, no filter, the convolutions by
     the trapezoid rule with W from quadrature of w, F minimised at fixed mass (equimolar
@@ -466,7 +466,7 @@ def real_space_gamma(T, dim, kernel, h=H_, H=HH, dy=None, tol=1e-11, a=2.0, b=0.
         return wq @ (rho * psi(rb) - a * rho * rH)
 
     phi = np.log(rg + (rl - rg) * 0.5 * (1 - np.tanh(y / (0.5 * H))))
-    for it in range(100):
+    for it in range(max_iter):
         rho, rb, rH = state(phi)
         E = psi(rb) + Mh @ (rho * d1(rb)) - 2 * a * rH
         g = wq * rho * (E - wq @ (rho * E) / M0)                       # dF/dphi
