@@ -42,9 +42,10 @@ from spam_analysis.lammpsio import read_ave_time_scalar, read_dump, read_log  # 
 
 KERNELS = ("lucy", "wendland/c2", "wendland/c4")
 T_REST = 0.6
-# 3d: the lattice displaced by 0.15 spacings, not 0.3: at m = 12 (65 neighbours within h) the
-# Wendland kernels start from 0.3 with rho b > 1 where two particles land close
-REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_REST, disp=0.15)}
+# 3d: the lattice displaced by 0.18 spacings, not 0.3: at m = 12 (65 neighbours within h) the
+# Wendland kernels start from 0.3 (c4 from 0.2), or from particles at random none closer than
+# 0.85 spacings, with rho b > 1 where two particles land close
+REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_REST, disp=0.18)}
 AGE_STEPS = 8000                     # t = 800 after the t = 200 of the relaxation
 PACKING = REPO / "tools" / "in.packing_shear"
 DROP_2D = dict(T=0.6, N=2500, dt=0.1, nprep=5000, nrun=10000, nave=5000, ndump=2500)
@@ -154,6 +155,30 @@ def structure(path, dim, mass):
                 g_below_half=float(np.mean(g[r < 0.5])))
 
 
+def drop_core_structure(path, radius, margin=5.0):
+    """Pairing fraction and hexatic order of the 2d drop's core (within R - margin of its
+    centre) in the last snapshot of drops.dump, the liquid the drop condensed into"""
+    snap = read_dump(path / "drops.dump")[-1]
+    box = np.array([80.0, 80.0])
+    x = np.mod(np.column_stack([snap["x"], snap["y"]]) + 0.5 * box, box)
+    angle = 2.0 * np.pi * x / box       # the centre of mass on the torus
+    centre = box * np.mod(np.arctan2(np.sin(angle).mean(0), np.cos(angle).mean(0)), 2 * np.pi) / (2 * np.pi)
+    d = x - centre
+    d -= box * np.round(d / box)
+    core = np.hypot(d[:, 0], d[:, 1]) < radius - margin
+    rho = np.asarray(snap["c_spam[1]"])[core]
+    a0 = (1.0 / np.median(rho)) ** 0.5
+    nn = nearest_distances(x, box)[core] / a0
+    tree = cKDTree(x, boxsize=box)
+    _, idx = tree.query(x[core], k=7)
+    e = x[idx[:, 1:]] - x[core][:, None, :]
+    e -= box * np.round(e / box)
+    psi = np.exp(6j * np.arctan2(e[..., 1], e[..., 0])).mean(axis=1)
+    return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
+                core_nn_median=float(np.median(nn)), core_psi6=float(np.mean(np.abs(psi))),
+                core_time=float(snap.get("timestep", np.nan)) if isinstance(snap, dict) else float("nan"))
+
+
 def packing_numbers(path, dim):
     text = (path / "log.lammps").read_text()
     residual = re.search(r"^residual: N1 = (\S+) N2 = (\S+) pressure = (\S+)", text, re.M)
@@ -211,6 +236,12 @@ def analyse(outdir, kernels):
             if finished(path):
                 d = laplace(path, name)
                 d["gamma_theory"] = theory_gamma(0.6, dim, kernel)
+                if dim == 2:
+                    d.update(drop_core_structure(path, d["R"]))
+                # the vdW liquid at the pressure the theory's gamma puts inside the drop: the
+                # EOS reading of gamma needs rho(0) to dp/drho = 2kT/(1 - b rho)^2 ~ 40 of that
+                coex = vdw.coexistence(0.6)
+                d["rho_l_theory"] = float(vdw.liquid_density(coex.p_sat + (dim - 1) * d["gamma_theory"] / d["R"], 0.6))
                 row[f"drop_{dim}d"] = d
         path = run_dir(outdir, "slab_2d", kernel)
         if finished(path):
@@ -261,6 +292,13 @@ def report(rows):
         if dim == 3:
             line("3d drop Laplace γ (mechanical pressure of the core)", key, "gamma_mech", ".4g")
         line(f"{dim}d mean-field planar γ of the kernel, T = 0.6", key, "gamma_theory", ".4g")
+        if dim == 2:
+            line("2d drop core (r < R - 5) atoms", key, "core_atoms", "d")
+            line("2d drop core paired (< a0/2) at the end (t = 1500)", key, "core_paired")
+            line("2d drop core nearest neighbour / a0, median", key, "core_nn_median")
+            line("2d drop core local hexatic order |psi_6|", key, "core_psi6")
+        line(f"{dim}d drop ρ(0)", key, "rho_l", ".4g")
+        line(f"{dim}d vdW liquid at p_sat + (d-1)γ_theory/R", key, "rho_l_theory", ".4g")
     line("2d slab T = 0.8: γ_excess", "slab_2d", "gamma_excess", ".4g")
     line("2d slab T = 0.8: γ_excess spread of the late blocks", "slab_2d", "gamma_excess_err", ".2g")
     line("2d slab T = 0.8: raw (L_y/2)(P_yy − P_xx)", "slab_2d", "gamma_raw", ".4g")
