@@ -49,7 +49,7 @@ REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_RES
 AGE_STEPS = 8000                     # t = 800 after the t = 200 of the relaxation
 PACKING = REPO / "tools" / "in.packing_shear"
 DROP_2D = dict(T=0.6, N=2500, dt=0.1, nprep=5000, nrun=10000, nave=5000, ndump=2500)
-DROP_3D = dict(T=0.6, image="no", nprep=1000, nrun=3000, nave=2000)
+DROP_3D = dict(T=0.6, image="no", nprep=1000, nrun=3000, nave=2000, snapshot="yes")
 _COEX08 = vdw.coexistence(0.8)
 SLAB_2D = dict(T=0.8, Lx=10, rhol=repr(_COEX08.rho_liquid), rhog=repr(_COEX08.rho_gas),
                **analysis_slab.FULL_STEPS)
@@ -179,6 +179,21 @@ def drop_core_structure(path, radius, margin=5.0):
                 core_time=float(snap.get("timestep", np.nan)) if isinstance(snap, dict) else float("nan"))
 
 
+def drop3d_core_structure(path, radius, margin=5.0):
+    """Pairing fraction of the 3d drop's core (within R - margin of its centre of mass) in
+    drop3d.dump, the liquid the drop condensed into (free of the periodic box: the drop is far
+    from its faces)"""
+    snap = read_dump(path / "drop3d.dump")[-1]
+    x = np.column_stack([snap[c] for c in "xyz"])
+    centre = x.mean(axis=0)
+    core = np.linalg.norm(x - centre, axis=1) < radius - margin
+    a0 = (12.0 / np.median(np.asarray(snap["c_spam[1]"])[core])) ** (1.0 / 3.0)
+    dist, _ = cKDTree(x).query(x[core], k=2)
+    nn = dist[:, 1] / a0
+    return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
+                core_nn_median=float(np.median(nn)), core_nn_p5=float(np.percentile(nn, 5)))
+
+
 def packing_numbers(path, dim):
     text = (path / "log.lammps").read_text()
     residual = re.search(r"^residual: N1 = (\S+) N2 = (\S+) pressure = (\S+)", text, re.M)
@@ -238,6 +253,8 @@ def analyse(outdir, kernels):
                 d["gamma_theory"] = theory_gamma(0.6, dim, kernel)
                 if dim == 2:
                     d.update(drop_core_structure(path, d["R"]))
+                elif (path / "drop3d.dump").exists():
+                    d.update(drop3d_core_structure(path, d["R"]))
                 # the vdW liquid at the pressure the theory's gamma puts inside the drop: the
                 # EOS reading of gamma needs rho(0) to dp/drho = 2kT/(1 - b rho)^2 ~ 40 of that
                 coex = vdw.coexistence(0.6)
@@ -252,6 +269,15 @@ def analyse(outdir, kernels):
         if finished(path):
             row["oscillation_3d"] = analysis3d.analyse_oscillation(result(path, "oscillation3d", OSC_3D))
         rows[kernel] = row
+    # Lucy's 3d packing from the lattice displaced by 0.3 spacings (tools/in.packing_shear's
+    # default, the reference of doc/reproduce.md), kept in rest_*_3d_disp0.3 if it was run
+    extra = {}
+    for age in ("fresh", "aged"):
+        path = run_dir(outdir, f"rest_{age}_3d_disp0.3", "lucy")
+        if finished(path):
+            extra[f"rest_{age}_3d"] = dict(structure(path, 3, None), **packing_numbers(path, 3))
+    if extra:
+        rows["lucy, 3d from 0.3"] = extra
     return rows
 
 
@@ -297,6 +323,11 @@ def report(rows):
             line("2d drop core paired (< a0/2) at the end (t = 1500)", key, "core_paired")
             line("2d drop core nearest neighbour / a0, median", key, "core_nn_median")
             line("2d drop core local hexatic order |psi_6|", key, "core_psi6")
+        if dim == 3:
+            line("3d drop core (r < R - 5) atoms", key, "core_atoms", "d")
+            line(f"3d drop core paired (< a0/2) at the end (t = 400; Poisson {POISSON[3]:.3f})", key, "core_paired")
+            line("3d drop core nearest neighbour / a0, median", key, "core_nn_median")
+            line("3d drop core nearest neighbour / a0, 5 % quantile", key, "core_nn_p5")
         line(f"{dim}d drop ρ(0)", key, "rho_l", ".4g")
         line(f"{dim}d vdW liquid at p_sat + (d-1)γ_theory/R", key, "rho_l_theory", ".4g")
     line("2d slab T = 0.8: γ_excess", "slab_2d", "gamma_excess", ".4g")
