@@ -46,6 +46,10 @@ T_REST = 0.6
 # Wendland kernels start from 0.3 (c4 from 0.2), or from particles at random none closer than
 # 0.85 spacings, with rho b > 1 where two particles land close
 REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_REST, disp=0.18)}
+# 3d at twice the neighbours (m = 6: 144 within h) from the lattice displaced by 0.3, which
+# wendland/c2 survives there (wendland/c4 does not)
+REST_FINE = dict(dim=3, T=T_REST, m=6.0, n=13, disp=0.3)
+FINE_KERNELS = ("lucy", "wendland/c2")
 AGE_STEPS = 8000                     # t = 800 after the t = 200 of the relaxation
 PACKING = REPO / "tools" / "in.packing_shear"
 DROP_2D = dict(T=0.6, N=2500, dt=0.1, nprep=5000, nrun=10000, nave=5000, ndump=2500)
@@ -63,6 +67,8 @@ def runs(kernels, only=None):
         for kernel in kernels:
             out.append((f"rest_aged_{dim}d", kernel, PACKING, dict(REST[dim], nage=AGE_STEPS)))
             out.append((f"rest_fresh_{dim}d", kernel, PACKING, dict(REST[dim])))
+    for kernel in (k for k in kernels if k in FINE_KERNELS):
+        out.append(("rest_aged_3d_m6", kernel, PACKING, dict(REST_FINE, nage=AGE_STEPS)))
     for kernel in kernels:
         out.append(("drop_3d", kernel, REPO / "examples/drop3d/in.drop3d", dict(DROP_3D)))
     for kernel in kernels:
@@ -194,7 +200,7 @@ def drop3d_core_structure(path, radius, margin=5.0):
                 core_nn_median=float(np.median(nn)), core_nn_p5=float(np.percentile(nn, 5)))
 
 
-def packing_numbers(path, dim):
+def packing_numbers(path, dim, mass=None):
     text = (path / "log.lammps").read_text()
     residual = re.search(r"^residual: N1 = (\S+) N2 = (\S+) pressure = (\S+)", text, re.M)
     affine = re.search(r"^affine: G = (\S+)", text, re.M)
@@ -202,7 +208,7 @@ def packing_numbers(path, dim):
     blocks = read_log(text)
     # the flow at rest: rms velocity over the runs after the damped relaxation (blocks 2 ...)
     n = len(read_dump(path / "rest.dump")[-1]["x"])
-    mass = float(REST[dim].get("m", 12.0))
+    mass = float(REST[dim].get("m", 12.0)) if mass is None else mass
     vrms = []
     for blk in blocks[1:-1]:
         if "KinEng" in blk and blk["Step"].size > 1:
@@ -269,6 +275,11 @@ def analyse(outdir, kernels):
         if finished(path):
             row["oscillation_3d"] = analysis3d.analyse_oscillation(result(path, "oscillation3d", OSC_3D))
         rows[kernel] = row
+    for kernel in FINE_KERNELS:
+        path = run_dir(outdir, "rest_aged_3d_m6", kernel)
+        if finished(path):
+            rows[f"{kernel}, 3d m = 6"] = {"rest_aged_3d": dict(structure(path, 3, None),
+                                                              **packing_numbers(path, 3, REST_FINE["m"]))}
     # Lucy's 3d packing from the lattice displaced by 0.3 spacings (tools/in.packing_shear's
     # default, the reference of doc/reproduce.md), kept in rest_*_3d_disp0.3 if it was run
     extra = {}

@@ -30,6 +30,11 @@ timestep 0.05
 """
 
 
+def two(coeff, kernel="lucy", half=2.5):
+    """TWO with the particles 2 half apart about x = 10"""
+    return TWO.format(coeff=coeff, kernel=kernel, xleft=10.0 - half, xright=10.0 + half)
+
+
 @pytest.mark.parametrize("kernel", ["lucy", "wendland/c2", "wendland/c4"])
 @pytest.mark.parametrize("coeff", ["eos vdw a 2.0 b 0.5 kB 1.0 eta 1.0 kappa 5.0",
                                    "eos quadratic A 1.0 s 20.0 kB 1.0 eta 1.0 kappa 5.0"])
@@ -40,7 +45,7 @@ def test_long_range_forces_do_not_change_temperature(coeff, kernel):
     # 5 apart for t = 10, or 4.5 for t = 7.5 for the Wendland kernels, whose cohesion is weaker
     # near H and stronger inside: they move as much and stay outside each other's h range
     half, chunk = (2.5, 20) if kernel == "lucy" else (2.25, 15)
-    commands(lmp, TWO.format(coeff=coeff, kernel=kernel, xleft=10.0 - half, xright=10.0 + half))
+    commands(lmp, two(coeff, kernel, half))
     lmp.command("run 0")
     e0 = lmp.extract_fix("int", 0, 1, 2)
     for _ in range(10):

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps, run_lmp, system, thermo_table
-from test_cohesion import TWO
+from test_cohesion import two
 
 START = "velocity all create 0.2 4928 dist gaussian loop geom\n"
 
@@ -70,7 +70,7 @@ def test_compute_spam_temp_as_thermo_temp_keeps_ke_and_pressure():
 
 
 # two particles farther apart than H: each feels only the thermostat
-ISOLATED = TWO.format(coeff="eos vdw a 2.0 b 0.5 kB 1.0").replace("7.5 10.0", "2.0 10.0")
+ISOLATED = two("eos vdw a 2.0 b 0.5 kB 1.0").replace("7.5 10.0", "2.0 10.0")
 
 
 def thermostatted(fix_line, runs, before=""):
