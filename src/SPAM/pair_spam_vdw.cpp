@@ -1194,7 +1194,8 @@ void PairSPAMVdw::init_style()
   kernel_h.set(cut_h, dim, kernel);
   kernel_H.set(cut_H, dim, kernel);
   if (kernel_echo && comm->me == 0)
-    utils::logmesg(lmp, "Pair spam/vdw: kernel {}, h = {}, H = {}, self-density w(0) h^{} = {:.4g}\n",
+    utils::logmesg(lmp,
+                   "Pair spam/vdw: kernel {}, h = {}, H = {}, self-density w(0) h^{} = {:.4g}\n",
                    kernel_h.name(), cut_h, cut_H, dim, kernel_h.w(0.0) * pow(cut_h, dim));
   kernel_echo = 0;
   if (!atom->rho_flag || !atom->esph_flag)

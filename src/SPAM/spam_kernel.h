@@ -31,10 +31,10 @@ namespace SPAM {
 
   /* With q = r/h < 1 and W(q) the shape, each kernel is w(r) = C_d/h^d W(q), normalised so that
      it integrates to one over R^d (d = 2 or 3):
-       lucy         W = (1 + 3q)(1 - q)^3 = 1 - 6q^2 + 8q^3 - 3q^4       C_2 = 5/pi, C_3 = 105/(16 pi)
+       lucy         W = (1 + 3q)(1 - q)^3 = 1 - 6q^2 + 8q^3 - 3q^4   C_2 = 5/pi, C_3 = 105/(16 pi)
                     (Nugent & Posch Eq. (11); the 1d Wendland C2 function)
-       wendland/c2  W = (1 - q)^4 (1 + 4q)                                C_2 = 7/pi, C_3 = 21/(2 pi)
-       wendland/c4  W = (1 - q)^6 (1 + 6q + 35q^2/3)                      C_2 = 9/pi, C_3 = 495/(32 pi)
+       wendland/c2  W = (1 - q)^4 (1 + 4q)                            C_2 = 7/pi, C_3 = 21/(2 pi)
+       wendland/c4  W = (1 - q)^6 (1 + 6q + 35q^2/3)                  C_2 = 9/pi, C_3 = 495/(32 pi)
      (the Wendland functions of 3d, positive definite in 2d and 3d: their Fourier transform is
      positive, so they do not pair particles; Dehnen & Aly, MNRAS 425, 1068 (2012)).
      What the package uses of a kernel, each vanishing for r >= h (callers check r < h):
