@@ -69,6 +69,9 @@ def runs(kernels, only=None):
             out.append((f"rest_fresh_{dim}d", kernel, PACKING, dict(REST[dim])))
     for kernel in (k for k in kernels if k in FINE_KERNELS):
         out.append(("rest_aged_3d_m6", kernel, PACKING, dict(REST_FINE, nage=AGE_STEPS)))
+    if "lucy" in kernels:    # Lucy's packing from in.packing_shear's default start, for reference
+        out.append(("rest_aged_3d_disp0.3", "lucy", PACKING, dict(dim=3, T=T_REST, nage=AGE_STEPS)))
+        out.append(("rest_fresh_3d_disp0.3", "lucy", PACKING, dict(dim=3, T=T_REST)))
     for kernel in kernels:
         out.append(("drop_3d", kernel, REPO / "examples/drop3d/in.drop3d", dict(DROP_3D)))
     for kernel in kernels:
