@@ -144,7 +144,7 @@ def box_of(log_text, dim):
     return (hi - lo)[:dim]
 
 
-def structure(path, dim, mass):
+def structure(path, dim):
     """Pairing fraction, nearest-neighbour quantiles, the first peak of g(r), of rest.dump."""
     snap = read_dump(path / "rest.dump")[-1]
     x = np.column_stack([snap[c] for c in "xyz"[:dim]])
@@ -184,8 +184,7 @@ def drop_core_structure(path, radius, margin=5.0):
     e -= box * np.round(e / box)
     psi = np.exp(6j * np.arctan2(e[..., 1], e[..., 0])).mean(axis=1)
     return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
-                core_nn_median=float(np.median(nn)), core_psi6=float(np.mean(np.abs(psi))),
-                core_time=float(snap.get("timestep", np.nan)) if isinstance(snap, dict) else float("nan"))
+                core_nn_median=float(np.median(nn)), core_psi6=float(np.mean(np.abs(psi))))
 
 
 def drop3d_core_structure(path, radius, margin=5.0):
@@ -254,7 +253,7 @@ def analyse(outdir, kernels):
             for age in ("fresh", "aged"):
                 path = run_dir(outdir, f"rest_{age}_{dim}d", kernel)
                 if finished(path):
-                    row[f"rest_{age}_{dim}d"] = dict(structure(path, dim, None), **packing_numbers(path, dim))
+                    row[f"rest_{age}_{dim}d"] = dict(structure(path, dim), **packing_numbers(path, dim))
         for dim, name in ((2, "drops.laplace"), (3, "drop3d.laplace")):
             path = run_dir(outdir, f"drop_{dim}d", kernel)
             if finished(path):
@@ -281,7 +280,7 @@ def analyse(outdir, kernels):
     for kernel in FINE_KERNELS:
         path = run_dir(outdir, "rest_aged_3d_m6", kernel)
         if finished(path):
-            rows[f"{kernel}, 3d m = 6"] = {"rest_aged_3d": dict(structure(path, 3, None),
+            rows[f"{kernel}, 3d m = 6"] = {"rest_aged_3d": dict(structure(path, 3),
                                                               **packing_numbers(path, 3, REST_FINE["m"]))}
     # Lucy's 3d packing from the lattice displaced by 0.3 spacings (tools/in.packing_shear's
     # default, the reference of doc/reproduce.md), kept in rest_*_3d_disp0.3 if it was run
@@ -289,7 +288,7 @@ def analyse(outdir, kernels):
     for age in ("fresh", "aged"):
         path = run_dir(outdir, f"rest_{age}_3d_disp0.3", "lucy")
         if finished(path):
-            extra[f"rest_{age}_3d"] = dict(structure(path, 3, None), **packing_numbers(path, 3))
+            extra[f"rest_{age}_3d"] = dict(structure(path, 3), **packing_numbers(path, 3))
     if extra:
         rows["lucy, 3d from 0.3"] = extra
     return rows
