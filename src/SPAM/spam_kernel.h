@@ -86,7 +86,7 @@ namespace SPAM {
 
     void set(double range, int dimension, int kind)
     {
-      // C_d = NUM/(DEN pi), by kind and d = 2, 3; the derivative's factor
+      // by kind (and d = 2, 3): C_d = NUM/(DEN pi), the factor of w'/r, sigma^2/h^2
       static constexpr double NUM[NKERNEL][2] = {{5.0, 105.0}, {7.0, 21.0}, {9.0, 495.0}};
       static constexpr double DEN[NKERNEL][2] = {{1.0, 16.0}, {1.0, 2.0}, {1.0, 32.0}};
       static constexpr double DFACTOR[NKERNEL] = {12.0, 20.0, 56.0 / 3.0};
