@@ -37,7 +37,7 @@ from scipy.spatial import cKDTree
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis import analysis3d, analysis_slab, jobs, lammpsrun, running, vdw  # noqa: E402
+from spam_analysis import analysis3d, analysis_slab, jobs, lammpsrun, running, theory, vdw  # noqa: E402
 from spam_analysis.lammpsio import read_ave_time_scalar, read_dump, read_log  # noqa: E402
 
 KERNELS = ("lucy", "wendland/c2", "wendland/c4")
@@ -126,15 +126,20 @@ def pair_distribution(x, box, a0, rmax=3.0, nbins=60):
     return 0.5 * (edges[1:] + edges[:-1]) / a0, counts / (len(x) * density * shell)
 
 
-def hexatic_order(x, box):
-    """2d bond-orientational order psi_6 over the 6 nearest neighbours: the mean of |psi_6,i|
-    (1 on a triangular lattice; about 0.35 for random points) and |mean psi_6,i| (long-range
-    orientational order)"""
+def local_psi6(x, box, which=slice(None)):
+    """2d bond-orientational order psi_6,i of the particles x[which] over their 6 nearest
+    neighbours (periodic box): |psi_6,i| is 1 on a triangular lattice, about 0.35 at random"""
     tree = cKDTree(np.mod(x, box), boxsize=box)
-    _, idx = tree.query(np.mod(x, box), k=7)
-    d = x[idx[:, 1:]] - x[:, None, :]
+    centres = x[which]
+    _, idx = tree.query(np.mod(centres, box), k=7)
+    d = x[idx[:, 1:]] - centres[:, None, :]
     d -= box * np.round(d / box)
-    psi = np.exp(6j * np.arctan2(d[..., 1], d[..., 0])).mean(axis=1)
+    return np.exp(6j * np.arctan2(d[..., 1], d[..., 0])).mean(axis=1)
+
+
+def hexatic_order(x, box):
+    """the mean of |psi_6,i| (local order) and |mean psi_6,i| (long-range orientational order)"""
+    psi = local_psi6(x, box)
     return float(np.mean(np.abs(psi))), float(np.abs(psi.mean()))
 
 
@@ -157,7 +162,8 @@ def structure(path, dim):
     peak = int(np.argmax(g))
     order = hexatic_order(x, box) if dim == 2 else (float("nan"), float("nan"))
     order_random = hexatic_order(random_x, box) if dim == 2 else (float("nan"), float("nan"))
-    return dict(psi6_local=order[0], psi6_global=order[1], psi6_local_random=order_random[0],paired=float(np.mean(nn < 0.5)),
+    return dict(psi6_local=order[0], psi6_global=order[1], psi6_local_random=order_random[0],
+                paired=float(np.mean(nn < 0.5)),
                 paired_random=float(np.mean(nearest_distances(random_x, box) / a0 < 0.5)),
                 nn_median=float(np.median(nn)), nn_p5=float(np.percentile(nn, 5)),
                 g_peak_r=float(r[peak]), g_peak=float(g[peak]),
@@ -178,13 +184,9 @@ def drop_core_structure(path, radius, margin=5.0):
     rho = np.asarray(snap["c_spam[1]"])[core]
     a0 = (1.0 / np.median(rho)) ** 0.5
     nn = nearest_distances(x, box)[core] / a0
-    tree = cKDTree(x, boxsize=box)
-    _, idx = tree.query(x[core], k=7)
-    e = x[idx[:, 1:]] - x[core][:, None, :]
-    e -= box * np.round(e / box)
-    psi = np.exp(6j * np.arctan2(e[..., 1], e[..., 0])).mean(axis=1)
     return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
-                core_nn_median=float(np.median(nn)), core_psi6=float(np.mean(np.abs(psi))))
+                core_nn_median=float(np.median(nn)),
+                core_psi6=float(np.mean(np.abs(local_psi6(x, box, core)))))
 
 
 def drop3d_core_structure(path, radius, margin=5.0):
@@ -232,11 +234,8 @@ def laplace(path, name):
 
 
 def theory_gamma(T, dim, kernel):
-    from spam_analysis import theory
-    try:
-        return float(theory.surface_tension(T, h=5.0, H=10.0, dim=dim, kernel=kernel))
-    except TypeError:          # a theory without kernels
-        return float("nan") if kernel != "lucy" else float(theory.surface_tension(T, h=5.0, H=10.0, dim=dim))
+    """the mean-field planar gamma of the kernel at h = 5, H = 10"""
+    return float(theory.surface_tension(T, h=5.0, H=10.0, dim=dim, kernel=kernel))
 
 
 def result(path, example, variables):
@@ -309,7 +308,7 @@ def report(rows):
             key = f"rest_{age}_{dim}d"
             line(f"{dim}d paired (< a0/2) at t = {t} (Poisson: {POISSON[dim]:.3f})", key, "paired")
             line(f"{dim}d paired, a random arrangement of the same box and N", key, "paired_random")
-            line(f"{dim}d nearest neighbour / a0, median (5 %) at t = {t}", key, "nn_median")
+            line(f"{dim}d nearest neighbour / a0, median at t = {t}", key, "nn_median")
             line(f"{dim}d nearest neighbour / a0, 5 % quantile at t = {t}", key, "nn_p5")
             line(f"{dim}d g(r) first peak at r/a0 (t = {t})", key, "g_peak_r")
             line(f"{dim}d g(r) first peak height (t = {t})", key, "g_peak")
