@@ -9,8 +9,8 @@ repeated for each Wendland kernel on the same systems:
   that omega_H acts too) and, with eta = 0, angular momentum, each with an RK4 error ~ dt^4;
 - 1, 2 and 4 ranks, newton on/off, -sf omp and a restart mid-run agree to round-off, and the
   restart keeps the kernel;
-- the keyword acts (a Wendland run is not Lucy's), is echoed in the log, and compute
-  spam/radial interpolates with the pair style's kernel.
+- the keyword acts (a Wendland run is not Lucy's) and is echoed in the log.
+compute spam/radial with a Wendland kernel: test_radial.py; the examples: test_kernel_examples.py.
 """
 import numpy as np
 import pytest
@@ -18,7 +18,7 @@ import pytest
 import test_3d
 import test_conservation
 from test_parallel import DYNAMICS, TOL
-from conftest import VDW, commands, gather, new_lammps, run_lmp, system, system3d, thermo_table
+from conftest import VDW, commands, gather, new_lammps, run_lmp, system, system3d
 
 KERNELS = ["wendland/c2", "wendland/c4"]
 
