@@ -29,7 +29,9 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "neigh_list.h"
 #include "pair_spam_vdw.h"
+#include "spam_random.h"
 #include "update.h"
 #include "variable.h"
 
@@ -47,8 +49,19 @@ const char *const STAGE_FIX_STYLES[] = {
     "lineforce",  "planeforce",    "setforce",    "viscous",     "wall/harmonic",
     "wall/lj93",  "wall/lj126",    "wall/lj1043", "wall/morse"};
 
-// the global vector, f_ID[1] ... f_ID[7]; L_x and L_y were appended for 3d
-enum { VEC_KINETIC, VEC_INTERNAL, VEC_TOTAL, VEC_LZ, VEC_TEMP, VEC_LX, VEC_LY, NVECTOR };
+// the global vector, f_ID[1] ... f_ID[8]; L_x and L_y were appended for 3d, then the friction
+// step's iteration count
+enum {
+  VEC_KINETIC,
+  VEC_INTERNAL,
+  VEC_TOTAL,
+  VEC_LZ,
+  VEC_TEMP,
+  VEC_LX,
+  VEC_LY,
+  VEC_FRICTION_ITERATIONS,
+  NVECTOR
+};
 
 // a value of the thermostat keyword: a number or an equal-style variable v_name
 bool is_value(const char *word)
@@ -58,6 +71,17 @@ bool is_value(const char *word)
 
 constexpr bigint TIMESTEP_CHECK = 10;    // steps between checks of the stable time step
 constexpr double NO_LIMIT = 1.0e300;
+
+// the friction step solves its implicit equations by Jacobi iteration, which contracts by at
+// most dt max_i(sum_j gamma_ij/m_i) per iteration: the time step estimate keeps that below
+// FRICTION_CONTRACTION; the iteration stops when the impulses change by less than
+// FRICTION_TOLERANCE of their size
+constexpr double FRICTION_CONTRACTION = 0.5;
+constexpr double FRICTION_TOLERANCE = 1.0e-12;
+constexpr int FRICTION_MAX_ITERATIONS = 100;
+
+// what the fix's forward and reverse communication moves
+enum { COMM_VTRIAL, COMM_IMPULSE, COMM_HEAT };
 
 bool is_stage_fix(const Fix *fix, LAMMPS *lmp)
 {
@@ -72,7 +96,8 @@ bool is_stage_fix(const Fix *fix, LAMMPS *lmp)
 
 FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pair(nullptr), x0(nullptr), v0(nullptr), e0(nullptr), xsum(nullptr),
-    vsum(nullptr), esum(nullptr)
+    vsum(nullptr), esum(nullptr), nmax_ghost(0), vstart(nullptr), vtrial(nullptr),
+    impulse(nullptr), heat(nullptr), comm_mode(COMM_VTRIAL), iterations_last(0)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -83,7 +108,8 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = -1;    // per-entry: see extlist
   extlist = new int[NVECTOR];
-  for (int k = 0; k < NVECTOR; k++) extlist[k] = (k == VEC_TEMP) ? 0 : 1;
+  for (int k = 0; k < NVECTOR; k++)
+    extlist[k] = (k == VEC_TEMP || k == VEC_FRICTION_ITERATIONS) ? 0 : 1;
 
   temp_init = -1.0;
   temp_applied = 0;
@@ -102,9 +128,40 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "thermostat") == 0) {
       iarg += parse_thermostat(narg, arg, iarg, "Fix spam/rk4");
+    } else if (strcmp(arg[iarg], "fluctuations") == 0) {
+      iarg += parse_fluctuations(narg, arg, iarg);
+    } else if (strcmp(arg[iarg], "friction") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix spam/rk4 friction", error);
+      fluct.friction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (fluct.friction <= 0.0)
+        error->all(FLERR, iarg + 1, "Fix spam/rk4 friction must be > 0, got {}", fluct.friction);
+      iarg += 2;
     } else
       error->all(FLERR, iarg, "Unknown fix spam/rk4 keyword: {}", arg[iarg]);
   }
+  if (fluct.friction > 0.0 && fluct.kb <= 0.0)
+    error->all(FLERR, "Fix spam/rk4 friction needs the fluctuations keyword with KB > 0");
+  if (fluct.kb > 0.0) {
+    comm_forward = 3;
+    comm_reverse = 3;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   fluctuations KB SEED at arg[iarg]: returns the words used
+------------------------------------------------------------------------- */
+
+int FixSPAMRK4::parse_fluctuations(int narg, char **arg, int iarg)
+{
+  if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix spam/rk4 fluctuations", error);
+  fluct.kb = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  if (fluct.kb < 0.0)
+    error->all(FLERR, iarg + 1, "Fix spam/rk4 fluctuations KB must be >= 0, got {}", fluct.kb);
+  fluct.seed = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+  if (fluct.seed <= 0)
+    error->all(FLERR, iarg + 2, "Fix spam/rk4 fluctuations seed must be a positive integer, got {}",
+               arg[iarg + 2]);
+  return 3;
 }
 
 /* ----------------------------------------------------------------------
@@ -164,6 +221,10 @@ FixSPAMRK4::~FixSPAMRK4()
   memory->destroy(xsum);
   memory->destroy(vsum);
   memory->destroy(esum);
+  memory->destroy(vstart);
+  memory->destroy(vtrial);
+  memory->destroy(impulse);
+  memory->destroy(heat);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -209,6 +270,8 @@ void FixSPAMRK4::init()
     stage_fixes.push_back(ifix);
   }
 
+  init_fluctuations();
+
   for (Target *target : {&temp_start, &temp_stop}) {
     if (!thermostat || target->variable.empty()) continue;
     target->ivariable = input->variable->find(target->variable.c_str());
@@ -237,6 +300,12 @@ void FixSPAMRK4::setup_pre_force(int /*vflag*/)
 void FixSPAMRK4::setup(int vflag)
 {
   timestep_warned = 0;
+  if (fluct.kb > 0.0) {    // the friction pairs of the current state, for the time step estimate
+    grow_ghost_arrays();
+    for (int i = 0; i < atom->nlocal + atom->nghost; i++)
+      for (int k = 0; k < 3; k++) vstart[i][k] = atom->v[i][k];
+    build_friction_pairs();
+  }
   check_timestep(true);
   post_force(vflag);
 }
@@ -251,16 +320,23 @@ void FixSPAMRK4::check_timestep(bool report)
 {
   const auto limits = pair->timestep_limits();
   const double damp = thermostat ? temp_damp : NO_LIMIT;
-  const double named[] = {limits.acoustic, limits.viscous, limits.thermal, limits.force, damp};
-  const char *const names[] = {"sound", "viscosity", "heat conduction", "acceleration", "thermostat"};
+  const double rate = max_friction_rate();
+  const double friction = rate > 0.0 ? FRICTION_CONTRACTION / rate : NO_LIMIT;
+  const double named[] = {limits.acoustic, limits.viscous, limits.thermal, limits.force, damp,
+                          friction};
+  const char *const names[] = {"sound",        "viscosity",  "heat conduction",
+                               "acceleration", "thermostat", "friction"};
+  // the friction's entry is shown only with fluctuations, so that logs without them keep their form
+  const int nshown = fluct.kb > 0.0 ? 6 : 5;
   int worst = 0;
-  for (int k = 1; k < 5; k++)
+  for (int k = 1; k < nshown; k++)
     if (named[k] < named[worst]) worst = k;
   auto shown = [](double dt) { return dt < NO_LIMIT ? fmt::format("{:.3g}", dt) : std::string("-"); };
 
   if (report && comm->me == 0) {
     std::string text = fmt::format("Fix spam/rk4 stable timestep estimate {} (", shown(named[worst]));
-    for (int k = 0; k < 5; k++) text += fmt::format("{}{} {}", k ? ", " : "", names[k], shown(named[k]));
+    for (int k = 0; k < nshown; k++)
+      text += fmt::format("{}{} {}", k ? ", " : "", names[k], shown(named[k]));
     utils::logmesg(lmp, text + fmt::format("); timestep {}\n", update->dt));
   }
   if (update->dt > named[worst] && !timestep_warned) {
@@ -337,6 +413,7 @@ void FixSPAMRK4::initial_integrate(int /*vflag*/)
                "estimate printed at the start of the run, reduce it, else increase the skin",
                sqrt(global[0]), halfskin, update->ntimestep, update->dt);
   if (global[1] > halfskin) next_reneighbor = update->ntimestep;
+  fluctuation_step();
 }
 
 /* ----------------------------------------------------------------------
@@ -443,6 +520,337 @@ void FixSPAMRK4::add_thermostat(double offset)
       desph[i] += atom->mass[type[i]] * kboltz * (target - temperature[i]) / temp_damp;
 }
 
+/* ----------------------------------------------------------------------
+   fluctuations: the friction's shear viscosity (the fluid's eta unless the
+   friction keyword sets it) is taken out of the SPH stress, and so is the
+   bulk viscosity the central friction brings, up to the fluid's eta_v, so
+   that every dissipation of momentum has its random force
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::init_fluctuations()
+{
+  if (fluct.kb <= 0.0) return;
+  const int dim = pair->dimension();
+  const double shear = fluct.friction > 0.0 ? fluct.friction : pair->shear_viscosity();
+  if (shear <= 0.0)
+    error->all(FLERR, "Fix spam/rk4 fluctuations need a friction: the fluid's shear viscosity "
+                      "eta is 0, so give the keyword friction with the friction's viscosity");
+  // gamma_ij = c m_i m_j F(r)/(rho_i rho_j), F = -w'(r)/r, has the shear viscosity c/(2(d+2))
+  // and the bulk viscosity (1 + 2/d) times that (doc/notes/fluctuations.md)
+  fluct.coefficient = 2.0 * (dim + 2) * shear;
+  const double bulk = shear * (1.0 + 2.0 / dim);
+  pair->delegate_viscosity(shear, bulk);
+
+  // the friction acts between fluid atoms of the group: all of them must be in it
+  bigint outside_local = 0, outside;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (pair->fluid_type(atom->type[i]) && !(atom->mask[i] & groupbit)) outside_local++;
+  MPI_Allreduce(&outside_local, &outside, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (outside)
+    error->all(FLERR,
+               "Fix spam/rk4 fluctuations: {} atoms of the SPAM fluid are not in group {}; the "
+               "fluctuations act on the whole fluid, so the group must contain it",
+               outside, group->names[igroup]);
+
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Fix spam/rk4 fluctuations: KB = {}, seed {}; pair friction of shear viscosity "
+                   "{} and bulk viscosity {:.6g}; SPH viscosities now eta {:.6g}, eta_v {:.6g}; "
+                   "total shear viscosity {:.6g}, bulk {:.6g}\n",
+                   fluct.kb, fluct.seed, shear, bulk, pair->sph_shear_viscosity(),
+                   pair->sph_bulk_viscosity(), shear + pair->sph_shear_viscosity(),
+                   bulk + pair->sph_bulk_viscosity());
+}
+
+/* ----------------------------------------------------------------------
+   the stochastic step after each RK4 step, at the step's final positions:
+   each pair of fluid atoms closer than h exchanges the impulse
+     p_ij e_ij = [R_ij - gamma_ij dt e_ij.(v_i + v'_i - v_j - v'_j)/2] e_ij
+   (Crank-Nicolson friction, a Gaussian random impulse R_ij of variance
+   2 gamma_ij KB Theta_ij dt, Theta_ij the harmonic mean of T_i and T_j),
+   which leaves the Maxwell distribution of KB T exactly invariant; the
+   kinetic energy it changes goes to the two internal energies, so that
+   the step conserves energy, momentum and angular momentum exactly
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::fluctuation_step()
+{
+  if (fluct.kb <= 0.0) return;
+  comm->forward_comm();    // the ghosts at the final positions and velocities of the step
+  grow_ghost_arrays();
+  double **v = atom->v;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 3; k++) vstart[i][k] = vtrial[i][k] = v[i][k];
+  build_friction_pairs();
+
+  int iteration = 0;
+  double change = 1.0;
+  while (change > FRICTION_TOLERANCE) {
+    if (++iteration > FRICTION_MAX_ITERATIONS)
+      error->all(FLERR,
+                 "Fix spam/rk4 fluctuations: the friction step did not converge in {} iterations "
+                 "at step {}; the timestep {} exceeds the friction's estimate (see the start of "
+                 "the run): reduce it",
+                 FRICTION_MAX_ITERATIONS, update->ntimestep, update->dt);
+    change = friction_iteration();
+  }
+  iterations_last = iteration;
+  friction_heat();
+}
+
+/* ----------------------------------------------------------------------
+   the pairs of fluid atoms of the group closer than h, with gamma_ij dt/2
+   and the random impulse of this step
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::build_friction_pairs()
+{
+  friction_pairs.clear();
+  const SPAM::Kernel &kernel = pair->short_kernel();
+  const double cutsq = kernel.range() * kernel.range();
+  const double dt = update->dt;
+  const double *temperature = pair->temperature_array();
+  double **x = atom->x;
+  const double *rho = atom->rho;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const auto seed = (uint32_t) fluct.seed;
+  NeighList *list = pair->list;
+  auto member = [&](int i) { return (mask[i] & groupbit) && pair->fluid_type(type[i]); };
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!member(i)) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!member(j)) continue;
+      FrictionPair fp;
+      double rsq = 0.0;
+      for (int k = 0; k < 3; k++) {
+        fp.e[k] = x[i][k] - x[j][k];
+        rsq += fp.e[k] * fp.e[k];
+      }
+      if (rsq >= cutsq || rsq == 0.0) continue;
+      const double r = sqrt(rsq);
+      for (int k = 0; k < 3; k++) fp.e[k] /= r;
+      const double gamma = fluct.coefficient * mass[type[i]] * mass[type[j]] *
+          (-kernel.dw_over_r(r)) / (rho[i] * rho[j]);
+      const double ti = temperature[i], tj = temperature[j];
+      const double theta = (ti > 0.0 && tj > 0.0) ? 2.0 * ti * tj / (ti + tj) : 0.0;
+      fp.i = i;
+      fp.j = j;
+      fp.half_gamma_dt = 0.5 * gamma * dt;
+      const double noise = sqrt(2.0 * gamma * fluct.kb * theta * dt) *
+          SPAM::pair_normal(seed, tag[i], tag[j], update->ntimestep);
+      double relative = 0.0;
+      for (int k = 0; k < 3; k++) relative += fp.e[k] * (vstart[i][k] - vstart[j][k]);
+      fp.fixed = noise - fp.half_gamma_dt * relative;
+      fp.impulse = 0.0;
+      friction_pairs.push_back(fp);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   one Jacobi iteration of the implicit friction: the pair impulses from the
+   trial velocities, then v' = v + sum_j p_ij e_ij / m_i; returns the largest
+   change of v' relative to the largest velocity change (all ranks)
+------------------------------------------------------------------------- */
+
+double FixSPAMRK4::friction_iteration()
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
+  for (int i = 0; i < nsum; i++) impulse[i][0] = impulse[i][1] = impulse[i][2] = 0.0;
+
+  if (pair->dimension() == 3) pair_impulses<3>();
+  else pair_impulses<2>();
+  if (newton_pair) {
+    comm_mode = COMM_IMPULSE;
+    comm->reverse_comm(this, 3);
+  }
+
+  double local[2] = {0.0, 0.0};    // max |v' - v'_trial|, max |v' - v|
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double minv = 1.0 / mass[type[i]];
+    for (int k = 0; k < 3; k++) {
+      const double dv = impulse[i][k] * minv;
+      const double vnew = vstart[i][k] + dv;
+      local[0] = MAX(local[0], fabs(vnew - vtrial[i][k]));
+      local[1] = MAX(local[1], fabs(dv));
+      vtrial[i][k] = vnew;
+    }
+  }
+  comm_mode = COMM_VTRIAL;
+  comm->forward_comm(this, 3);
+
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  return global[1] > 0.0 ? global[0] / global[1] : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   p_ij = R_ij - gamma_ij dt/2 e.(v_i + v'_i - v_j - v'_j) for each friction pair, summed into
+   the impulses of both atoms; the pairs of one atom i are consecutive, so i's sum stays in
+   registers
+------------------------------------------------------------------------- */
+
+template <int DIM> void FixSPAMRK4::pair_impulses()
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  double **_noalias const imp = impulse;
+  const double *const *_noalias const vt = vtrial;
+  FrictionPair *fp = friction_pairs.data();
+  FrictionPair *const end = fp + friction_pairs.size();
+  while (fp < end) {
+    const int i = fp->i;
+    double vi[DIM], sum[DIM] = {};
+    for (int k = 0; k < DIM; k++) vi[k] = vt[i][k];
+    for (; fp < end && fp->i == i; ++fp) {
+      const int j = fp->j;
+      double relative = 0.0;
+      for (int k = 0; k < DIM; k++) relative += fp->e[k] * (vi[k] - vt[j][k]);
+      const double p = fp->fixed - fp->half_gamma_dt * relative;
+      fp->impulse = p;
+      for (int k = 0; k < DIM; k++) sum[k] += p * fp->e[k];
+      if (newton_pair || j < nlocal)
+        for (int k = 0; k < DIM; k++) imp[j][k] -= p * fp->e[k];
+    }
+    for (int k = 0; k < DIM; k++) imp[i][k] += sum[k];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the kinetic energy the impulses changed, sum_i m_i (v'_i - v_i).(v_i + v'_i)/2
+   = sum_pairs p_ij e_ij.(vbar_i - vbar_j), goes out of the internal energies,
+   half from each partner; then the new velocities
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::friction_heat()
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
+  for (int i = 0; i < nsum; i++) heat[i] = 0.0;
+
+  for (const auto &fp : friction_pairs) {
+    const int i = fp.i, j = fp.j;
+    double relative = 0.0;
+    for (int k = 0; k < 3; k++)
+      relative += fp.e[k] * (vstart[i][k] + vtrial[i][k] - vstart[j][k] - vtrial[j][k]);
+    const double half_heat = -0.25 * fp.impulse * relative;
+    heat[i] += half_heat;
+    if (newton_pair || j < nlocal) heat[j] += half_heat;
+  }
+  if (newton_pair) {
+    comm_mode = COMM_HEAT;
+    comm->reverse_comm(this, 1);
+  }
+
+  double **v = atom->v;
+  double *esph = atom->esph;
+  const int *mask = atom->mask;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) v[i][k] = vtrial[i][k];
+    esph[i] += heat[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   max_i sum_j gamma_ij/m_i of the current friction pairs (all ranks), which
+   bounds the Jacobi iteration's contraction per unit time step; 0 without
+   fluctuations
+------------------------------------------------------------------------- */
+
+double FixSPAMRK4::max_friction_rate()
+{
+  if (fluct.kb <= 0.0) return 0.0;
+  grow_ghost_arrays();
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
+  for (int i = 0; i < nsum; i++) heat[i] = 0.0;
+  const double dt = update->dt;
+  for (const auto &fp : friction_pairs) {
+    const double gamma = 2.0 * fp.half_gamma_dt / dt;
+    heat[fp.i] += gamma;
+    if (newton_pair || fp.j < nlocal) heat[fp.j] += gamma;
+  }
+  if (newton_pair) {
+    comm_mode = COMM_HEAT;
+    comm->reverse_comm(this, 1);
+  }
+  double local = 0.0, global;
+  for (int i = 0; i < nlocal; i++) local = MAX(local, heat[i] / atom->mass[atom->type[i]]);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPAMRK4::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 3; c++) buf[m++] = vtrial[list[k]][c];
+  return m;
+}
+
+void FixSPAMRK4::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 3; c++) vtrial[i][c] = buf[m++];
+}
+
+int FixSPAMRK4::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    if (comm_mode == COMM_IMPULSE)
+      for (int c = 0; c < 3; c++) buf[m++] = impulse[i][c];
+    else
+      buf[m++] = heat[i];
+  }
+  return m;
+}
+
+void FixSPAMRK4::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    if (comm_mode == COMM_IMPULSE)
+      for (int c = 0; c < 3; c++) impulse[j][c] += buf[m++];
+    else
+      heat[j] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPAMRK4::grow_ghost_arrays()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall <= nmax_ghost) return;
+  nmax_ghost = atom->nmax > nall ? atom->nmax : nall;
+  memory->grow(vstart, nmax_ghost, 3, "spam/rk4:vstart");
+  memory->grow(vtrial, nmax_ghost, 3, "spam/rk4:vtrial");
+  memory->grow(impulse, nmax_ghost, 3, "spam/rk4:impulse");
+  memory->grow(heat, nmax_ghost, "spam/rk4:heat");
+}
+
 /* ---------------------------------------------------------------------- */
 
 double FixSPAMRK4::displacement_sq(int i, double **xhold) const
@@ -456,7 +864,8 @@ double FixSPAMRK4::displacement_sq(int i, double **xhold) const
 /* ----------------------------------------------------------------------
    [1] kinetic energy, [2] internal energy, [3] their sum, [4] L_z about the
    group's centre of mass, [5] mass-weighted mean temperature, [6] L_x and
-   [7] L_y about the centre of mass (appended for 3d; 0 in 2d)
+   [7] L_y about the centre of mass (appended for 3d; 0 in 2d), [8] the
+   iterations of the last friction step (0 without fluctuations)
 ------------------------------------------------------------------------- */
 
 double FixSPAMRK4::compute_vector(int n)
@@ -469,6 +878,7 @@ double FixSPAMRK4::compute_vector(int n)
     return angmom[n == VEC_LX ? 0 : (n == VEC_LY ? 1 : 2)];
   }
 
+  if (n == VEC_FRICTION_ITERATIONS) return iterations_last;
   if (n == VEC_TEMP) return (pair && pair->temperature_array()) ? pair->mean_temperature(groupbit) : 0.0;
 
   double **v = atom->v;
@@ -529,5 +939,6 @@ void FixSPAMRK4::grow_arrays()
 
 double FixSPAMRK4::memory_usage()
 {
-  return (double) nmax * 14 * sizeof(double);
+  return (double) nmax * 14 * sizeof(double) + (double) nmax_ghost * 10 * sizeof(double) +
+      (double) friction_pairs.capacity() * sizeof(FrictionPair);
 }

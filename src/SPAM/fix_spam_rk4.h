@@ -39,6 +39,10 @@ class FixSPAMRK4 : public Fix {
   void post_force(int) override;
   int modify_param(int, char **) override;
   double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
   double memory_usage() override;
@@ -62,6 +66,38 @@ class FixSPAMRK4 : public Fix {
   int nmax;
   double **x0, **v0, *e0;            // state at the start of the step
   double **xsum, **vsum, *esum;      // weighted sum of the stage derivatives
+
+  // thermal fluctuations (keyword fluctuations): a pairwise friction with its random force
+  struct Fluctuations {
+    double kb = 0.0;                 // the particles' Boltzmann constant KB, 0 = off
+    int seed = 0;
+    double friction = -1.0;          // the friction's shear viscosity, < 0: the fluid's eta
+    double coefficient = 0.0;        // gamma_ij = coefficient m_i m_j F(r)/(rho_i rho_j)
+  } fluct;
+  struct FrictionPair {              // a pair closer than h, for one friction step
+    int i, j;
+    double e[3];                     // (x_i - x_j)/r
+    double half_gamma_dt;            // gamma_ij dt/2
+    double fixed;                    // the random impulse on i along e minus the friction of
+                                     // the velocities before the step: R_ij - gamma dt/2 e.v_ij
+    double impulse;                  // the impulse on i along e of the last iteration
+  };
+  std::vector<FrictionPair> friction_pairs;
+  int nmax_ghost;                    // allocated length of the arrays below, ghosts included
+  double **vstart, **vtrial;         // velocities before and during the friction step
+  double **impulse, *heat;           // per-atom sums of the pair impulses and heats
+  int comm_mode;                     // what the fix's pack/unpack functions move
+  int iterations_last;               // iterations of the last friction step
+
+  int parse_fluctuations(int narg, char **arg, int iarg);
+  void init_fluctuations();
+  void fluctuation_step();
+  void build_friction_pairs();
+  double friction_iteration();
+  template <int DIM> void pair_impulses();
+  void friction_heat();
+  double max_friction_rate();
+  void grow_ghost_arrays();
 
   void grow_arrays();
   void stage(double weight, double advance, double &maxdispsq);

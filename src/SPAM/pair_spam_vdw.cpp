@@ -144,6 +144,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   avdw = bvdw = aquad = sattr = 0.0;
   kboltz = 1.0;
   eta = eta_v = kappa = 0.0;
+  eta_sph = eta_v_sph = 0.0;
   caloric = CALORIC_PAIR;
   work_split = WORK_SYMMETRIC;
 }
@@ -686,7 +687,8 @@ PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits() const
   const double h = cut_h * kernel_h.width_over_lucy();
   TimestepLimits limits;
   limits.acoustic = global[0] > 0.0 ? CFL_ACOUSTIC * h / global[0] : BIG;
-  limits.viscous = eta + eta_v > 0.0 ? CFL_VISCOUS * rho_min * h * h / (eta + eta_v) : BIG;
+  const double viscosity = eta_sph + eta_v_sph;
+  limits.viscous = viscosity > 0.0 ? CFL_VISCOUS * rho_min * h * h / viscosity : BIG;
   limits.thermal = kappa > 0.0 ? CFL_THERMAL * rho_min * kboltz * h * h / kappa : BIG;
   limits.force = global[1] > 0.0 ? CFL_FORCE * sqrt(h / global[1]) : BIG;
   return limits;
@@ -795,18 +797,18 @@ template <int DIM> void PairSPAMVdw::flux_from_gradients()
 
     if (DIM == 2) {    // sigma_xx = -sigma_yy = eta (dvx/dx - dvy/dy)
       const double div = gv[0] + gv[3];
-      const double sxx = eta * (gv[0] - gv[3]);
-      const double sxy = eta * (gv[1] + gv[2]);
-      pt[0] = (p - sxx - eta_v * div) * rhosqinv;
+      const double sxx = eta_sph * (gv[0] - gv[3]);
+      const double sxy = eta_sph * (gv[1] + gv[2]);
+      pt[0] = (p - sxx - eta_v_sph * div) * rhosqinv;
       pt[1] = -sxy * rhosqinv;
-      pt[2] = (p + sxx - eta_v * div) * rhosqinv;
+      pt[2] = (p + sxx - eta_v_sph * div) * rhosqinv;
     } else {
       double div = 0.0;
       for (int a = 0; a < DIM; a++) div += gv[a * DIM + a];
-      const double diagonal = p - eta_v * div + eta * (2.0 / DIM) * div;
+      const double diagonal = p - eta_v_sph * div + eta_sph * (2.0 / DIM) * div;
       for (int a = 0; a < DIM; a++)
         for (int b = a; b < DIM; b++) {
-          const double sigma = eta * (gv[a * DIM + b] + gv[b * DIM + a]);
+          const double sigma = eta_sph * (gv[a * DIM + b] + gv[b * DIM + a]);
           pt[tensor_index(DIM, a, b)] = ((a == b ? diagonal : 0.0) - sigma) * rhosqinv;
         }
     }
@@ -1218,8 +1220,18 @@ void PairSPAMVdw::init_style()
                    "Pair style spam/vdw acts on types {} and {}, which make one fluid: "
                    "pair_coeff {} {} spam/vdw is missing",
                    i, j, i, j);
+  eta_sph = eta;
+  eta_v_sph = eta_v;
   setup_check = 1;
   neighbor->add_request(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPAMVdw::delegate_viscosity(double shear, double bulk)
+{
+  eta_sph = MAX(0.0, eta - shear);
+  eta_v_sph = MAX(0.0, eta_v - bulk);
 }
 
 /* ---------------------------------------------------------------------- */
