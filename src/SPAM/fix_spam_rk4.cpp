@@ -75,8 +75,10 @@ constexpr double NO_LIMIT = 1.0e300;
 // the friction step solves its implicit equations by Jacobi iteration, which contracts by at
 // most dt max_i(sum_j gamma_ij/m_i) per iteration: the time step estimate keeps that below
 // FRICTION_CONTRACTION; the iteration stops when the impulses change by less than
-// FRICTION_TOLERANCE of their size
+// FRICTION_TOLERANCE of their size.  The pairwise conduction is explicit, stable for
+// dt max_i(sum_j lambda_ij/C_i) < 1: the estimate keeps it below CONDUCTION_STABILITY.
 constexpr double FRICTION_CONTRACTION = 0.5;
+constexpr double CONDUCTION_STABILITY = 0.5;
 constexpr double FRICTION_TOLERANCE = 1.0e-12;
 constexpr int FRICTION_MAX_ITERATIONS = 100;
 
@@ -320,14 +322,15 @@ void FixSPAMRK4::check_timestep(bool report)
 {
   const auto limits = pair->timestep_limits();
   const double damp = thermostat ? temp_damp : NO_LIMIT;
-  const double rate = max_friction_rate();
-  const double friction = rate > 0.0 ? FRICTION_CONTRACTION / rate : NO_LIMIT;
-  const double named[] = {limits.acoustic, limits.viscous, limits.thermal, limits.force, damp,
-                          friction};
-  const char *const names[] = {"sound",        "viscosity",  "heat conduction",
-                               "acceleration", "thermostat", "friction"};
-  // the friction's entry is shown only with fluctuations, so that logs without them keep their form
-  const int nshown = fluct.kb > 0.0 ? 6 : 5;
+  const auto rates = max_friction_rates();
+  const double friction = rates.momentum > 0.0 ? FRICTION_CONTRACTION / rates.momentum : NO_LIMIT;
+  const double conduction = rates.heat > 0.0 ? CONDUCTION_STABILITY / rates.heat : NO_LIMIT;
+  const double named[] = {limits.acoustic, limits.viscous,  limits.thermal, limits.force,
+                          damp,            friction,        conduction};
+  const char *const names[] = {"sound",      "viscosity", "heat conduction",  "acceleration",
+                               "thermostat", "friction",  "pair conduction"};
+  // the fluctuations' entries are shown only with them, so that logs without keep their form
+  const int nshown = fluct.kb > 0.0 ? 7 : 5;
   int worst = 0;
   for (int k = 1; k < nshown; k++)
     if (named[k] < named[worst]) worst = k;
@@ -523,8 +526,9 @@ void FixSPAMRK4::add_thermostat(double offset)
 /* ----------------------------------------------------------------------
    fluctuations: the friction's shear viscosity (the fluid's eta unless the
    friction keyword sets it) is taken out of the SPH stress, and so is the
-   bulk viscosity the central friction brings, up to the fluid's eta_v, so
-   that every dissipation of momentum has its random force
+   bulk viscosity the central friction brings, up to the fluid's eta_v; the
+   heat conduction moves from the SPH heat flux to a pairwise conduction of
+   the same kappa; so every dissipation has its random counterpart
 ------------------------------------------------------------------------- */
 
 void FixSPAMRK4::init_fluctuations()
@@ -539,7 +543,10 @@ void FixSPAMRK4::init_fluctuations()
   // and the bulk viscosity (1 + 2/d) times that (doc/notes/fluctuations.md)
   fluct.coefficient = 2.0 * (dim + 2) * shear;
   const double bulk = shear * (1.0 + 2.0 / dim);
-  pair->delegate_viscosity(shear, bulk);
+  // lambda_ij = c m_i m_j F(r)/(rho_i rho_j) conducts heat as kappa = c/2 (Cleary & Monaghan)
+  const double kappa = pair->conductivity();
+  fluct.conduction = 2.0 * kappa;
+  pair->delegate_transport(shear, bulk, kappa);
 
   // the friction acts between fluid atoms of the group: all of them must be in it
   bigint outside_local = 0, outside;
@@ -555,9 +562,9 @@ void FixSPAMRK4::init_fluctuations()
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "Fix spam/rk4 fluctuations: KB = {}, seed {}; pair friction of shear viscosity "
-                   "{} and bulk viscosity {:.6g}; SPH viscosities now eta {:.6g}, eta_v {:.6g}; "
-                   "total shear viscosity {:.6g}, bulk {:.6g}\n",
-                   fluct.kb, fluct.seed, shear, bulk, pair->sph_shear_viscosity(),
+                   "{} and bulk viscosity {:.6g}, pair conduction kappa {}; SPH eta now {:.6g}, "
+                   "eta_v {:.6g}, kappa 0; total shear viscosity {:.6g}, bulk {:.6g}\n",
+                   fluct.kb, fluct.seed, shear, bulk, kappa, pair->sph_shear_viscosity(),
                    pair->sph_bulk_viscosity(), shear + pair->sph_shear_viscosity(),
                    bulk + pair->sph_bulk_viscosity());
 }
@@ -570,7 +577,9 @@ void FixSPAMRK4::init_fluctuations()
    2 gamma_ij KB Theta_ij dt, Theta_ij the harmonic mean of T_i and T_j),
    which leaves the Maxwell distribution of KB T exactly invariant; the
    kinetic energy it changes goes to the two internal energies, so that
-   the step conserves energy, momentum and angular momentum exactly
+   the step conserves energy, momentum and angular momentum exactly.
+   The pairs also exchange heat: lambda_ij dt (T_j - T_i) with its random
+   part (build_friction_pairs())
 ------------------------------------------------------------------------- */
 
 void FixSPAMRK4::fluctuation_step()
@@ -600,8 +609,14 @@ void FixSPAMRK4::fluctuation_step()
 }
 
 /* ----------------------------------------------------------------------
-   the pairs of fluid atoms of the group closer than h, with gamma_ij dt/2
-   and the random impulse of this step
+   the pairs of fluid atoms of the group closer than h, with gamma_ij dt/2,
+   the random impulse of this step, and the heat exchanged by conduction,
+   as in energy-conserving DPD (Avalos & Mackie 1997; Espanol 1997):
+     dE_i = lambda_ij [(T_j - T_i) + KB (T_j/C_i - T_i/C_j)] dt
+            + (2 KB lambda_ij T_i T_j dt)^(1/2) xi_ij
+   with C = m k the particles' heat capacity; the second drift term is the
+   one the fluctuation-dissipation theorem asks for because the noise
+   depends on T (doc/notes/fluctuations.md)
 ------------------------------------------------------------------------- */
 
 void FixSPAMRK4::build_friction_pairs()
@@ -618,6 +633,7 @@ void FixSPAMRK4::build_friction_pairs()
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
   const auto seed = (uint32_t) fluct.seed;
+  const double kboltz = pair->boltzmann();
   NeighList *list = pair->list;
   auto member = [&](int i) { return (mask[i] & groupbit) && pair->fluid_type(type[i]); };
 
@@ -637,15 +653,28 @@ void FixSPAMRK4::build_friction_pairs()
       if (rsq >= cutsq || rsq == 0.0) continue;
       const double r = sqrt(rsq);
       for (int k = 0; k < 3; k++) fp.e[k] /= r;
-      const double gamma = fluct.coefficient * mass[type[i]] * mass[type[j]] *
-          (-kernel.dw_over_r(r)) / (rho[i] * rho[j]);
-      const double ti = temperature[i], tj = temperature[j];
+      const double mi = mass[type[i]], mj = mass[type[j]];
+      const double weight = mi * mj * (-kernel.dw_over_r(r)) / (rho[i] * rho[j]);
+      const double gamma = fluct.coefficient * weight;
+      const double lambda = fluct.conduction * weight;
+      const double ti = MAX(temperature[i], 0.0), tj = MAX(temperature[j], 0.0);
       const double theta = (ti > 0.0 && tj > 0.0) ? 2.0 * ti * tj / (ti + tj) : 0.0;
+      const double ci = mi * kboltz, cj = mj * kboltz;
+      // the noise's variance 2 gamma KB Theta depends on the energies it changes: the friction
+      // that keeps exp(S/KB) stationary is then larger by KB (dTheta/dE_i + dTheta/dE_j)/2
+      const double drift = theta > 0.0
+          ? 1.0 + 0.25 * fluct.kb * theta * theta * (1.0 / (ti * ti * ci) + 1.0 / (tj * tj * cj))
+          : 1.0;
+      double normal[2];
+      SPAM::pair_normals(seed, tag[i], tag[j], update->ntimestep, normal);
       fp.i = i;
       fp.j = j;
-      fp.half_gamma_dt = 0.5 * gamma * dt;
-      const double noise = sqrt(2.0 * gamma * fluct.kb * theta * dt) *
-          SPAM::pair_normal(seed, tag[i], tag[j], update->ntimestep);
+      fp.half_gamma_dt = 0.5 * gamma * drift * dt;
+      const double noise = sqrt(2.0 * gamma * fluct.kb * theta * dt) * normal[0];
+      // the random heat is antisymmetric: the atom of the smaller ID gets +, its partner -
+      const double heat_sign = tag[i] < tag[j] ? 1.0 : -1.0;
+      fp.conduction = lambda * dt * ((tj - ti) + fluct.kb * (tj / ci - ti / cj)) +
+          heat_sign * sqrt(2.0 * fluct.kb * lambda * ti * tj * dt) * normal[1];
       double relative = 0.0;
       for (int k = 0; k < 3; k++) relative += fp.e[k] * (vstart[i][k] - vstart[j][k]);
       fp.fixed = noise - fp.half_gamma_dt * relative;
@@ -749,8 +778,8 @@ void FixSPAMRK4::friction_heat()
     for (int k = 0; k < 3; k++)
       relative += fp.e[k] * (vstart[i][k] + vtrial[i][k] - vstart[j][k] - vtrial[j][k]);
     const double half_heat = -0.25 * fp.impulse * relative;
-    heat[i] += half_heat;
-    if (newton_pair || j < nlocal) heat[j] += half_heat;
+    heat[i] += half_heat + fp.conduction;
+    if (newton_pair || j < nlocal) heat[j] += half_heat - fp.conduction;
   }
   if (newton_pair) {
     comm_mode = COMM_HEAT;
@@ -768,33 +797,40 @@ void FixSPAMRK4::friction_heat()
 }
 
 /* ----------------------------------------------------------------------
-   max_i sum_j gamma_ij/m_i of the current friction pairs (all ranks), which
-   bounds the Jacobi iteration's contraction per unit time step; 0 without
-   fluctuations
+   max_i sum_j gamma_ij/m_i and max_i sum_j lambda_ij/C_i of the current
+   friction pairs (all ranks): the first bounds the Jacobi iteration's
+   contraction per unit time step, the second the explicit conduction's;
+   0 without fluctuations
 ------------------------------------------------------------------------- */
 
-double FixSPAMRK4::max_friction_rate()
+FixSPAMRK4::FrictionRates FixSPAMRK4::max_friction_rates()
 {
-  if (fluct.kb <= 0.0) return 0.0;
+  if (fluct.kb <= 0.0) return {0.0, 0.0};
   grow_ghost_arrays();
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
-  for (int i = 0; i < nsum; i++) heat[i] = 0.0;
+  for (int i = 0; i < nsum; i++) impulse[i][0] = impulse[i][1] = impulse[i][2] = 0.0;
+  // sum gamma_ij and sum lambda_ij = (conduction/coefficient) sum gamma_ij per atom
   const double dt = update->dt;
   for (const auto &fp : friction_pairs) {
     const double gamma = 2.0 * fp.half_gamma_dt / dt;
-    heat[fp.i] += gamma;
-    if (newton_pair || fp.j < nlocal) heat[fp.j] += gamma;
+    impulse[fp.i][0] += gamma;
+    if (newton_pair || fp.j < nlocal) impulse[fp.j][0] += gamma;
   }
   if (newton_pair) {
-    comm_mode = COMM_HEAT;
-    comm->reverse_comm(this, 1);
+    comm_mode = COMM_IMPULSE;
+    comm->reverse_comm(this, 3);
   }
-  double local = 0.0, global;
-  for (int i = 0; i < nlocal; i++) local = MAX(local, heat[i] / atom->mass[atom->type[i]]);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, world);
-  return global;
+  const double lambda_over_gamma = fluct.conduction / fluct.coefficient;
+  double local[2] = {0.0, 0.0}, global[2];
+  for (int i = 0; i < nlocal; i++) {
+    const double m = atom->mass[atom->type[i]];
+    local[0] = MAX(local[0], impulse[i][0] / m);
+    local[1] = MAX(local[1], impulse[i][0] * lambda_over_gamma / (m * pair->boltzmann()));
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  return {global[0], global[1]};
 }
 
 /* ---------------------------------------------------------------------- */

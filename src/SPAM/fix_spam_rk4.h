@@ -73,6 +73,7 @@ class FixSPAMRK4 : public Fix {
     int seed = 0;
     double friction = -1.0;          // the friction's shear viscosity, < 0: the fluid's eta
     double coefficient = 0.0;        // gamma_ij = coefficient m_i m_j F(r)/(rho_i rho_j)
+    double conduction = 0.0;         // lambda_ij = conduction m_i m_j F(r)/(rho_i rho_j)
   } fluct;
   struct FrictionPair {              // a pair closer than h, for one friction step
     int i, j;
@@ -81,6 +82,7 @@ class FixSPAMRK4 : public Fix {
     double fixed;                    // the random impulse on i along e minus the friction of
                                      // the velocities before the step: R_ij - gamma dt/2 e.v_ij
     double impulse;                  // the impulse on i along e of the last iteration
+    double conduction;               // the heat i gets from j by conduction and its noise
   };
   std::vector<FrictionPair> friction_pairs;
   int nmax_ghost;                    // allocated length of the arrays below, ghosts included
@@ -96,7 +98,10 @@ class FixSPAMRK4 : public Fix {
   double friction_iteration();
   template <int DIM> void pair_impulses();
   void friction_heat();
-  double max_friction_rate();
+  struct FrictionRates {             // max_i sum_j gamma_ij/m_i and max_i sum_j lambda_ij/C_i
+    double momentum, heat;
+  };
+  FrictionRates max_friction_rates();
   void grow_ghost_arrays();
 
   void grow_arrays();

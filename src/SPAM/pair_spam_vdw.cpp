@@ -144,7 +144,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   avdw = bvdw = aquad = sattr = 0.0;
   kboltz = 1.0;
   eta = eta_v = kappa = 0.0;
-  eta_sph = eta_v_sph = 0.0;
+  eta_sph = eta_v_sph = kappa_sph = 0.0;
   caloric = CALORIC_PAIR;
   work_split = WORK_SYMMETRIC;
 }
@@ -689,7 +689,7 @@ PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits() const
   limits.acoustic = global[0] > 0.0 ? CFL_ACOUSTIC * h / global[0] : BIG;
   const double viscosity = eta_sph + eta_v_sph;
   limits.viscous = viscosity > 0.0 ? CFL_VISCOUS * rho_min * h * h / viscosity : BIG;
-  limits.thermal = kappa > 0.0 ? CFL_THERMAL * rho_min * kboltz * h * h / kappa : BIG;
+  limits.thermal = kappa_sph > 0.0 ? CFL_THERMAL * rho_min * kboltz * h * h / kappa_sph : BIG;
   limits.force = global[1] > 0.0 ? CFL_FORCE * sqrt(h / global[1]) : BIG;
   return limits;
 }
@@ -812,7 +812,7 @@ template <int DIM> void PairSPAMVdw::flux_from_gradients()
           pt[tensor_index(DIM, a, b)] = ((a == b ? diagonal : 0.0) - sigma) * rhosqinv;
         }
     }
-    for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa * gt[c] * rhosqinv;
+    for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa_sph * gt[c] * rhosqinv;
   }
 }
 
@@ -1220,18 +1220,18 @@ void PairSPAMVdw::init_style()
                    "Pair style spam/vdw acts on types {} and {}, which make one fluid: "
                    "pair_coeff {} {} spam/vdw is missing",
                    i, j, i, j);
-  eta_sph = eta;
-  eta_v_sph = eta_v;
+  delegate_transport(0.0, 0.0, 0.0);
   setup_check = 1;
   neighbor->add_request(this);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPAMVdw::delegate_viscosity(double shear, double bulk)
+void PairSPAMVdw::delegate_transport(double shear, double bulk, double conduction)
 {
   eta_sph = MAX(0.0, eta - shear);
   eta_v_sph = MAX(0.0, eta_v - bulk);
+  kappa_sph = MAX(0.0, kappa - conduction);
 }
 
 /* ---------------------------------------------------------------------- */

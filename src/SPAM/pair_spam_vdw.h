@@ -71,14 +71,17 @@ class PairSPAMVdw : public Pair {
   int dimension() const { return dim; }
   int kernel_kind() const { return kernel; }
   const SPAM::Kernel &short_kernel() const { return kernel_h; }
-  // the fluid's shear and bulk viscosity (pair_coeff eta, eta_v); a part of them can be carried
-  // by another mechanism (the friction of fix spam/rk4 fluctuations), which leaves the SPH
-  // stress max(0, eta - shear) and max(0, eta_v - bulk), until the next init_style()
+  // the fluid's transport coefficients (pair_coeff eta, eta_v, kappa); a part of them can be
+  // carried by another mechanism (the pairwise friction and conduction of fix spam/rk4
+  // fluctuations), which leaves the SPH stress and heat flux max(0, eta - shear),
+  // max(0, eta_v - bulk) and max(0, kappa - conduction), until the next init_style()
   double shear_viscosity() const { return eta; }
   double bulk_viscosity() const { return eta_v; }
-  void delegate_viscosity(double shear, double bulk);
+  double conductivity() const { return kappa; }
+  void delegate_transport(double shear, double bulk, double conduction);
   double sph_shear_viscosity() const { return eta_sph; }
   double sph_bulk_viscosity() const { return eta_v_sph; }
+  double sph_conductivity() const { return kappa_sph; }
   // per atom, ngradient() columns: dv_a/dx_b at grad_v(a, b), then dT/dx_b at grad_T(b)
   const double *const *gradients() const { return gradient; }
   int ngradient() const { return dim * (dim + 1); }
@@ -100,7 +103,8 @@ class PairSPAMVdw : public Pair {
   double sattr;               // s of the extra central attraction, Eq. (A4)
   double kboltz;              // k = k_B/m
   double eta, eta_v, kappa;   // shear and bulk viscosity, heat conductivity
-  double eta_sph, eta_v_sph;  // the viscosities of the SPH stress: see delegate_viscosity()
+  double eta_sph, eta_v_sph, kappa_sph;    // those of the SPH stress and heat flux: see
+                                          // delegate_transport()
 
   static double PairSPAMVdw::*const COEFF_MEMBERS[NCOEFF];
 

@@ -59,11 +59,11 @@ namespace SPAM {
     out[3] = c3;
   }
 
-  /* A standard normal number for the unordered pair of atoms (a, b) at step `step` of the
-     stream `seed`: symmetric in a and b.  The counter holds the two IDs (smaller first) and the
-     step, the key the seed and the IDs' high words (zero for 32-bit IDs); Box-Muller turns two
-     of Philox's four words into the number. */
-  inline double pair_normal(uint32_t seed, int64_t a, int64_t b, int64_t step)
+  /* Two independent standard normal numbers for the unordered pair of atoms (a, b) at step
+     `step` of the stream `seed`, symmetric in a and b.  The counter holds the two IDs (smaller
+     first) and the step, the key the seed and the IDs' high words (zero for 32-bit IDs);
+     Box-Muller turns two of Philox's four words into the two numbers. */
+  inline void pair_normals(uint32_t seed, int64_t a, int64_t b, int64_t step, double normal[2])
   {
     const uint64_t lo = (uint64_t) (a < b ? a : b), hi = (uint64_t) (a < b ? b : a);
     const uint64_t ustep = (uint64_t) step;
@@ -74,8 +74,10 @@ namespace SPAM {
     philox4x32(counter, key, word);
     constexpr double TWO_M32 = 1.0 / 4294967296.0;
     const double u1 = (word[0] + 0.5) * TWO_M32;    // in (0, 1): the logarithm stays finite
-    const double u2 = word[1] * TWO_M32;
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+    const double angle = 6.283185307179586 * (word[1] * TWO_M32);
+    const double radius = std::sqrt(-2.0 * std::log(u1));
+    normal[0] = radius * std::cos(angle);
+    normal[1] = radius * std::sin(angle);
   }
 
 }    // namespace SPAM
