@@ -37,6 +37,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -75,15 +76,14 @@ constexpr double NO_LIMIT = 1.0e300;
 // the friction step solves its implicit equations by Jacobi iteration, which contracts by at
 // most dt max_i(sum_j gamma_ij/m_i) per iteration: the time step estimate keeps that below
 // FRICTION_CONTRACTION; the iteration stops when the impulses change by less than
-// FRICTION_TOLERANCE of their size.  The pairwise conduction is explicit, stable for
-// dt max_i(sum_j lambda_ij/C_i) < 1: the estimate keeps it below CONDUCTION_STABILITY.
+// FRICTION_TOLERANCE of their size.  The pairwise conduction is implicit too, and its Jacobi
+// iteration (with the diagonal) converges at any time step.
 constexpr double FRICTION_CONTRACTION = 0.5;
-constexpr double CONDUCTION_STABILITY = 0.5;
 constexpr double FRICTION_TOLERANCE = 1.0e-12;
 constexpr int FRICTION_MAX_ITERATIONS = 100;
 
 // what the fix's forward and reverse communication moves
-enum { COMM_VTRIAL, COMM_IMPULSE, COMM_HEAT };
+enum { COMM_VTRIAL, COMM_IMPULSE, COMM_HEAT, COMM_TTRIAL, COMM_TSUMS };
 
 bool is_stage_fix(const Fix *fix, LAMMPS *lmp)
 {
@@ -99,7 +99,8 @@ bool is_stage_fix(const Fix *fix, LAMMPS *lmp)
 FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pair(nullptr), x0(nullptr), v0(nullptr), e0(nullptr), xsum(nullptr),
     vsum(nullptr), esum(nullptr), nmax_ghost(0), vstart(nullptr), vtrial(nullptr),
-    impulse(nullptr), heat(nullptr), comm_mode(COMM_VTRIAL), iterations_last(0)
+    impulse(nullptr), heat(nullptr), tsums(nullptr), ttrial(nullptr), tdiag(nullptr),
+    trhs(nullptr), comm_mode(COMM_VTRIAL), iterations_last(0)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -227,6 +228,10 @@ FixSPAMRK4::~FixSPAMRK4()
   memory->destroy(vtrial);
   memory->destroy(impulse);
   memory->destroy(heat);
+  memory->destroy(tsums);
+  memory->destroy(ttrial);
+  memory->destroy(tdiag);
+  memory->destroy(trhs);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -322,15 +327,14 @@ void FixSPAMRK4::check_timestep(bool report)
 {
   const auto limits = pair->timestep_limits();
   const double damp = thermostat ? temp_damp : NO_LIMIT;
-  const auto rates = max_friction_rates();
-  const double friction = rates.momentum > 0.0 ? FRICTION_CONTRACTION / rates.momentum : NO_LIMIT;
-  const double conduction = rates.heat > 0.0 ? CONDUCTION_STABILITY / rates.heat : NO_LIMIT;
-  const double named[] = {limits.acoustic, limits.viscous,  limits.thermal, limits.force,
-                          damp,            friction,        conduction};
-  const char *const names[] = {"sound",      "viscosity", "heat conduction",  "acceleration",
-                               "thermostat", "friction",  "pair conduction"};
-  // the fluctuations' entries are shown only with them, so that logs without keep their form
-  const int nshown = fluct.kb > 0.0 ? 7 : 5;
+  const double rate = max_friction_rate();
+  const double friction = rate > 0.0 ? FRICTION_CONTRACTION / rate : NO_LIMIT;
+  const double named[] = {limits.acoustic, limits.viscous, limits.thermal, limits.force, damp,
+                          friction};
+  const char *const names[] = {"sound",        "viscosity",  "heat conduction",
+                               "acceleration", "thermostat", "friction"};
+  // the friction's entry is shown only with fluctuations, so that logs without keep their form
+  const int nshown = fluct.kb > 0.0 ? 6 : 5;
   int worst = 0;
   for (int k = 1; k < nshown; k++)
     if (named[k] < named[worst]) worst = k;
@@ -673,8 +677,8 @@ void FixSPAMRK4::build_friction_pairs()
       const double noise = sqrt(2.0 * gamma * fluct.kb * theta * dt) * normal[0];
       // the random heat is antisymmetric: the atom of the smaller ID gets +, its partner -
       const double heat_sign = tag[i] < tag[j] ? 1.0 : -1.0;
-      fp.conduction = lambda * dt * ((tj - ti) + fluct.kb * (tj / ci - ti / cj)) +
-          heat_sign * sqrt(2.0 * fluct.kb * lambda * ti * tj * dt) * normal[1];
+      fp.half_lambda_dt = 0.5 * lambda * dt;
+      fp.heat_noise = heat_sign * sqrt(2.0 * fluct.kb * lambda * ti * tj * dt) * normal[1];
       double relative = 0.0;
       for (int k = 0; k < 3; k++) relative += fp.e[k] * (vstart[i][k] - vstart[j][k]);
       fp.fixed = noise - fp.half_gamma_dt * relative;
@@ -778,13 +782,14 @@ void FixSPAMRK4::friction_heat()
     for (int k = 0; k < 3; k++)
       relative += fp.e[k] * (vstart[i][k] + vtrial[i][k] - vstart[j][k] - vtrial[j][k]);
     const double half_heat = -0.25 * fp.impulse * relative;
-    heat[i] += half_heat + fp.conduction;
-    if (newton_pair || j < nlocal) heat[j] += half_heat - fp.conduction;
+    heat[i] += half_heat;
+    if (newton_pair || j < nlocal) heat[j] += half_heat;
   }
   if (newton_pair) {
     comm_mode = COMM_HEAT;
     comm->reverse_comm(this, 1);
   }
+  conduction_step();
 
   double **v = atom->v;
   double *esph = atom->esph;
@@ -797,40 +802,126 @@ void FixSPAMRK4::friction_heat()
 }
 
 /* ----------------------------------------------------------------------
-   max_i sum_j gamma_ij/m_i and max_i sum_j lambda_ij/C_i of the current
-   friction pairs (all ranks): the first bounds the Jacobi iteration's
-   contraction per unit time step, the second the explicit conduction's;
-   0 without fluctuations
+   the pairs' heat exchange, Crank-Nicolson in the temperatures T' after it:
+     q_ij = a_ij [(Tbar_j - Tbar_i) + KB (Tbar_j/C_i - Tbar_i/C_j)] + noise_ij,
+   a_ij = lambda_ij dt, Tbar = (T + T')/2, with C_i (T'_i - T_i) = heat_i +
+   sum_j q_ij (heat_i: the friction's, already in heat[]); solved by Jacobi
+   iteration with the diagonal, which converges for any dt; q_ij = -q_ji
+   whether converged or not, so energy is conserved exactly; adds the
+   q_ij to heat[] of the owned atoms
 ------------------------------------------------------------------------- */
 
-FixSPAMRK4::FrictionRates FixSPAMRK4::max_friction_rates()
+void FixSPAMRK4::conduction_step()
 {
-  if (fluct.kb <= 0.0) return {0.0, 0.0};
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int nsum = newton_pair ? nall : nlocal;
+  const double *temp0 = pair->temperature_array();
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const double kb = fluct.kb, kboltz = pair->boltzmann();
+  auto capacity = [&](int i) { return mass[type[i]] * kboltz; };
+
+  // sums over the pairs into tsums[i][0..1], with the ghosts' parts sent to their owners
+  auto pair_sums = [&](int ncolumn, const std::function<void(const FrictionPair &, double *,
+                                                              double *)> &terms) {
+    for (int i = 0; i < nsum; i++) tsums[i][0] = tsums[i][1] = 0.0;
+    for (const auto &fp : friction_pairs) {
+      double to_i[2] = {0.0, 0.0}, to_j[2] = {0.0, 0.0};
+      terms(fp, to_i, to_j);
+      for (int c = 0; c < ncolumn; c++) tsums[fp.i][c] += to_i[c];
+      if (newton_pair || fp.j < nlocal)
+        for (int c = 0; c < ncolumn; c++) tsums[fp.j][c] += to_j[c];
+    }
+    if (newton_pair) {
+      comm_mode = COMM_TSUMS;
+      comm->reverse_comm(this, 2);
+    }
+  };
+
+  // the diagonal C_i + sum_j a_ij (1 + KB/C_j) and the terms of T and the noise
+  pair_sums(2, [&](const FrictionPair &fp, double *to_i, double *to_j) {
+    const int i = fp.i, j = fp.j;
+    const double a = fp.half_lambda_dt, ci = capacity(i), cj = capacity(j);
+    const double given = a * ((temp0[j] - temp0[i]) + kb * (temp0[j] / ci - temp0[i] / cj)) +
+        fp.heat_noise;
+    to_i[0] = a * (1.0 + kb / cj);
+    to_j[0] = a * (1.0 + kb / ci);
+    to_i[1] = given;
+    to_j[1] = -given;
+  });
+  for (int i = 0; i < nlocal; i++) {
+    tdiag[i] = capacity(i) + tsums[i][0];
+    trhs[i] = capacity(i) * temp0[i] + heat[i] + tsums[i][1];
+  }
+  for (int i = 0; i < nall; i++) ttrial[i] = temp0[i];
+
+  int iteration = 0;
+  double change = 1.0;
+  while (change > FRICTION_TOLERANCE) {
+    if (++iteration > FRICTION_MAX_ITERATIONS)
+      error->all(FLERR, "Fix spam/rk4 fluctuations: the conduction step did not converge in {} "
+                        "iterations at step {}", FRICTION_MAX_ITERATIONS, update->ntimestep);
+    pair_sums(1, [&](const FrictionPair &fp, double *to_i, double *to_j) {
+      const double a = fp.half_lambda_dt;
+      to_i[0] = a * (1.0 + kb / capacity(fp.i)) * ttrial[fp.j];
+      to_j[0] = a * (1.0 + kb / capacity(fp.j)) * ttrial[fp.i];
+    });
+    double local[2] = {0.0, 0.0}, global[2];    // max |T'_new - T'|, max |T'_new - T|
+    for (int i = 0; i < nlocal; i++) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      const double tnew = (trhs[i] + tsums[i][0]) / tdiag[i];
+      local[0] = MAX(local[0], fabs(tnew - ttrial[i]));
+      local[1] = MAX(local[1], fabs(tnew - temp0[i]));
+      ttrial[i] = tnew;
+    }
+    comm_mode = COMM_TTRIAL;
+    comm->forward_comm(this, 1);
+    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+    change = global[1] > 0.0 ? global[0] / global[1] : 0.0;
+  }
+
+  pair_sums(1, [&](const FrictionPair &fp, double *to_i, double *to_j) {
+    const int i = fp.i, j = fp.j;
+    const double ti = temp0[i] + ttrial[i], tj = temp0[j] + ttrial[j];    // 2 Tbar
+    const double q = fp.half_lambda_dt *
+            ((tj - ti) + kb * (tj / capacity(i) - ti / capacity(j))) +
+        fp.heat_noise;
+    to_i[0] = q;
+    to_j[0] = -q;
+  });
+  for (int i = 0; i < nlocal; i++) heat[i] += tsums[i][0];
+}
+
+/* ----------------------------------------------------------------------
+   max_i sum_j gamma_ij/m_i of the current friction pairs (all ranks), which
+   bounds the Jacobi iteration's contraction per unit time step; 0 without
+   fluctuations
+------------------------------------------------------------------------- */
+
+double FixSPAMRK4::max_friction_rate()
+{
+  if (fluct.kb <= 0.0) return 0.0;
   grow_ghost_arrays();
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
-  for (int i = 0; i < nsum; i++) impulse[i][0] = impulse[i][1] = impulse[i][2] = 0.0;
-  // sum gamma_ij and sum lambda_ij = (conduction/coefficient) sum gamma_ij per atom
+  for (int i = 0; i < nsum; i++) heat[i] = 0.0;
   const double dt = update->dt;
   for (const auto &fp : friction_pairs) {
     const double gamma = 2.0 * fp.half_gamma_dt / dt;
-    impulse[fp.i][0] += gamma;
-    if (newton_pair || fp.j < nlocal) impulse[fp.j][0] += gamma;
+    heat[fp.i] += gamma;
+    if (newton_pair || fp.j < nlocal) heat[fp.j] += gamma;
   }
   if (newton_pair) {
-    comm_mode = COMM_IMPULSE;
-    comm->reverse_comm(this, 3);
+    comm_mode = COMM_HEAT;
+    comm->reverse_comm(this, 1);
   }
-  const double lambda_over_gamma = fluct.conduction / fluct.coefficient;
-  double local[2] = {0.0, 0.0}, global[2];
-  for (int i = 0; i < nlocal; i++) {
-    const double m = atom->mass[atom->type[i]];
-    local[0] = MAX(local[0], impulse[i][0] / m);
-    local[1] = MAX(local[1], impulse[i][0] * lambda_over_gamma / (m * pair->boltzmann()));
-  }
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
-  return {global[0], global[1]};
+  double local = 0.0, global;
+  for (int i = 0; i < nlocal; i++) local = MAX(local, heat[i] / atom->mass[atom->type[i]]);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -838,16 +929,22 @@ FixSPAMRK4::FrictionRates FixSPAMRK4::max_friction_rates()
 int FixSPAMRK4::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
-  for (int k = 0; k < n; k++)
-    for (int c = 0; c < 3; c++) buf[m++] = vtrial[list[k]][c];
+  for (int k = 0; k < n; k++) {
+    if (comm_mode == COMM_TTRIAL) buf[m++] = ttrial[list[k]];
+    else
+      for (int c = 0; c < 3; c++) buf[m++] = vtrial[list[k]][c];
+  }
   return m;
 }
 
 void FixSPAMRK4::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int c = 0; c < 3; c++) vtrial[i][c] = buf[m++];
+  for (int i = first; i < first + n; i++) {
+    if (comm_mode == COMM_TTRIAL) ttrial[i] = buf[m++];
+    else
+      for (int c = 0; c < 3; c++) vtrial[i][c] = buf[m++];
+  }
 }
 
 int FixSPAMRK4::pack_reverse_comm(int n, int first, double *buf)
@@ -856,6 +953,8 @@ int FixSPAMRK4::pack_reverse_comm(int n, int first, double *buf)
   for (int i = first; i < first + n; i++) {
     if (comm_mode == COMM_IMPULSE)
       for (int c = 0; c < 3; c++) buf[m++] = impulse[i][c];
+    else if (comm_mode == COMM_TSUMS)
+      for (int c = 0; c < 2; c++) buf[m++] = tsums[i][c];
     else
       buf[m++] = heat[i];
   }
@@ -869,6 +968,8 @@ void FixSPAMRK4::unpack_reverse_comm(int n, int *list, double *buf)
     const int j = list[k];
     if (comm_mode == COMM_IMPULSE)
       for (int c = 0; c < 3; c++) impulse[j][c] += buf[m++];
+    else if (comm_mode == COMM_TSUMS)
+      for (int c = 0; c < 2; c++) tsums[j][c] += buf[m++];
     else
       heat[j] += buf[m++];
   }
@@ -885,6 +986,10 @@ void FixSPAMRK4::grow_ghost_arrays()
   memory->grow(vtrial, nmax_ghost, 3, "spam/rk4:vtrial");
   memory->grow(impulse, nmax_ghost, 3, "spam/rk4:impulse");
   memory->grow(heat, nmax_ghost, "spam/rk4:heat");
+  memory->grow(tsums, nmax_ghost, 2, "spam/rk4:tsums");
+  memory->grow(ttrial, nmax_ghost, "spam/rk4:ttrial");
+  memory->grow(tdiag, nmax_ghost, "spam/rk4:tdiag");
+  memory->grow(trhs, nmax_ghost, "spam/rk4:trhs");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -975,6 +1080,6 @@ void FixSPAMRK4::grow_arrays()
 
 double FixSPAMRK4::memory_usage()
 {
-  return (double) nmax * 14 * sizeof(double) + (double) nmax_ghost * 10 * sizeof(double) +
+  return (double) nmax * 14 * sizeof(double) + (double) nmax_ghost * 15 * sizeof(double) +
       (double) friction_pairs.capacity() * sizeof(FrictionPair);
 }

@@ -82,12 +82,15 @@ class FixSPAMRK4 : public Fix {
     double fixed;                    // the random impulse on i along e minus the friction of
                                      // the velocities before the step: R_ij - gamma dt/2 e.v_ij
     double impulse;                  // the impulse on i along e of the last iteration
-    double conduction;               // the heat i gets from j by conduction and its noise
+    double half_lambda_dt;           // lambda_ij dt/2 of the pairwise conduction
+    double heat_noise;               // the random heat i gets from j
   };
   std::vector<FrictionPair> friction_pairs;
   int nmax_ghost;                    // allocated length of the arrays below, ghosts included
   double **vstart, **vtrial;         // velocities before and during the friction step
   double **impulse, *heat;           // per-atom sums of the pair impulses and heats
+  double **tsums;                    // per-atom sums of the conduction step
+  double *ttrial, *tdiag, *trhs;     // T' during the conduction step, its equation's terms
   int comm_mode;                     // what the fix's pack/unpack functions move
   int iterations_last;               // iterations of the last friction step
 
@@ -98,10 +101,8 @@ class FixSPAMRK4 : public Fix {
   double friction_iteration();
   template <int DIM> void pair_impulses();
   void friction_heat();
-  struct FrictionRates {             // max_i sum_j gamma_ij/m_i and max_i sum_j lambda_ij/C_i
-    double momentum, heat;
-  };
-  FrictionRates max_friction_rates();
+  void conduction_step();
+  double max_friction_rate();
   void grow_ghost_arrays();
 
   void grow_arrays();
