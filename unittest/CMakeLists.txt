@@ -10,6 +10,11 @@ target_include_directories(test_spam_kernel PRIVATE "${SPAM_DIR}" "${LAMMPS_TREE
 target_link_libraries(test_spam_kernel PRIVATE gtest_main)
 add_test(NAME SPAMKernel COMMAND test_spam_kernel)
 
+add_executable(test_spam_random test_spam_random.cpp)
+target_include_directories(test_spam_random PRIVATE "${SPAM_DIR}")
+target_link_libraries(test_spam_random PRIVATE gtest_main)
+add_test(NAME SPAMRandom COMMAND test_spam_random)
+
 # LAMMPS's force-style harness (unittest/force-styles of the LAMMPS tree, unchanged but for
 # one hunk) runs the YAML tests in force-styles/tests: forces, energy and virial with
 # newton on and off, after restart and data-file round trips, and with /omp.
