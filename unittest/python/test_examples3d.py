@@ -116,6 +116,23 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
         assert np.isfinite(lap["v_pcore"][-1]) and lap["v_pcore"][-1] > 0.0
 
 
+def test_oscillation3d_with_fluctuations(tmp_path):
+    """-var KB gives the particles thermal motion from fix spam/rk4 fluctuations: a kinetic
+    temperature of the drop, kept through the stretch; stage 2 is microcanonical and conserves
+    energy with the noise on; the oscillation runs with the friction etaf, not inviscid."""
+    from spam_analysis.lammpsio import read_ave_time_scalar
+    T = 0.6
+    blocks = _oscillation3d(tmp_path, T=T, KB=1.0, etaf=0.25)
+    lap = read_ave_time_scalar(tmp_path / "osc3d.laplace")
+    log = (tmp_path / "log.lammps").read_text()
+    assert lap["c_tkin"][-1] > 0.1 * T
+    assert column(blocks[-1], "f_int[1]")[0] > 0.0
+    e = column(blocks[1], "f_int[3]")
+    assert np.abs(e - e[0]).max() < 1e-6 * np.abs(e[0])
+    assert "pair friction of shear viscosity 0.25" in log
+    assert "dpd/tstat" not in "".join(line for line in log.splitlines() if line.startswith("pair_style"))
+
+
 def test_oscillation3d_in_a_periodic_box_with_its_vapour(tmp_path):
     """-var L makes the box periodic and -var rhog seeds round(rhog (L^3 - side^3)/m) vapour
     atoms around the cube; the stretch then moves only the drop's particles (rho >= 0.5), so the
