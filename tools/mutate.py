@@ -286,7 +286,7 @@ MUTATIONS = [
      [PY + "test_fluctuations.py::test_total_energy_drift_is_small_and_falls_with_dt"]),
     ("fluctuations: random heat not antisymmetric", FIX,
      "const double heat_sign = tag[i] < tag[j] ? 1.0 : -1.0;", "const double heat_sign = 1.0;",
-     [PY + "test_fluctuations.py::test_total_energy_drift_is_small_and_falls_with_dt"]),
+     [PY + "test_fluctuations.py::test_independent_of_ranks_and_newton"]),
     ("fluctuations: no reaction impulse on the partner", FIX,
      "for (int k = 0; k < DIM; k++) imp[j][k] -= p * fp->e[k];",
      "for (int k = 0; k < DIM; k++) imp[j][k] -= 0.0 * p * fp->e[k];",

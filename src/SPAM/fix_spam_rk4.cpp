@@ -37,7 +37,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <functional>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -802,6 +801,30 @@ void FixSPAMRK4::friction_heat()
 }
 
 /* ----------------------------------------------------------------------
+   sums over the friction pairs of terms(pair, to_i, to_j), ncolumn values
+   each, into tsums[i][0 .. ncolumn-1], the ghosts' parts sent to their owners
+------------------------------------------------------------------------- */
+
+template <typename Terms> void FixSPAMRK4::conduction_sums(int ncolumn, Terms terms)
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
+  for (int i = 0; i < nsum; i++) tsums[i][0] = tsums[i][1] = 0.0;
+  for (const auto &fp : friction_pairs) {
+    double to_i[2] = {0.0, 0.0}, to_j[2] = {0.0, 0.0};
+    terms(fp, to_i, to_j);
+    for (int c = 0; c < ncolumn; c++) tsums[fp.i][c] += to_i[c];
+    if (newton_pair || fp.j < nlocal)
+      for (int c = 0; c < ncolumn; c++) tsums[fp.j][c] += to_j[c];
+  }
+  if (newton_pair) {
+    comm_mode = COMM_TSUMS;
+    comm->reverse_comm(this, 2);
+  }
+}
+
+/* ----------------------------------------------------------------------
    the pairs' heat exchange, Crank-Nicolson in the temperatures T' after it:
      q_ij = a_ij [(Tbar_j - Tbar_i) + KB (Tbar_j/C_i - Tbar_i/C_j)] + noise_ij,
    a_ij = lambda_ij dt, Tbar = (T + T')/2, with C_i (T'_i - T_i) = heat_i +
@@ -815,33 +838,14 @@ void FixSPAMRK4::conduction_step()
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-  const int nsum = newton_pair ? nall : nlocal;
   const double *temp0 = pair->temperature_array();
   const double *mass = atom->mass;
   const int *type = atom->type;
   const double kb = fluct.kb, kboltz = pair->boltzmann();
   auto capacity = [&](int i) { return mass[type[i]] * kboltz; };
 
-  // sums over the pairs into tsums[i][0..1], with the ghosts' parts sent to their owners
-  auto pair_sums = [&](int ncolumn, const std::function<void(const FrictionPair &, double *,
-                                                              double *)> &terms) {
-    for (int i = 0; i < nsum; i++) tsums[i][0] = tsums[i][1] = 0.0;
-    for (const auto &fp : friction_pairs) {
-      double to_i[2] = {0.0, 0.0}, to_j[2] = {0.0, 0.0};
-      terms(fp, to_i, to_j);
-      for (int c = 0; c < ncolumn; c++) tsums[fp.i][c] += to_i[c];
-      if (newton_pair || fp.j < nlocal)
-        for (int c = 0; c < ncolumn; c++) tsums[fp.j][c] += to_j[c];
-    }
-    if (newton_pair) {
-      comm_mode = COMM_TSUMS;
-      comm->reverse_comm(this, 2);
-    }
-  };
-
   // the diagonal C_i + sum_j a_ij (1 + KB/C_j) and the terms of T and the noise
-  pair_sums(2, [&](const FrictionPair &fp, double *to_i, double *to_j) {
+  conduction_sums(2, [&](const FrictionPair &fp, double *to_i, double *to_j) {
     const int i = fp.i, j = fp.j;
     const double a = fp.half_lambda_dt, ci = capacity(i), cj = capacity(j);
     const double given = a * ((temp0[j] - temp0[i]) + kb * (temp0[j] / ci - temp0[i] / cj)) +
@@ -863,7 +867,7 @@ void FixSPAMRK4::conduction_step()
     if (++iteration > FRICTION_MAX_ITERATIONS)
       error->all(FLERR, "Fix spam/rk4 fluctuations: the conduction step did not converge in {} "
                         "iterations at step {}", FRICTION_MAX_ITERATIONS, update->ntimestep);
-    pair_sums(1, [&](const FrictionPair &fp, double *to_i, double *to_j) {
+    conduction_sums(1, [&](const FrictionPair &fp, double *to_i, double *to_j) {
       const double a = fp.half_lambda_dt;
       to_i[0] = a * (1.0 + kb / capacity(fp.i)) * ttrial[fp.j];
       to_j[0] = a * (1.0 + kb / capacity(fp.j)) * ttrial[fp.i];
@@ -882,7 +886,7 @@ void FixSPAMRK4::conduction_step()
     change = global[1] > 0.0 ? global[0] / global[1] : 0.0;
   }
 
-  pair_sums(1, [&](const FrictionPair &fp, double *to_i, double *to_j) {
+  conduction_sums(1, [&](const FrictionPair &fp, double *to_i, double *to_j) {
     const int i = fp.i, j = fp.j;
     const double ti = temp0[i] + ttrial[i], tj = temp0[j] + ttrial[j];    // 2 Tbar
     const double q = fp.half_lambda_dt *

@@ -102,6 +102,7 @@ class FixSPAMRK4 : public Fix {
   template <int DIM> void pair_impulses();
   void friction_heat();
   void conduction_step();
+  template <typename Terms> void conduction_sums(int ncolumn, Terms terms);
   double max_friction_rate();
   void grow_ghost_arrays();
 
