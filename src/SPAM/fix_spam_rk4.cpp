@@ -72,12 +72,16 @@ bool is_value(const char *word)
 constexpr bigint TIMESTEP_CHECK = 10;    // steps between checks of the stable time step
 constexpr double NO_LIMIT = 1.0e300;
 
-// the friction step solves its implicit equations by Jacobi iteration, which contracts by at
-// most dt max_i(sum_j gamma_ij/m_i) per iteration: the time step estimate keeps that below
+// the friction step solves its implicit equations by Jacobi iteration in the pairs, which
+// contracts by at most dt times the coupling of friction_rates() per iteration: the time step
+// estimate keeps that below
 // FRICTION_CONTRACTION; the iteration stops when the impulses change by less than
 // FRICTION_TOLERANCE of their size.  The pairwise conduction is implicit too, and its Jacobi
 // iteration (with the diagonal) converges at any time step.
 constexpr double FRICTION_CONTRACTION = 0.5;
+// the random heat's Gaussian step must stay small against T: its relative rms per step is kept
+// below HEAT_NOISE_STEP, so that a step that would take a T below zero is a 10-sigma event
+constexpr double HEAT_NOISE_STEP = 0.1;
 constexpr double FRICTION_TOLERANCE = 1.0e-12;
 constexpr int FRICTION_MAX_ITERATIONS = 100;
 
@@ -326,14 +330,16 @@ void FixSPAMRK4::check_timestep(bool report)
 {
   const auto limits = pair->timestep_limits();
   const double damp = thermostat ? temp_damp : NO_LIMIT;
-  const double rate = max_friction_rate();
-  const double friction = rate > 0.0 ? FRICTION_CONTRACTION / rate : NO_LIMIT;
-  const double named[] = {limits.acoustic, limits.viscous, limits.thermal, limits.force, damp,
-                          friction};
-  const char *const names[] = {"sound",        "viscosity",  "heat conduction",
-                               "acceleration", "thermostat", "friction"};
-  // the friction's entry is shown only with fluctuations, so that logs without keep their form
-  const int nshown = fluct.kb > 0.0 ? 6 : 5;
+  const auto rates = friction_rates();
+  const double friction = rates.coupling > 0.0 ? FRICTION_CONTRACTION / rates.coupling : NO_LIMIT;
+  const double heat_noise =
+      rates.heat_noise > 0.0 ? HEAT_NOISE_STEP * HEAT_NOISE_STEP / rates.heat_noise : NO_LIMIT;
+  const double named[] = {limits.acoustic, limits.viscous, limits.thermal, limits.force,
+                          damp,            friction,       heat_noise};
+  const char *const names[] = {"sound",      "viscosity", "heat conduction", "acceleration",
+                               "thermostat", "friction",  "random heat"};
+  // the fluctuations' entries are shown only with them, so that logs without keep their form
+  const int nshown = fluct.kb > 0.0 ? 7 : 5;
   int worst = 0;
   for (int k = 1; k < nshown; k++)
     if (named[k] < named[worst]) worst = k;
@@ -673,6 +679,7 @@ void FixSPAMRK4::build_friction_pairs()
       fp.i = i;
       fp.j = j;
       fp.half_gamma_dt = 0.5 * gamma * drift * dt;
+      fp.self = fp.half_gamma_dt * (1.0 / mi + 1.0 / mj);
       const double noise = sqrt(2.0 * gamma * fluct.kb * theta * dt) * normal[0];
       // the random heat is antisymmetric: the atom of the smaller ID gets +, its partner -
       const double heat_sign = tag[i] < tag[j] ? 1.0 : -1.0;
@@ -731,8 +738,10 @@ double FixSPAMRK4::friction_iteration()
 }
 
 /* ----------------------------------------------------------------------
-   p_ij = R_ij - gamma_ij dt/2 e.(v_i + v'_i - v_j - v'_j) for each friction pair, summed into
-   the impulses of both atoms; the pairs of one atom i are consecutive, so i's sum stays in
+   p_ij = R_ij - gamma_ij dt/2 e.(v_i + v'_i - v_j - v'_j) for each friction pair, solved for
+   p_ij with the other pairs' impulses of the last iteration (Jacobi in the pairs: a pair whose
+   friction is strong, as between two vapour particles, converges at once), summed into the
+   impulses of both atoms; the pairs of one atom i are consecutive, so i's sum stays in
    registers
 ------------------------------------------------------------------------- */
 
@@ -752,7 +761,10 @@ template <int DIM> void FixSPAMRK4::pair_impulses()
       const int j = fp->j;
       double relative = 0.0;
       for (int k = 0; k < DIM; k++) relative += fp->e[k] * (vi[k] - vt[j][k]);
-      const double p = fp->fixed - fp->half_gamma_dt * relative;
+      // Jacobi in the pairs: p_ij solved with the other pairs' impulses of the last iteration
+      // (v'_i - v_i = sum_q p_q e_q/m_i, of which p_ij e/m_i is the pair's own)
+      const double p = (fp->fixed - fp->half_gamma_dt * relative + fp->self * fp->impulse) /
+          (1.0 + fp->self);
       fp->impulse = p;
       for (int k = 0; k < DIM; k++) sum[k] += p * fp->e[k];
       if (newton_pair || j < nlocal)
@@ -899,33 +911,46 @@ void FixSPAMRK4::conduction_step()
 }
 
 /* ----------------------------------------------------------------------
-   max_i sum_j gamma_ij/m_i of the current friction pairs (all ranks), which
-   bounds the Jacobi iteration's contraction per unit time step; 0 without
-   fluctuations
+   of the current friction pairs (all ranks), 0 without fluctuations:
+   max_i sum_j gamma_ij/(m_i (1 + gamma_ij dt/(2 mu_ij))), mu_ij the reduced
+   mass: the coupling between pairs that the friction's Jacobi iteration must
+   resolve, which bounds its contraction per unit time step; and
+   max_i 2 KB sum_j lambda_ij/C_i^2, which times dt is the variance of the
+   relative change of T_i by the random heat in one step
 ------------------------------------------------------------------------- */
 
-double FixSPAMRK4::max_friction_rate()
+FixSPAMRK4::FrictionRates FixSPAMRK4::friction_rates()
 {
-  if (fluct.kb <= 0.0) return 0.0;
+  if (fluct.kb <= 0.0) return {0.0, 0.0};
   grow_ghost_arrays();
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
-  for (int i = 0; i < nsum; i++) heat[i] = 0.0;
+  for (int i = 0; i < nsum; i++) impulse[i][0] = impulse[i][1] = impulse[i][2] = 0.0;
   const double dt = update->dt;
   for (const auto &fp : friction_pairs) {
-    const double gamma = 2.0 * fp.half_gamma_dt / dt;
-    heat[fp.i] += gamma;
-    if (newton_pair || fp.j < nlocal) heat[fp.j] += gamma;
+    // the pair's coupling to the others, after its own part is solved for exactly
+    const double coupling = 2.0 * fp.half_gamma_dt / dt / (1.0 + fp.self);
+    const double lambda = 2.0 * fp.half_lambda_dt / dt;
+    impulse[fp.i][0] += coupling;
+    impulse[fp.i][1] += lambda;
+    if (newton_pair || fp.j < nlocal) {
+      impulse[fp.j][0] += coupling;
+      impulse[fp.j][1] += lambda;
+    }
   }
   if (newton_pair) {
-    comm_mode = COMM_HEAT;
-    comm->reverse_comm(this, 1);
+    comm_mode = COMM_IMPULSE;
+    comm->reverse_comm(this, 3);
   }
-  double local = 0.0, global;
-  for (int i = 0; i < nlocal; i++) local = MAX(local, heat[i] / atom->mass[atom->type[i]]);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, world);
-  return global;
+  double local[2] = {0.0, 0.0}, global[2];
+  for (int i = 0; i < nlocal; i++) {
+    const double m = atom->mass[atom->type[i]], c = m * pair->boltzmann();
+    local[0] = MAX(local[0], impulse[i][0] / m);
+    local[1] = MAX(local[1], 2.0 * fluct.kb * impulse[i][1] / (c * c));
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  return {global[0], global[1]};
 }
 
 /* ---------------------------------------------------------------------- */

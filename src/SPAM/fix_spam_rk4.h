@@ -79,6 +79,7 @@ class FixSPAMRK4 : public Fix {
     int i, j;
     double e[3];                     // (x_i - x_j)/r
     double half_gamma_dt;            // gamma_ij dt/2
+    double self;                     // gamma_ij dt/(2 mu_ij), mu_ij the reduced mass
     double fixed;                    // the random impulse on i along e minus the friction of
                                      // the velocities before the step: R_ij - gamma dt/2 e.v_ij
     double impulse;                  // the impulse on i along e of the last iteration
@@ -103,7 +104,10 @@ class FixSPAMRK4 : public Fix {
   void friction_heat();
   void conduction_step();
   template <typename Terms> void conduction_sums(int ncolumn, Terms terms);
-  double max_friction_rate();
+  struct FrictionRates {
+    double coupling, heat_noise;
+  };
+  FrictionRates friction_rates();
   void grow_ghost_arrays();
 
   void grow_arrays();

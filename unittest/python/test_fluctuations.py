@@ -185,7 +185,7 @@ def test_log_says_where_the_transport_went(tmp_path):
     assert re.search(r"Fix spam/rk4 fluctuations: KB = 0.05, seed 4711; pair friction of shear "
                      r"viscosity 1 and bulk viscosity 2, pair conduction kappa 5; SPH eta now 0, "
                      r"eta_v 0, kappa 0", log)
-    assert re.search(r"thermostat -, friction \d\.\d+\); timestep 0.05", log)
+    assert re.search(r"thermostat -, friction \d\.\d+, random heat \d\.\d+\); timestep 0.05", log)
 
 
 ERRORS = {
