@@ -141,10 +141,10 @@ DUMP = "write_dump all custom {name} id x y vx vy c_e modify sort id format floa
 TOL = dict(rtol=1e-10, atol=1e-11)
 
 
-def evolve(tmp_path, nprocs=1, newton="on", fix=FLUCTUATING, steps=100):
+def evolve(tmp_path, nprocs=1, newton="on", fix=FLUCTUATING, steps=100, args=()):
     tmp_path.mkdir(parents=True, exist_ok=True)
     script = system(newton=newton) + fix + f"run {steps}\n" + DUMP.format(name="final.dump")
-    run_lmp(script, tmp_path, nprocs=nprocs)
+    run_lmp(script, tmp_path, nprocs=nprocs, args=args)
     return np.loadtxt(tmp_path / "final.dump", skiprows=9)
 
 
@@ -156,6 +156,11 @@ def reference(tmp_path_factory):
 @pytest.mark.parametrize("nprocs,newton", [(1, "off"), (2, "on"), (2, "off"), (4, "on"), (4, "off")])
 def test_independent_of_ranks_and_newton(reference, tmp_path, nprocs, newton):
     np.testing.assert_allclose(evolve(tmp_path, nprocs, newton), reference, **TOL)
+
+
+def test_omp_threads_give_the_same_trajectory(reference, tmp_path):
+    threaded = evolve(tmp_path, args=("-sf", "omp", "-pk", "omp", "2"))
+    np.testing.assert_allclose(threaded, reference, **TOL)
 
 
 def test_restart_mid_run_equals_uninterrupted_run(reference, tmp_path):
