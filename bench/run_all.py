@@ -37,7 +37,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis import lammpsrun  # noqa: E402  (the binary, mpirun, the environment, log parsing)
+from spam_analysis.reproduce import lammpsrun  # noqa: E402  (the binary, mpirun, the environment, log parsing)
 from spam_analysis.lammpsio import read_log  # noqa: E402
 
 LMP = lammpsrun.lmp_path()

@@ -37,7 +37,8 @@ from scipy.spatial import cKDTree
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis import analysis3d, analysis_slab, jobs, lammpsrun, running, theory, vdw  # noqa: E402
+from spam_analysis import theory, vdw  # noqa: E402
+from spam_analysis.reproduce import analysis3d, analysis_slab, jobs, lammpsrun, running  # noqa: E402
 from spam_analysis.lammpsio import read_ave_time_scalar, read_dump, read_log  # noqa: E402
 
 KERNELS = ("lucy", "wendland/c2", "wendland/c4")

@@ -17,34 +17,38 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 PKG = "python/spam_analysis/"
-VDW, IO, FITS, REPORT = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "report.py"
-SLAB, FIG6, A3D = PKG + "slab.py", PKG + "analysis_fig6.py", PKG + "analysis3d.py"
+DRIVER = PKG + "reproduce/"
+VDW, IO, FITS, PAPER = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "paper.py"
+SLAB, FIG6, A3D = PKG + "slab.py", DRIVER + "analysis_fig6.py", DRIVER + "analysis3d.py"
+LAYERS = "unittest/python/test_layers.py"
 TH, TEST_TH = PKG + "theory.py", "unittest/python/test_theory.py"
 TEST = "unittest/python/test_analysis.py"
 
 MUTATIONS = [
     # name, file, original text, broken text
-    ("EOS: excluded area doubled", VDW, "return rho * (k * T / (1.0 - b * rho) - a * rho)",
-     "return rho * (k * T / (1.0 - 2 * b * rho) - a * rho)"),
-    ("EOS: cohesion halved", VDW, "return rho * (k * T / (1.0 - b * rho) - a * rho)",
-     "return rho * (k * T / (1.0 - b * rho) - 0.5 * a * rho)"),
+    ("EOS: excluded area doubled", VDW, "return rho * (k * T / (1.0 - b * rho) - a * rho + theta)",
+     "return rho * (k * T / (1.0 - 2 * b * rho) - a * rho + theta)"),
+    ("EOS: cohesion halved", VDW, "return rho * (k * T / (1.0 - b * rho) - a * rho + theta)",
+     "return rho * (k * T / (1.0 - b * rho) - 0.5 * a * rho + theta)"),
     ("free energy: sign of ln rho", VDW, "(np.log1p(-b * rho) - np.log(rho))", "(np.log1p(-b * rho) + np.log(rho))"),
     ("free energy: thermal part dropped", VDW, "k * T * (1.0 - np.log(T)) - k * T", "- k * T"),
     ("maxwell: mu with 2a rho", VDW, "+ k * T / (1.0 - b * rho) - a * rho", "+ k * T / (1.0 - b * rho) - 2 * a * rho"),
     ("maxwell: mu without 1/(1 - b rho)", VDW, "+ k * T / (1.0 - b * rho) - a * rho", "+ k * T - a * rho"),
-    ("maxwell: loose outer tolerance", VDW, "xtol=1e-14, rtol=1e-15)\n    p = math.exp(ln_p)",
-     "xtol=1e-3, rtol=1e-15)\n    p = math.exp(ln_p)"),
-    ("maxwell: gas bracket too high", VDW, "math.log(p / (3.0 * k * T))", "math.log(2 * p / (k * T))"),
+    ("maxwell: loose outer tolerance", VDW, "math.log(p_hi), xtol=1e-14, rtol=1e-15))",
+     "math.log(p_hi), xtol=1e-3, rtol=1e-15))"),
+    ("maxwell: gas bracket too high", VDW, "math.log(p / (3.0 * k * T + 4.0 * theta))",
+     "math.log(2 * p / (k * T + theta))"),
     ("critical point: spinodal temperature a instead of 2a", VDW,
-     "return 2.0 * a * rho * (1.0 - b * rho) ** 2 / k", "return a * rho * (1.0 - b * rho) ** 2 / k"),
+     "return (2.0 * a * rho - theta) * (1.0 - b * rho) ** 2 / k", "return (a * rho - theta) * (1.0 - b * rho) ** 2 / k"),
     ("critical point: d2p/drho2 factor 2 dropped", VDW, "return 2.0 * b * k * T / (1.0 - b * np.asarray",
      "return b * k * T / (1.0 - b * np.asarray"),
     ("Laplace without R", VDW, "return (p_liquid - p_gas) * R", "return (p_liquid - p_gas) * R / 2"),
-    ("Rayleigh 6 -> 3 in both directions", VDW, "sqrt(R ** 3 * rho / (6.0 * gamma))",
-     "sqrt(R ** 3 * rho / (3.0 * gamma))"),
-    ("Rayleigh inverse 6 -> 3", VDW, "R ** 3 * rho / (6.0 * tau ** 2)", "R ** 3 * rho / (3.0 * tau ** 2)"),
+    ("Rayleigh 6 -> 3 in both directions", VDW, "return l * (l * l - 1) if dim == 2",
+     "return l * (l * l - 1) / 2 if dim == 2"),
+    ("Rayleigh inverse 6 -> 3", VDW, "rho_eff / rayleigh_factor(dim)\n", "rho_eff / (0.5 * rayleigh_factor(dim))\n"),
     ("equimolar: no r = 0 point", VDW, "    if r[0] > 0:\n        r = np.concatenate", "    if False:\n        r = np.concatenate"),
-    ("equimolar: factor 2 dropped", VDW, "np.sqrt(2.0 * integral / (rho_l - rho_g))", "np.sqrt(integral / (rho_l - rho_g))"),
+    ("equimolar: factor 2 dropped", VDW, "power = dim * integral / (rho_l - rho_g)",
+     "power = integral / (rho_l - rho_g)"),
     ("log: warnings end the block", IO, 'if line.lstrip().startswith("WARNING"):', 'if False:'),
     ("log: loop time from the wrong field", IO, "loop_time = float(tokens[3])", "loop_time = float(tokens[5])"),
     ("dump: not sorted by id", IO, 'if "id" in names:', 'if False:'),
@@ -59,9 +63,9 @@ MUTATIONS = [
     ("exponential: residual from the log-linear tau", FITS,
      "resid = np.max(np.abs(L - L0 * np.exp(-t / tau))) / abs(L0)", "resid = 0.0"),
     ("power law: 1/h instead of 1/h^2", FITS, "x = 1.0 / h ** 2", "x = 1.0 / h"),
-    ("report: deviation sign", REPORT, "return 100.0 * (float(run) - float(paper))", "return 100.0 * (float(paper) - float(run))"),
-    ("report: R = 21.7 recorded as the printed radius", REPORT, '"sec4_R": {"value": 22.2', '"sec4_R": {"value": 21.7'),
-    ("report: missing shown as 0", REPORT, '        return "—"\n    if isinstance(v, bool)', '        return "0"\n    if isinstance(v, bool)'),
+    ("paper: deviation sign", PAPER, "return 100.0 * (float(run) - float(paper))", "return 100.0 * (float(paper) - float(run))"),
+    ("paper: R = 21.7 recorded as the printed radius", PAPER, '"sec4_R": {"value": 22.2', '"sec4_R": {"value": 21.7'),
+    ("paper: missing shown as 0", PAPER, '        return "—"\n    if isinstance(v, bool)', '        return "0"\n    if isinstance(v, bool)'),
     # Fig. 6 of the reproduction (analysis_fig6)
     ("fig6: error of the mean without 1/sqrt(n)", FIG6, "v.std(ddof=1) / np.sqrt(v.size)", "v.std(ddof=1)"),
     ("fig6: non-circular drops averaged in", FIG6, 'if d.get("state") == "circular drop" and "gamma" in d]',
@@ -72,9 +76,9 @@ MUTATIONS = [
     ("fig6: similarity scale h/5 instead of 5/h", FIG6, 's[k + "_h5"] = 5.0 / h * s[k]', 's[k + "_h5"] = h / 5.0 * s[k]'),
     ("fig6: the theory row not scaled to h = 5", FIG6, 'theory = 5.0 / s["h"] * s["gamma_theory"]',
      'theory = s["gamma_theory"]'),
-    ("droppressure: P_xy term of P_rr - P_tt doubled", PKG + "droppressure.py", "+ 2.0 * stress[:, 3] * np.sin",
+    ("droppressure: P_xy term of P_rr - P_tt doubled", DRIVER + "droppressure.py", "+ 2.0 * stress[:, 3] * np.sin",
      "+ 4.0 * stress[:, 3] * np.sin", "unittest/python/test_droppressure.py"),
-    ("droppressure: core pressure over twice the area", PKG + "droppressure.py",
+    ("droppressure: core pressure over twice the area", DRIVER + "droppressure.py",
      "trace[core].sum() / (np.pi * r_core ** 2)", "trace[core].sum() / (2 * np.pi * r_core ** 2)",
      "unittest/python/test_droppressure.py"),
     # the planar slab (a name ending in .py: the test file that must fail)
@@ -150,6 +154,14 @@ MUTATIONS = [
     ("theory kernels: the drop's kernels Lucy's", TH,
      "Wh, WH = kernel_transform(k, h, 3, kernel=kernel), kernel_transform(k, H, 3, kernel=kernel)",
      "Wh, WH = kernel_transform(k, h, 3), kernel_transform(k, H, 3)", TEST_TH),
+    # the layers of python/ (test_layers.py) and the installed package (test_install.py)
+    ("layers: an import cycle through a function-level import", DRIVER + "scripts.py",
+     "from .. import vdw\n", "from .. import vdw\n\n\ndef _jobs():\n    from . import jobs\n    return jobs\n", LAYERS),
+    ("layers: a library module imports the driver", SLAB, "from .lammpsio import _text",
+     "from .reproduce import scripts  # noqa: F401\nfrom .lammpsio import _text", LAYERS),
+    ("install: the example scripts not packaged", "python/pyproject.toml",
+     '"spam_analysis.reproduce" = ["examples/*/in.*"]', '"spam_analysis.reproduce" = []',
+     "unittest/python/test_install.py"),
 ]
 
 
@@ -157,7 +169,8 @@ def main(filters):
     # no bytecode caches: a mutated file and its restored original can share size and mtime
     env = dict(os.environ, SPAM_BUILD=os.environ.get("SPAM_BUILD", str(REPO / "build")),
                PYTHONDONTWRITEBYTECODE="1")
-    shutil.rmtree(REPO / PKG / "__pycache__", ignore_errors=True)
+    for cache in (REPO / PKG / "__pycache__", REPO / DRIVER / "__pycache__"):
+        shutil.rmtree(cache, ignore_errors=True)
     survived = []
     for name, rel, old, new, *tests in MUTATIONS:
         if filters and not any(f in name for f in filters):

@@ -15,7 +15,8 @@ run_example=1
 # 1. Debian packages (only the missing ones, so reruns need no network)
 packages=(build-essential cmake ccache libopenmpi-dev openmpi-bin libpng-dev libjpeg-dev
           zlib1g-dev xz-utils python3 python3-numpy python3-scipy python3-matplotlib
-          python3-pytest googletest libyaml-dev patch valgrind snakemake)
+          python3-pytest python3-venv python3-pip python3-setuptools googletest libyaml-dev patch
+          valgrind snakemake)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")

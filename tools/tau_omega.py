@@ -20,7 +20,7 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis import lammpsrun  # noqa: E402
+from spam_analysis.reproduce import lammpsrun  # noqa: E402
 from spam_analysis.fits import fit_exponential, subtract_control  # noqa: E402
 from spam_analysis.lammpsio import read_log  # noqa: E402
 

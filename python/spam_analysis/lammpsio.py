@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-# printed by spam_analysis.lmprun before a `run` that continues the previous one (a long run
+# printed by spam_analysis.reproduce.lmprun before a `run` that continues the previous one (a long run
 # split at a checkpoint): read_log joins the two thermo blocks into one
 CONTINUED = "(lmprun: the run continues)"
 
@@ -61,7 +61,7 @@ def read_log(source):
     numbers with as many fields as the header; WARNING lines inside it are kept aside; it ends
     at "Loop time of", or at the first other line that is not such a row (e.g. a run that
     crashed, or a half-written last row).  A block after the line CONTINUED is the rest of the
-    previous run (split by spam_analysis.lmprun) and is joined to it."""
+    previous run (split by spam_analysis.reproduce.lmprun) and is joined to it."""
     lines = _text(source).splitlines()
     blocks, i, continued = [], 0, False
     while i < len(lines):

@@ -13,7 +13,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "python"))    # spam_analysis, for the tests that use it
-from spam_analysis import lammpsrun  # noqa: E402  (runs lmp: binary, mpirun, environment)
+from spam_analysis.reproduce import lammpsrun  # noqa: E402  (runs lmp: binary, mpirun, environment)
 from spam_analysis.lammpsio import read_log  # noqa: E402
 
 BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))

@@ -17,7 +17,7 @@ from scipy.optimize import brentq
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 
-from spam_analysis import fits, lammpsio, report, vdw  # noqa: E402
+from spam_analysis import fits, lammpsio, paper, vdw  # noqa: E402
 
 NEEDS_LAMMPS = False    # pure Python: runs without build/lmp (conftest.py)
 
@@ -541,7 +541,7 @@ def _drop(T, gamma, state="circular drop", R=21.0, h=5.0):
 def test_fig6_drops_mean_and_standard_error_over_histories():
     """Non-circular drops are left out; the error is std/sqrt(n) of the histories; the theory
     is the planar gamma, which (p_l - p_g) R_e estimates to first order (doc/theory.md)."""
-    from spam_analysis import analysis_fig6
+    from spam_analysis.reproduce import analysis_fig6
     S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 2.4),
                                        _drop(0.8, 9.0, state="not circular")])["0.8"]
     assert (S["histories"], S["circular"]) == (4, 3)
@@ -555,7 +555,7 @@ def test_fig6_drops_mean_and_standard_error_over_histories():
 def test_fig6_drops_of_half_the_h_in_units_of_h_5():
     """A drop with h, H halved is the drop twice as large in units of h (similarity): its gamma,
     like the theory's (gamma ~ H at fixed h/H), doubles in the units of h = 5."""
-    from spam_analysis import analysis_fig6
+    from spam_analysis.reproduce import analysis_fig6
     S = analysis_fig6.summarise_drops([_drop(0.8, 1.05, R=10.5, h=2.5), _drop(0.8, 1.15, R=10.5, h=2.5)])
     S = S["0.8, h = 2.5"]
     assert (S["gamma_h5"], S["gamma_err_h5"], S["R_h5"]) == (pytest.approx(2.2), pytest.approx(0.1),
@@ -564,7 +564,7 @@ def test_fig6_drops_of_half_the_h_in_units_of_h_5():
 
 
 def test_fig6_rows_compare_drops_with_the_slab_in_the_units_of_h_5():
-    from spam_analysis import analysis_fig6
+    from spam_analysis.reproduce import analysis_fig6
     S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 1.1, R=10.5, h=2.5)])
     slab = {"slab_T0.8": {"T_set": 0.8, "gamma_excess": 2.1}}
     rows = analysis_fig6.rows({"drops": S, "oscillation": {}}, slab)
@@ -577,7 +577,7 @@ def test_fig6_rows_compare_drops_with_the_slab_in_the_units_of_h_5():
 # --- paper table ---------------------------------------------------------------------------------
 
 def test_paper_values_are_consistent():
-    P = {k: v["value"] for k, v in report.PAPER.items()}
+    P = {k: v["value"] for k, v in paper.PAPER.items()}
     np.testing.assert_allclose([P["T_c"], P["rho_c"], P["p_c"]], vdw.critical_point(), rtol=1e-12)
     assert P["sec4_dp"] * P["sec4_R"] == pytest.approx(P["sec4_gamma"], abs=0.05)  # Laplace
     assert P["sec4_R_mass"] == pytest.approx(21.70, abs=0.01)
@@ -590,15 +590,15 @@ def test_paper_values_are_consistent():
     # Eq. (19) with the printed tau, rho and R gives 4.31, not the printed 4.1 (noted in PAPER)
     assert vdw.gamma_tau(168, 22.2, 1.69) == pytest.approx(4.31, abs=0.005)
     assert vdw.gamma_tau(168, P["sec4_R_mass"], 1.69) == pytest.approx(4.03, abs=0.005)
-    assert "4.31" in report.PAPER["fig7_gamma_tau"]["note"]
-    assert all(set(v) == {"value", "where", "note"} for v in report.PAPER.values())
+    assert "4.31" in paper.PAPER["fig7_gamma_tau"]["note"]
+    assert all(set(v) == {"value", "where", "note"} for v in paper.PAPER.values())
 
 
 def test_paper_table():
-    text = report.paper_table([
-        report.row("sec4_gamma", 4.41, "γ (T = 0.54)"),
+    text = paper.paper_table([
+        paper.row("sec4_gamma", 4.41, "γ (T = 0.54)"),
         ("τ (Fig. 7)", 168.0, None),
-        report.row("sec4_p_g", 0.001),
+        paper.row("sec4_p_g", 0.001),
         ("ρ_l", 1.69, float("nan")),
         ("n", 2, 2),
     ])
@@ -610,8 +610,8 @@ def test_paper_table():
     assert lines[4] == "| sec4_p_g | 0 | 0.001 | Δ = +0.001 | Sec. IV |"
     assert lines[5] == "| ρ_l | 1.69 | — | — |  |"
     assert lines[6] == "| n | 2 | 2 | +0.0 % |  |"
-    assert report.deviation(4.0, 3.0) == pytest.approx(-25.0)
-    plain = report.paper_table([("a", 1.0, 1.1)]).splitlines()
+    assert paper.deviation(4.0, 3.0) == pytest.approx(-25.0)
+    plain = paper.paper_table([("a", 1.0, 1.1)]).splitlines()
     assert plain[0] == "| quantity | paper | this run | deviation |" and plain[2].endswith("+10.0 % |")
 
 
@@ -729,7 +729,7 @@ def test_late_period_of_a_3d_oscillation_sees_the_fast_late_swings():
     """A large, slow first swing (period 120, damped within t = 40) on top of small, fast
     swings (period 60): the fit over the last 60 % of the record finds the fast ones.  Noise
     alone, even in antiphase, and x and z swinging in phase give no period."""
-    from spam_analysis.analysis3d import late_period
+    from spam_analysis.reproduce.analysis3d import late_period
     rng = np.random.default_rng(5)
     t = np.arange(0, 300, 1.0)
     mode = lambda s: (40 * np.exp(-t / 20) * np.cos(2 * np.pi * t / 120)
@@ -748,9 +748,9 @@ def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
     """analysis3d.analyse on drop and oscillation folders: each row names its m (and the
     oscillation's stretch s); the late period of a clean synthetic record is reported; a drop
     in a seeded vapour has a row for its vapour density."""
-    from spam_analysis import analysis3d
-    from spam_analysis.jobs import Job
-    from spam_analysis.running import Result
+    from spam_analysis.reproduce import analysis3d
+    from spam_analysis.reproduce.jobs import Job
+    from spam_analysis.reproduce.running import Result
     header = "# TimeStep c_rad[1] c_rad[2] c_rad[3] c_rad[4] c_rad[5] c_rad[6] f_int[5] v_Tc\n"
     row = "3000 1.66 0.0 19.0 0.38 0.0 3.6 0.6 0.6\n"
     drop, osc = tmp_path / "drop", tmp_path / "osc"
@@ -787,9 +787,10 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
     the mechanical pressures of the core and of the vapour, which hold the kinetic pressure the
     EOS route leaves out, and its rows name the drop's kinetic temperature.  A synthetic record
     at Rayleigh's period for that γ gives γ_τ = γ_mech; a run without noise gets no such row."""
-    from spam_analysis import analysis3d, vdw
-    from spam_analysis.jobs import Job
-    from spam_analysis.running import Result
+    from spam_analysis import vdw
+    from spam_analysis.reproduce import analysis3d
+    from spam_analysis.reproduce.jobs import Job
+    from spam_analysis.reproduce.running import Result
     rho, R, p_eos, p_core, pg_eos, p_vap = 1.64, 19.27, 0.33, 0.36, 0.05, 0.07
     gamma_mech = (p_core - p_vap) * R / 2.0
     tau = vdw.rayleigh_period(R, rho, gamma_mech, dim=3)
@@ -861,9 +862,9 @@ def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):
     """Two drop sizes, three h each, exact exponential decays with tau = c/h^2 (c = 6e3 and
     5.4e4) at eta = 5 and one eta = 10 run: the rows name N, give c = tau h^2 per size against
     its smallest h, the exponent 2 of tau(h), and tau eta against eta = 5 of the same size."""
-    from spam_analysis import analysis3d
-    from spam_analysis.jobs import Job
-    from spam_analysis.running import Result
+    from spam_analysis.reproduce import analysis3d
+    from spam_analysis.reproduce.jobs import Job
+    from spam_analysis.reproduce.running import Result
     results = {}
     for n, c in ((10, 6.0e3), (20, 5.4e4)):
         for h, eta in ((6.0, 5.0), (7.5, 5.0), (10.0, 5.0), (7.5, 10.0)):

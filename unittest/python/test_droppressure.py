@@ -1,4 +1,4 @@
-"""spam_analysis.droppressure: the mechanical pressure of a drop's core from a rebuilt snapshot.
+"""spam_analysis.reproduce.droppressure: the mechanical pressure of a drop's core from a rebuilt snapshot.
 
 On a uniform rectangular lattice every atom carries the same per-atom stress, with
 s_xx != s_yy: the core's pressure is the global virial pressure (up to the lattice count of the
@@ -8,7 +8,7 @@ uniform stress, however anisotropic, has no divergence and adds nothing to a pre
 import numpy as np
 import pytest
 
-from spam_analysis import droppressure
+from spam_analysis.reproduce import droppressure
 from spam_analysis.lammpsio import read_dump
 
 SPACING, NSIDE, T = 0.8, 48, 0.8      # rho = 1.5625: the vdW p = 0.83

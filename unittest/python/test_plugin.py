@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 
 from conftest import BUILD, LMP, REPO, thermo_table
-from spam_analysis import lammpsrun
+from spam_analysis.reproduce import lammpsrun
 
 PLAIN = BUILD / "plain" / "lmp"
 PLUGIN = BUILD / "plugin" / "spamplugin.so"

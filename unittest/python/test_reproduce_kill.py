@@ -23,7 +23,7 @@ import time
 import numpy as np
 import pytest
 
-from spam_analysis import jobs, lammpsrun
+from spam_analysis.reproduce import jobs, lammpsrun
 from spam_analysis.lammpsio import read_log
 
 KILLS = (2, 2, 11)    # each attempt is killed at its n-th checkpoint (11: the squeeze's release)

@@ -1,10 +1,10 @@
-"""spam_analysis.lmprun without LAMMPS: how a script is read into commands, what a resumed run
+"""spam_analysis.reproduce.lmprun without LAMMPS: how a script is read into commands, what a resumed run
 replays of the journal (the squeeze's stages as the example), when a fix ave/time blocks a
 checkpoint, where a long run is split, and how read_log joins the parts of a split run."""
 import numpy as np
 import pytest
 
-from spam_analysis import lmprun
+from spam_analysis.reproduce import lmprun
 from spam_analysis.lammpsio import CONTINUED, read_log
 
 NEEDS_LAMMPS = False    # pure Python (conftest.py)
@@ -22,8 +22,10 @@ def test_commands_join_continuations_and_drop_comments():
 
 
 def test_every_command_of_the_examples_is_known():
-    from spam_analysis.jobs import EXAMPLES
-    for script in EXAMPLES.glob("*/in.*"):
+    from spam_analysis.reproduce.scripts import examples_dir
+    scripts = sorted(examples_dir().glob("*/in.*"))
+    assert len(scripts) >= 10
+    for script in scripts:
         assert not lmprun.unsupported(lmprun.commands(script.read_text())), script
 
 

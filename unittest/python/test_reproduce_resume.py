@@ -3,7 +3,7 @@ variables, its rank count, its checkpoint interval or the lmp binary changed, or
 finish; a finished run that is out of date is kept (renamed .stale-<time>), never deleted; an
 unfinished one with a checkpoint is resumed in its folder.  Jobs run several at a time, from
 the job description in OUT/jobs.json, with their progress from their logs.  A stand-in for
-spam_analysis.lmprun (a shell script that logs its calls) keeps this test free of LAMMPS."""
+spam_analysis.reproduce.lmprun (a shell script that logs its calls) keeps this test free of LAMMPS."""
 import json
 import stat
 
@@ -21,7 +21,7 @@ echo 'Total wall time: 0:00:00'
 
 @pytest.fixture
 def driver(tmp_path, monkeypatch):
-    from spam_analysis import reproduce, running
+    from spam_analysis.reproduce import cli as reproduce, running
     fake = tmp_path / "bin" / "lmp"
     fake.parent.mkdir()
     fake.write_text(FAKE)
@@ -108,7 +108,7 @@ def test_a_failed_run_is_retried_from_its_checkpoint(driver):
     """An ERROR the job does not expect (here after a checkpoint) is not a result to reuse: the
     next call resumes from the checkpoint, and the run is judged by that attempt's output alone;
     the failed attempt's stays above it in screen.txt."""
-    from spam_analysis.running import ATTEMPT
+    from spam_analysis.reproduce.running import ATTEMPT
     run, calls = driver[:2]
     folder = killed_after_a_checkpoint(driver)
     (folder / "screen.txt").write_text("Step Temp\n 100 0.6\nERROR: Lost atoms (src/verlet.cpp:1)\n")
@@ -133,7 +133,7 @@ def test_a_run_that_missed_its_expected_error_is_reused(driver):
     """A job that should stop with an ERROR but ran to its end is a result ("error expected,
     none"), not a failure to retry."""
     import dataclasses
-    from spam_analysis import reproduce
+    from spam_analysis.reproduce import cli as reproduce
     _, calls, runs, _, _ = driver
     job = dataclasses.replace(reproduce.Job("bad_input", "drops", {"T": "0.6"}), expect_error=True)
     first = reproduce.run_job(job, runs / job.tag, log=lambda *_: None)
@@ -142,7 +142,7 @@ def test_a_run_that_missed_its_expected_error_is_reused(driver):
 
 
 def test_jobs_run_at_the_same_time(driver, monkeypatch):
-    from spam_analysis import reproduce
+    from spam_analysis.reproduce import cli as reproduce
     _, _, runs, _, calls = driver
     monkeypatch.setenv("FAKE_SLEEP", "0.5")
     jobs = [reproduce.Job(f"job{i}", "drops", {"T": "0.6"}) for i in range(3)]
@@ -153,7 +153,7 @@ def test_jobs_run_at_the_same_time(driver, monkeypatch):
 
 
 def test_the_job_description_round_trips(tmp_path):
-    from spam_analysis import reproduce
+    from spam_analysis.reproduce import cli as reproduce
     plan = reproduce.Plan("quick", reproduce.selected("quick"), nprocs=2, checkpoint_steps=500)
     plan.write(tmp_path)
     again = reproduce.Plan.read(tmp_path)
@@ -164,7 +164,8 @@ def test_the_job_description_round_trips(tmp_path):
 
 def test_fig6_jobs_are_independent_histories_in_vapour_at_coexistence():
     """Full mode's fig6 group: three vapour seeds per temperature, each with the Maxwell rho_g."""
-    from spam_analysis import reproduce, vdw
+    from spam_analysis import vdw
+    from spam_analysis.reproduce import cli as reproduce
     fig6 = reproduce.selected("full", {"fig6"})
     drops = [j for j in fig6 if j.tag.startswith("fig6_drop_")]
     by_T = {}
@@ -183,7 +184,7 @@ def test_fig6_jobs_are_independent_histories_in_vapour_at_coexistence():
 
 
 def test_default_jobs_fill_the_cores(monkeypatch):
-    from spam_analysis import running
+    from spam_analysis.reproduce import running
     monkeypatch.setattr(running.os, "sched_getaffinity", lambda pid: {0, 1})
     assert [running.default_jobs(n) for n in (1, 2, 4)] == [2, 1, 1]
 
@@ -191,7 +192,7 @@ def test_default_jobs_fill_the_cores(monkeypatch):
 def test_progress_from_the_log(tmp_path, monkeypatch):
     """The percentage counts the steps of every thermo block (a stage restarts at step 0 after
     reset_timestep); the ETA comes from the rate since the process started."""
-    from spam_analysis import reproduce, running
+    from spam_analysis.reproduce import cli as reproduce, running
     clock = iter([100.0, 100.0, 110.0])
     monkeypatch.setattr(running.time, "time", lambda: next(clock))
     r = running.Running.__new__(running.Running)
@@ -207,8 +208,8 @@ def test_progress_from_the_log(tmp_path, monkeypatch):
 def test_analyse_only_counts_only_finished_runs(driver):
     """--analyse-only reads results from their folders: a run that is missing, or whose output
     has no closing line (still going, or killed), is not a result and must not be analysed."""
-    from spam_analysis import reproduce
-    from spam_analysis.running import result_of
+    from spam_analysis.reproduce import cli as reproduce
+    from spam_analysis.reproduce.running import result_of
     run, _, runs, _, _ = driver
     run()
     job = reproduce.Job("drops_test", "drops", {"T": "0.6"}, steps=1000)

@@ -193,9 +193,10 @@ def test_3d_thermal_slab_is_inviscid_and_compared_with_the_kinetic_mean_field(tm
     kinetic temperature, and analysis3d compares the slab's gamma (its second half) with the
     mean field at the slab's T with theta = T_kin / m.  (A run this short says nothing of the
     value of gamma: the slab has not formed its interfaces.)"""
-    from spam_analysis import analysis3d, theory
-    from spam_analysis.jobs import Job
-    from spam_analysis.running import Result
+    from spam_analysis import theory
+    from spam_analysis.reproduce import analysis3d
+    from spam_analysis.reproduce.jobs import Job
+    from spam_analysis.reproduce.running import Result
     args = [a for k, v in THERMAL.items() for a in ("-var", k, str(v))]
     run_lmp(f"include {IN_SLAB}\n", tmp_path, args=args)
     log = (tmp_path / "log.lammps").read_text()

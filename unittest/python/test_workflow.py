@@ -12,7 +12,7 @@ import sys
 import pytest
 
 from conftest import REPO
-from spam_analysis import lammpsrun
+from spam_analysis.reproduce import lammpsrun
 
 pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None, reason="snakemake is not installed")
 SNAKEFILE = REPO / "workflow" / "Snakefile"

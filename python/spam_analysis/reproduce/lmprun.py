@@ -1,6 +1,6 @@
 """Runs a LAMMPS input script so that, killed, it goes on from near where it stopped:
 
-    [mpirun -np N] python3 -m spam_analysis.lmprun SCRIPT [--var NAME VALUE]... [--log FILE]
+    [mpirun -np N] python3 -m spam_analysis.reproduce.lmprun SCRIPT [--var NAME VALUE]... [--log FILE]
                                                    [--checkpoint-steps K]
 
 The script runs command by command through the `lammps` Python module, in the current folder,
@@ -48,7 +48,7 @@ import time
 import traceback
 from pathlib import Path
 
-from .lammpsio import CONTINUED
+from ..lammpsio import CONTINUED
 
 CHECKPOINT = "checkpoint.json"
 LOCK = ".lmprun.lock"
@@ -519,7 +519,7 @@ def lock(wait=30.0):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m spam_analysis.lmprun", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python3 -m spam_analysis.reproduce.lmprun", description=__doc__.splitlines()[0])
     ap.add_argument("script")
     ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
     ap.add_argument("--log", default="log.lammps")

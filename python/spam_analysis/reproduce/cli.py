@@ -16,7 +16,7 @@ runs and their timings) and DIR/results.json (every number of the table, for tes
 
 Interrupted (Ctrl-C, a killed job, a power cut), the same command goes on: finished runs whose
 script, variables, rank count and binary are unchanged are reused (a FAILED one is retried),
-unfinished ones resume from their last checkpoint (spam_analysis.lmprun: at the end of each
+unfinished ones resume from their last checkpoint (spam_analysis.reproduce.lmprun: at the end of each
 run command of a script and every --checkpoint-steps steps of a longer run).  The job list is written to DIR/jobs.json,
 which the local runner and workflow/Snakefile (clusters) both read.
 
@@ -26,23 +26,26 @@ parameters (N = 2500 etc.) with Delta t = 0.1 (the squeeze 0.2, the rotation at 
 47 min with --np 2 on 2 cores (doc/reproduce.md).  tiny: 100 particles, a few hundred steps
 (tests).
 
-Modules: jobs (the job list, jobs.json), running (reuse, resume, parallel jobs, progress),
-lmprun (one LAMMPS run with checkpoints), analysis, analysis3d and analysis_slab (the numbers), runreport
-(figures, report.md, results.json).
-Environment: SPAM_LMP, SPAM_BUILD, SPAM_MPIRUN (spam_analysis.lammpsrun).
+Modules of spam_analysis.reproduce: scripts (where the example scripts are, a Job), jobs (the
+job list, jobs.json), running (reuse, resume, parallel jobs, progress), lmprun (one LAMMPS run
+with checkpoints), analysis2d, analysis3d, analysis_slab, analysis_fig6 and analysis (the
+numbers), report (figures, report.md, results.json).
+Environment: SPAM_LMP, SPAM_BUILD, SPAM_MPIRUN (spam_analysis.reproduce.lammpsrun), SPAM_EXAMPLES
+(the examples folder, as --examples; default: the package's copy).
 """
 
 import argparse
+import os
 import signal
 import sys
 import time
 from pathlib import Path
 
-from . import lammpsrun
+from . import lammpsrun, scripts
 from .jobs import GROUPS, MODES, Job, Plan, jobs, script_defaults, selected  # noqa: F401 (API)
 from .running import (Result, default_jobs, fingerprint, fingerprint_id, result_of, run_job,  # noqa: F401
                       run_jobs, with_vars)
-from .runreport import write_report
+from .report import write_report
 
 CHECKPOINT_STEPS = {"quick": 10000, "full": 10000, "tiny": 100}
 
@@ -111,7 +114,7 @@ def run_one(argv):
     ap.add_argument("--out", default=".")
     args = ap.parse_args(argv)
     out = Path(args.out).resolve()
-    plan = Plan.read(out)
+    plan = Plan.read(out).use_examples()
     job = plan.job(args.tag)
     res = run_job(job, out / "runs" / job.tag, plan.nprocs, plan.checkpoint_steps)
     if not res.as_expected:
@@ -125,7 +128,7 @@ def report_only(argv):
     ap = argparse.ArgumentParser(prog="python3 -m spam_analysis.reproduce report")
     ap.add_argument("--out", default=".")
     out = Path(ap.parse_args(argv).out).resolve()
-    plan = Plan.read(out)
+    plan = Plan.read(out).use_examples()
     return report(plan, out, earlier_results(plan, out), None)
 
 
@@ -150,6 +153,8 @@ def parser():
     ap.add_argument("--estimate", action="store_true",
                     help="time a few hundred steps of each job and write OUT/estimate.md")
     ap.add_argument("--estimate-steps", type=int, default=200)
+    ap.add_argument("--examples", default=None,
+                    help=f"the folder of the example scripts (default: ${scripts.ENV}, else the package's copy)")
     return ap
 
 
@@ -161,26 +166,32 @@ def main(argv=None):
         return report_only(argv[1:])
     ap = parser()
     args = ap.parse_args(argv)
+    if args.examples:
+        os.environ[scripts.ENV] = str(Path(args.examples).resolve())    # for the runs, too
+    try:
+        scripts.examples_dir()
+    except FileNotFoundError as e:
+        ap.error(str(e))
     out = Path(args.out or f"reproduce-{args.mode}").resolve()
     out.mkdir(parents=True, exist_ok=True)
     only = set(args.only.split(",")) if args.only else None
     if only and only - set(GROUPS):
         ap.error(f"--only: unknown {sorted(only - set(GROUPS))}")
-    if not lammpsrun.lmp_path().exists():
-        sys.exit(f"{lammpsrun.lmp_path()} not found: run tools/setup.sh first (or set SPAM_LMP)")
     steps = CHECKPOINT_STEPS[args.mode] if args.checkpoint_steps is None else args.checkpoint_steps
     Plan(args.mode, selected(args.mode, only), args.nprocs, steps).write(out)
     plan = Plan.read(out)        # the job description that workflow/Snakefile reads too
 
+    if args.plan:
+        print(f"wrote {out / 'jobs.json'}: {len(plan.jobs)} jobs; run them with\n"
+              f"  snakemake -s SPAM/workflow/Snakefile -d {out} --cores N")
+        return 0
+    if not lammpsrun.lmp_path().exists():
+        sys.exit(f"{lammpsrun.lmp_path()} not found: run tools/setup.sh first (or set SPAM_LMP)")
     if args.estimate:
         print(f"estimate: {args.estimate_steps} steps of each of {len(plan.jobs)} {args.mode} jobs")
         md = estimate(plan.jobs, out, args.nprocs, args.estimate_steps)
         (out / "estimate.md").write_text(md)
         print(md)
-        return 0
-    if args.plan:
-        print(f"wrote {out / 'jobs.json'}: {len(plan.jobs)} jobs; run them with\n"
-              f"  snakemake -s {Path(__file__).resolve().parents[2] / 'workflow' / 'Snakefile'} -d {out} --cores N")
         return 0
     if args.analyse_only:
         return report(plan, out, earlier_results(plan, out), None)

@@ -14,9 +14,15 @@ import math
 
 import numpy as np
 
-from . import vdw
-from .analysis_slab import FULL_T
+from .. import vdw
+from . import droppressure
+from .analysis2d import analyse_drop, analyse_oscillation
+from .analysis_slab import SLAB_T_FULL
+from .running import finished
+from .scripts import full_vars
 
+# the slab group's full-mode temperatures: each T's drops are compared with the slab at that T
+FIG6_T = SLAB_T_FULL
 SEEDS = (4928, 1234, 777)
 # in.oscillation's free boundaries: the drop evaporates and cools, to T = 0.64 from 0.7; from 0.8
 # it loses half its mass (R = 10.5, T = 0.61 after the preparation), so no higher T
@@ -35,7 +41,7 @@ def jobs(mode, add):
     """Adds the fig6 jobs (full mode only) with add(tag, example, what, **vars)."""
     if mode != "full":
         return
-    for T in FULL_T:
+    for T in FIG6_T:
         rhog = vdw.coexistence(T).rho_gas
         for seed in SEEDS:
             add(f"fig6_drop_T{T:g}_s{seed}", "drops",
@@ -53,7 +59,6 @@ def jobs(mode, add):
         add(f"fig6_bigdrop_T{T:g}_s{SEEDS[0]}", "drops",
             f"drop at T = {T:g} with R/h doubled (h = {BIG['h']:g}), vapour at rho_g = {rhog:.4f}",
             T=T, dt=DT / 4, rhog=repr(float(rhog)), seed=SEEDS[0], **BIG, **BIG_STEPS)
-    from .jobs import full_vars
     for T in OSC_T:
         add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
             T=T, **full_vars("oscillation"))
@@ -61,7 +66,7 @@ def jobs(mode, add):
 
 def theory_gamma(T, h=5.0):
     """The planar mean-field gamma of the model at T (2d, H = 2h) and its Tolman length delta."""
-    from . import theory
+    from .. import theory
     it = theory.planar_interface(T, h=h, H=2.0 * h, dim=2)
     return float(it.gamma), float(theory.tolman_length(it).delta)
 
@@ -124,7 +129,6 @@ def with_mechanical_pressure(d, res):
     """d with the circular drop's mechanical pressures (droppressure: the snapshots of its
     averaging window rebuilt in LAMMPS) when the lammps module is there; a failure is recorded
     in d["mechanical_error"], not raised."""
-    from . import droppressure      # here: it imports jobs, which imports this module
     if d.get("state") != "circular drop" or not importlib.util.find_spec("lammps") \
             or not droppressure.finished(res.dir):
         return d
@@ -140,8 +144,6 @@ def analyse(by_tag, slab_summary=None):
     """The fig6 results from {tag: Result} and the slab group's summary (analysis_slab):
     (summary for results.json, report rows).  Runs that have neither finished (LAMMPS's closing
     "Total wall time") nor stopped with an error count as histories that were not run."""
-    from .analysis import analyse_drop, analyse_oscillation
-    from .running import finished
     drops, oscs = [], []
     for t, r in by_tag.items():
         ran = finished(r.dir)

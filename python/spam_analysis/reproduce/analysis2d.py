@@ -1,14 +1,13 @@
 """The numbers of the 2d runs of the reproduction: each drops, oscillation, squeeze and rotation
-run analysed from its log, dumps and fix ave/time files (a Result of spam_analysis.running),
-and the flat summary that goes to results.json (the 3d runs: analysis3d)."""
-from dataclasses import dataclass
-
+run analysed from its log, dumps and fix ave/time files (a Result of
+spam_analysis.reproduce.running), and their flat summary for results.json (all groups together:
+analysis; the 3d runs: analysis3d)."""
 import numpy as np
 
-from . import analysis3d, analysis_fig6, analysis_slab, vdw
-from .fits import fit_exponential, fit_inverse_square, fit_period_xy
-from .jobs import script_defaults
-from .lammpsio import read_ave_time, read_ave_time_scalar, read_dump, read_log
+from .. import vdw
+from ..fits import fit_exponential, fit_inverse_square, fit_period_xy
+from ..lammpsio import read_ave_time, read_ave_time_scalar, read_dump, read_log
+from .scripts import script_defaults
 
 
 def _last_block(res, i=-1):
@@ -164,32 +163,3 @@ def summarise(drops, osc, squeeze, rot, n_h):
     if base and half:
         S["rotation_eta_ratio"] = half["tau"] / base["tau"]
     return S
-
-
-@dataclass
-class Analysis:
-    """Everything analysed in one reproduction: the per-run dicts of each group, the N of the
-    rotations' h scan, the summary (results.json) and the 3d rows of the table."""
-    drops: list
-    osc: dict
-    squeeze: dict
-    rot: list
-    n_h: int
-    summary: dict
-    group_rows: list
-
-
-def analyse(results, mode):
-    """Analysis of a list of Results."""
-    by = {r.job.tag: r for r in results}
-    n_h = 900 if mode == "full" else 400
-    drops = [analyse_drop(r) for t, r in by.items() if t.startswith("drops")]
-    osc = analyse_oscillation(by["oscillation"]) if "oscillation" in by else {}
-    squeeze = analyse_squeeze(by["squeeze"]) if "squeeze" in by else {}
-    rot = [analyse_rotation(r) for t, r in by.items() if t.startswith("rotation")]
-    S = summarise(drops, osc, squeeze, rot, n_h)
-    S["3d"], rows3d = analysis3d.analyse({t: r for t, r in by.items() if t.startswith("3d_")})
-    S["slab"], rows_slab = analysis_slab.analyse({t: r for t, r in by.items() if t.startswith("slab")})
-    S["fig6"], rows_fig6 = analysis_fig6.analyse({t: r for t, r in by.items() if t.startswith("fig6_")},
-                                                 S["slab"])
-    return Analysis(drops, osc, squeeze, rot, n_h, S, rows3d + rows_slab + rows_fig6)

@@ -14,11 +14,11 @@ What each run is compared with:
 """
 import numpy as np
 
-from . import vdw
-from .fits import fit_exponential, fit_inverse_square, fit_period_xy
-from .lammpsio import read_ave_time_scalar, read_log
-from .slab import block_average, bulk_densities, gamma_excess
-from .slab import read_run as read_slab
+from .. import vdw
+from ..fits import fit_exponential, fit_inverse_square, fit_period_xy
+from ..lammpsio import read_ave_time_scalar, read_log
+from ..slab import block_average, bulk_densities, gamma_excess
+from ..slab import read_run as read_slab
 
 QUICK = {"T": (0.6,), "h": (7.5,), "eta": ()}
 FULL = {"T": (0.6, 0.8), "h": (6.0, 7.5, 10.0), "eta": (2.5, 10.0)}
@@ -170,7 +170,7 @@ def analyse_drop(res):
     if "rhog" in res.job.vars:
         d["rhog_seeded"] = float(res.job.vars["rhog"])
     try:
-        from .theory import planar_interface
+        from ..theory import planar_interface
         d["gamma_theory"] = float(planar_interface(d["T_set"], h=5.0, H=10.0, dim=3).gamma)
     except ImportError:
         pass
@@ -214,7 +214,7 @@ def mean_field(T, m, T_kin):
     thermal motion, with their kinetic pressure rho T_kin/m (theory's theta); {} without
     scipy's theory module or for T outside (0, T_c)."""
     try:
-        from .theory import planar_interface
+        from ..theory import planar_interface
     except ImportError:
         return {}
     try:

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .fits import fit_inverse_square
-from .report import PAPER, paper_table, row
+from ..fits import fit_inverse_square
+from ..paper import PAPER, paper_table, row
 
 
 def figure_order(key):
@@ -22,7 +22,7 @@ def figure_order(key):
 def draw_figures(out, a, log=print):
     """Figs. 1-11 of the Analysis a as PNG files in out; returns {"fig1": path, ...}."""
     drops, osc, squeeze, rot, n_h = a.drops, a.osc, a.squeeze, a.rot, a.n_h
-    from . import figures
+    from .. import figures
     figs = {}
     # Fig. 1: the paper's temperatures where available
     want = [0.2, 0.6, 0.87, 1.05]
@@ -90,9 +90,9 @@ def surface_tension_figures(out, a, drop_points):
     standard error over the histories), oscillations and the slabs; without it, the drops
     group's points (one history each: no error bar).  The theory curve when the slab or fig6
     groups ran."""
-    from . import figures
+    from .. import figures
+    from ..theory import planar_interface, surface_tension
     from .analysis_fig6 import gamma_tau_error
-    from .theory import planar_interface, surface_tension
     F6, slabs = a.summary.get("fig6", {}), a.summary.get("slab", {})
     drops = [d for d in F6.get("drops", {}).values() if "gamma" in d]
     no_bar = lambda e: 0.0 if e is None or math.isnan(e) else e      # noqa: E731 (one history, one block)

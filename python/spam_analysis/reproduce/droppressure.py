@@ -22,7 +22,7 @@ gamma_mech_interface = (p_core - p_vapour - A) R.  In a homogeneous region the p
 sum to its pressure times its area however each pair's virial is split, so the results are
 flagged (core_clear) unless the core lies H inside r_90.
 
-    PYTHONPATH=python:build/python /usr/bin/python3 -m spam_analysis.droppressure RUN_DIR...
+    PYTHONPATH=python:build/python /usr/bin/python3 -m spam_analysis.reproduce.droppressure RUN_DIR...
 
 RUN_DIR: a run folder of the reproduction (runs/<tag>, with command, drops.dump, drops.profile
 and drops.laplace).  The table is printed and also written to ./drop_pressure.json.  Needs the
@@ -36,8 +36,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .jobs import EXAMPLES, script_defaults
-from .lammpsio import read_ave_time, read_ave_time_scalar, read_dump
+from ..lammpsio import read_ave_time, read_ave_time_scalar, read_dump
+from .scripts import script_defaults, script_path
 
 T_STEP = 1e-3          # resolution of the particles' temperatures in the rebuilt state
 RHO_TOLERANCE = 1e-5   # the rebuilt rho_i against the dump's (written with 8 digits)
@@ -55,7 +55,7 @@ def script_vars(overrides):
 
 def pair_coeff(v):
     """in.drops' own pair_coeff arguments with the run's variables substituted."""
-    line = re.search(r"^pair_coeff\s+\*\s+\*\s+(.*)$", (EXAMPLES / "drops" / "in.drops").read_text(), re.M)
+    line = re.search(r"^pair_coeff\s+\*\s+\*\s+(.*)$", script_path("drops").read_text(), re.M)
     return re.sub(r"\$\{(\w+)\}", lambda m: v[m.group(1)], line.group(1).split("#")[0]).strip()
 
 

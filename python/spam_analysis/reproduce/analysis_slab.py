@@ -11,11 +11,11 @@ box and the history (doc/slab.md).  In the small box L_x = 10 (2 or 3 h along th
 """
 import numpy as np
 
-from . import vdw
-from .slab import block_average, bulk_densities, gamma_excess, read_run
+from .. import vdw
+from ..slab import block_average, bulk_densities, gamma_excess, read_run
 
-QUICK_T = (0.8,)
-FULL_T = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
+SLAB_T_QUICK = (0.8,)
+SLAB_T_FULL = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
 # stage 2 to t = 400 (quick; past the settling of the bulk anisotropy at t ~ 300 for gamma_excess)
 # or t = 800 (full), profiles in blocks of t = 200; a single run command each, below lmprun's
 # checkpoint interval (the ave/* fixes' sums are not in restart files)
@@ -33,7 +33,7 @@ def bulk_margin(T):
 def jobs(mode, add):
     """Adds the slab jobs with add(tag, example, what, **vars)."""
     full = mode == "full"
-    for T in (FULL_T if full else QUICK_T):
+    for T in (SLAB_T_FULL if full else SLAB_T_QUICK):
         coex = vdw.coexistence(T)
         add(f"slab_T{T:g}", "slab", f"2d slab at T = {T:g}, L_x = 10", T=T, Lx=10,
             rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas),
@@ -61,7 +61,7 @@ def analyse_slab(res):
     d["p_normal"] = float(block_average(run.pn_blocks[late]).mean)
     d["p_sat"] = float(vdw.coexistence(T).p_sat)
     d["rho_l"], d["rho_g"] = float(bulk.rho_liquid), float(bulk.rho_vapour)
-    from .theory import surface_tension
+    from ..theory import surface_tension
     d["gamma_theory"] = float(surface_tension(T, h=5.0, H=10.0, dim=2))
     return d
 

@@ -1,6 +1,6 @@
 """Running the jobs of a reproduction, several at a time, each in its own folder.
 
-A job runs through spam_analysis.lmprun (checkpoints, resume) under mpirun with the plan's
+A job runs through spam_analysis.reproduce.lmprun (checkpoints, resume) under mpirun with the plan's
 ranks.  A job's folder holds job.json, the fingerprint of what its result depends on (the
 script, its variables, the rank count, the checkpoint interval, the LAMMPS binary and
 library, lmprun itself), written when the job starts.  When a job is asked for again:

@@ -2,27 +2,37 @@
 child mpirun needs, and what a run's output says.  The one place for these, used by the
 reproduction driver, bench/run_all.py and the test helpers (unittest/python/conftest.py).
 
-Environment: SPAM_BUILD (the build folder, default build/ of this repository), SPAM_LMP (the
+Environment: SPAM_BUILD (the build folder; default: build/ of the SPAM checkout this package is
+in, if it is in one, else the folder of the lmp on PATH), SPAM_LMP (the
 lmp binary, default SPAM_BUILD/lmp; its folder's python/ holds the `lammps` module that
-spam_analysis.lmprun uses), SPAM_MPIRUN (the launcher for more than one rank, {np} for the
+spam_analysis.reproduce.lmprun uses), SPAM_MPIRUN (the launcher for more than one rank, {np} for the
 rank count; default "mpirun --allow-run-as-root --oversubscribe -np {np}", e.g. "srun -n {np}"
 inside a Slurm allocation).
 """
 import os
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
-from .lammpsio import read_log
+from ..lammpsio import read_log
 
-REPO = Path(__file__).resolve().parents[2]
+# the folder that holds the spam_analysis package (python/ of a checkout, or site-packages), and
+# the SPAM checkout that holds it as python/spam_analysis, if one does
+PACKAGE_ROOT = Path(__file__).resolve().parents[2]
+CHECKOUT = PACKAGE_ROOT.parent
 MPIRUN = "mpirun --allow-run-as-root --oversubscribe -np {np}"
 
 
 def build_dir():
-    return Path(os.environ.get("SPAM_BUILD", REPO / "build"))
+    if os.environ.get("SPAM_BUILD"):
+        return Path(os.environ["SPAM_BUILD"])
+    if (CHECKOUT / "src" / "SPAM").is_dir() and (CHECKOUT / "python" / "spam_analysis").is_dir():
+        return CHECKOUT / "build"
+    lmp = shutil.which("lmp")
+    return Path(lmp).resolve().parent if lmp else Path("build").resolve()
 
 
 def lmp_path():
@@ -66,9 +76,9 @@ def run_lmp(infile, cwd, nprocs=1, args=(), **kwargs):
 
 
 def lmprun_command(script, variables, nprocs=1, checkpoint_steps=0, log="log.lammps"):
-    """spam_analysis.lmprun on script with -var settings: a run that resumes from its last
+    """spam_analysis.reproduce.lmprun on script with -var settings: a run that resumes from its last
     checkpoint (see lmprun.py)."""
-    cmd = [sys.executable, "-m", "spam_analysis.lmprun", str(script), "--log", log,
+    cmd = [sys.executable, "-m", "spam_analysis.reproduce.lmprun", str(script), "--log", log,
            "--checkpoint-steps", str(checkpoint_steps)]
     for name, value in variables.items():
         cmd += ["--var", name, str(value)]
@@ -77,7 +87,7 @@ def lmprun_command(script, variables, nprocs=1, checkpoint_steps=0, log="log.lam
 
 def lmprun_env(**extra):
     """clean_env(**extra) with this package and the `lammps` module of lmp_path() importable."""
-    path = [str(REPO / "python"), str(python_dir())] + [p for p in [os.environ.get("PYTHONPATH")] if p]
+    path = [str(PACKAGE_ROOT), str(python_dir())] + [p for p in [os.environ.get("PYTHONPATH")] if p]
     return clean_env(PYTHONPATH=os.pathsep.join(path), **extra)
 
 
