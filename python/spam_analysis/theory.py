@@ -59,7 +59,8 @@ gamma moves by <= 1.9e-3 (T = 0.6) between kh_c = 6 and 8 (doc/theory.md, "Other
 
 Public: KERNELS, smoothing_kernel, lucy_kernel, planar_kernel, kernel_transform, second_moment,
 planar_interface, surface_tension, tolman_length, gamma_of_radius, square_gradient_tension,
-square_gradient_coefficient, spherical_drop, bulk_chemical_potential, bulk_pressure.  Those that
+square_gradient_coefficient, spherical_drop, bulk_chemical_potential (the pressure of the
+uniform limit is vdw.pressure).  Those that
 depend on the kernel take kernel= (a name of KERNELS; "lucy" by default; unknown names raise
 ValueError); tolman_length uses the interface's.
 """
@@ -222,44 +223,39 @@ def kernel_transform(k, h, dim=2, derivative=False, kernel="lucy"):
 
 # --- bulk -----------------------------------------------------------------------------------
 
-def _psi(rho, T, b, kB, theta=0.0):
+def _psi(rho, T, b, k, theta=0.0):
     """psi(rho) = kT(1 - ln T) - kT ln(1/rho - b) (+ theta (ln rho - 1)): vdw.helmholtz without
     the cohesion.  The T-only constant makes mu equal vdw.chemical_potential, not only up to a
     constant."""
-    return vdw.helmholtz(rho, T, 0.0, b, kB, theta)
+    return vdw.helmholtz(rho, T, 0.0, b, k, theta)
 
 
-def _dpsi(rho, T, b, kB, theta=0.0):
-    return kB * T / (rho * (1.0 - b * rho)) + theta / rho
+def _dpsi(rho, T, b, k, theta=0.0):
+    return k * T / (rho * (1.0 - b * rho)) + theta / rho
 
 
-def _d2psi(rho, T, b, kB, theta=0.0):
-    return -kB * T * (1.0 - 2.0 * b * rho) / (rho * rho * (1.0 - b * rho) ** 2) - theta / (rho * rho)
+def _d2psi(rho, T, b, k, theta=0.0):
+    return -k * T * (1.0 - 2.0 * b * rho) / (rho * rho * (1.0 - b * rho) ** 2) - theta / (rho * rho)
 
 
-def bulk_pressure(rho, T, a=A, b=B, kB=K, theta=0.0):
-    """Uniform limit of the functional: p = rho^2 psi'(rho) - a rho^2 (= vdw.pressure)."""
+def bulk_chemical_potential(rho, T, a=A, b=B, k=K, theta=0.0):
+    """Uniform limit of the Euler-Lagrange equation: mu = psi + rho psi' - 2 a rho
+    (= vdw.chemical_potential to round-off; the parameters are vdw's, k as there)."""
     rho = np.asarray(rho, float)
-    return rho * rho * _dpsi(rho, T, b, kB, theta) - a * rho * rho
+    return _psi(rho, T, b, k, theta) + rho * _dpsi(rho, T, b, k, theta) - 2.0 * a * rho
 
 
-def bulk_chemical_potential(rho, T, a=A, b=B, kB=K, theta=0.0):
-    """Uniform limit of the Euler-Lagrange equation: mu = psi + rho psi' - 2 a rho."""
-    rho = np.asarray(rho, float)
-    return _psi(rho, T, b, kB, theta) + rho * _dpsi(rho, T, b, kB, theta) - 2.0 * a * rho
-
-
-def _density_at_mu(mu, T, branch, a, b, kB):
+def _density_at_mu(mu, T, branch, a, b, k):
     """Bulk density on the gas (branch 0) or liquid (1) branch with chemical potential mu."""
-    r1, r2 = vdw.spinodal(T, a, b, kB)
-    f = lambda r: float(bulk_chemical_potential(r, T, a, b, kB)) - mu
+    r1, r2 = vdw.spinodal(T, a, b, k)
+    f = lambda r: float(bulk_chemical_potential(r, T, a, b, k)) - mu
     if branch == 0:
         return brentq(f, 1e-300, r1, xtol=1e-300, rtol=1e-15)
     return brentq(f, r2, (1.0 - 1e-15) / b, xtol=1e-300, rtol=1e-15)
 
 
-def _check_T(T, a, b, kB, theta=0.0):
-    Tc = vdw.critical_point_closed_form(a, b, kB, theta).T
+def _check_T(T, a, b, k, theta=0.0):
+    Tc = vdw.critical_point_closed_form(a, b, k, theta).T
     if not 0.0 < T < Tc:
         raise ValueError(f"needs 0 < T < T_c = {Tc}, got {T}")
     return Tc
@@ -286,7 +282,7 @@ class PlanarInterface:
     dim: int
     a: float
     b: float
-    kB: float
+    k: float
     y: np.ndarray
     rho: np.ndarray
     rhobar: np.ndarray
@@ -392,7 +388,7 @@ def _minimise(F_grad_hess, x, ok, tol, max_iter):
     return x, max_iter, float(np.max(np.abs(F_grad_hess(x)[1])))
 
 
-def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_iter, guess,
+def _solve_planar(T, h, H, dim, a, b, k, theta, dy, L, kh_c, kh_band, tol, max_iter, guess,
                   kernel="lucy"):
     """Minimise F + F_filter at fixed mass over rho = M exp(phi) / int exp(phi), phi in the
     cosine modes 1 .. K-1 of the box with k < kh_band/h.  rho > 0 and the mass M (equimolar
@@ -400,15 +396,15 @@ def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_
     (summed over modes) leaves kh < 6 alone and suppresses kh > 8 smoothly (module docstring).
     The gradient of F is dy sum_j tau_j rho_j (E_j - mu) cos_m(y_j), E the Euler-Lagrange
     expression and mu = int rho E / M the Lagrange multiplier."""
-    co = vdw.coexistence(T, a, b, kB, theta)
+    co = vdw.coexistence(T, a, b, k, theta)
     rl, rg = co.rho_liquid, co.rho_gas
-    psi = lambda r: _psi(r, T, b, kB, theta)      # noqa: E731
-    dpsi = lambda r: _dpsi(r, T, b, kB, theta)    # noqa: E731
+    psi = lambda r: _psi(r, T, b, k, theta)      # noqa: E731
+    dpsi = lambda r: _dpsi(r, T, b, k, theta)    # noqa: E731
     bx = _Box(h, H, dim, dy, L, kh_band, kernel)
     y, tau, Kb = bx.y, bx.tau, bx.K
     Phi = bx.basis[:, 1:]                      # mode 0 (a constant in phi) drops out
     alpha = 1.0 / (bx.N - 1)                   # phi_m = alpha x_m cos_m, int phi_m^2 = .. L
-    stiff = kB * T * rl * bx.L * alpha ** 2 * (bx.k[1:Kb] * h / kh_c) ** 12
+    stiff = k * T * rl * bx.L * alpha ** 2 * (bx.k[1:Kb] * h / kh_c) ** 12
     step = np.where(y < 0.0, rl, rg)
     step[bx.n] = 0.5 * (rl + rg)
     w = dy * tau
@@ -435,7 +431,7 @@ def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_
         P = Phi - (w * rho) @ Phi / M0                           # d ln rho / d x
         B = rho[:, None] * P                                     # d rho / d x
         CB = bx.conv(bx.Wh, B)                                   # d rhobar / d x
-        dE = d1 * CB + bx.conv(bx.Wh, d1 * B + (rho * _d2psi(rb, T, b, kB, theta))[:, None] * CB) \
+        dE = d1 * CB + bx.conv(bx.Wh, d1 * B + (rho * _d2psi(rb, T, b, k, theta))[:, None] * CB) \
             - 2.0 * a * bx.conv(bx.WH, B)
         g = P.T @ (w * rho * (E - mu)) + stiff * x
         Hs = P.T @ ((w * rho)[:, None] * dE + (w * rho * (E - mu))[:, None] * P)
@@ -452,7 +448,7 @@ def _solve_planar(T, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_
     E, mu = euler_lagrange(rho, rb, rH)
     # omega with the constant mu_coex, not the state's multiplier mu: then gamma = F - mu_coex M
     # + p V is stationary in the profile (errors of second order; mu - mu_coex ~ e^-L)
-    mu_c = float(vdw.chemical_potential(rl, T, a, b, kB, theta))
+    mu_c = float(vdw.chemical_potential(rl, T, a, b, k, theta))
     om = rho * psi(rb) - a * rho * rH - mu_c * rho + co.p_sat
     return dict(co=co, y=y, rho=rho, rb=rb, rH=rH, om=om, gamma=float(np.sum(w * om)), mu=mu,
                 filter_energy=0.5 * float(np.sum(stiff * x * x)), it=it, res=res, L=bx.L, box=bx,
@@ -466,7 +462,7 @@ def _rescaled(prev):
     return lambda y, rl, rg: np.maximum(rg + (rl - rg) * shape, 1e-3 * rg)
 
 
-def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
+def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, k=K, dy=None, L=None,
                      kh_c=KH_C, kh_band=None, tol=1e-14, max_iter=40, theta=0.0, kernel="lucy"):
     """Solve the mean-field planar liquid-vapour interface at temperature T.
 
@@ -484,7 +480,7 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
     H = 2.0 * h if H is None else float(H)
     if not theta >= 0.0:
         raise ValueError(f"theta = T_kin/m must be >= 0, got {theta}")
-    Tc = _check_T(T, a, b, kB, theta)
+    Tc = _check_T(T, a, b, k, theta)
     _kernel(kernel)
     _check_dim(dim)
     dy = h / 8.0 if dy is None else float(dy)
@@ -494,7 +490,7 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
         raise ValueError("dy too coarse for the band: need dy < pi h / (2 kh_band)")
 
     def solve(Tk, guess):
-        return _solve_planar(Tk, h, H, dim, a, b, kB, theta, dy, L, kh_c, kh_band, tol, max_iter,
+        return _solve_planar(Tk, h, H, dim, a, b, k, theta, dy, L, kh_c, kh_band, tol, max_iter,
                              guess, kernel)
 
     s = solve(T, lambda y, rl, rg: rg + (rl - rg) * 0.5 * (1.0 - np.tanh(y / (0.5 * H))))
@@ -511,12 +507,12 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, dy=None, L=None,
                            f"{s['res']:.1e})")
     co = s["co"]
     return PlanarInterface(
-        T=T, h=h, H=H, dim=dim, a=a, b=b, kB=kB, y=s["y"], rho=s["rho"], rhobar=s["rb"],
+        T=T, h=h, H=H, dim=dim, a=a, b=b, k=k, y=s["y"], rho=s["rho"], rhobar=s["rb"],
         rhoH=s["rH"], omega_excess=s["om"], gamma=s["gamma"],
         width=_width_10_90(s["y"], s["rb"], co.rho_gas, co.rho_liquid),
         width_rho=_width_10_90(s["y"], s["rho"], co.rho_gas, co.rho_liquid),
         rho_l=float(s["rb"][0]), rho_g=float(s["rb"][-1]), p_coex=co.p_sat, mu=s["mu"],
-        mu_coex=float(vdw.chemical_potential(co.rho_liquid, T, a, b, kB, theta)), coexistence=co,
+        mu_coex=float(vdw.chemical_potential(co.rho_liquid, T, a, b, k, theta)), coexistence=co,
         kh_c=kh_c, kh_band=kh_band, filter_energy=s["filter_energy"], dy=dy, L=s["L"],
         iterations=s["it"], residual=s["res"], box=s["box"], theta=theta, kernel=kernel)
 
@@ -528,7 +524,7 @@ def surface_tension(T, h=5.0, H=None, dim=2, kernel="lucy", **kw):
 
 # --- square-gradient limit -------------------------------------------------------------------
 
-def square_gradient_coefficient(rho, T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, kernel="lucy"):
+def square_gradient_coefficient(rho, T, h=5.0, H=None, dim=2, a=A, b=B, k=K, kernel="lucy"):
     """K(rho) of the gradient expansion F = int [f(rho) + K(rho) rho'^2 / 2]: with
     rhobar = rho + (m2/2) rho'' + ..., m2 = second_moment,
         K = a m2(H) - m2(h) kT b/(1 - b rho)^2.
@@ -537,20 +533,20 @@ def square_gradient_coefficient(rho, T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, ke
     H = 2.0 * h if H is None else float(H)
     rho = np.asarray(rho, float)
     return a * second_moment(H, dim, kernel) \
-        - second_moment(h, dim, kernel) * kB * T * b / (1.0 - b * rho) ** 2
+        - second_moment(h, dim, kernel) * k * T * b / (1.0 - b * rho) ** 2
 
 
-def square_gradient_tension(T, h=5.0, H=None, dim=2, a=A, b=B, kB=K, kernel="lucy"):
+def square_gradient_tension(T, h=5.0, H=None, dim=2, a=A, b=B, k=K, kernel="lucy"):
     """van der Waals' square-gradient surface tension of the same functional,
     gamma_sg = int_{rho_g}^{rho_l} sqrt(2 K(rho) domega(rho)) drho, domega = rho psi - a rho^2
     - mu_coex rho + p_coex >= 0.  The limit of planar_interface's gamma as T -> T_c, where the
     interface is much wider than H (relative corrections O(1 - T/T_c))."""
-    co = vdw.coexistence(T, a, b, kB)
-    mu = float(vdw.chemical_potential(co.rho_liquid, T, a, b, kB))
+    co = vdw.coexistence(T, a, b, k)
+    mu = float(vdw.chemical_potential(co.rho_liquid, T, a, b, k))
 
     def integrand(r):
-        dom = float(r * _psi(r, T, b, kB) - a * r * r - mu * r + co.p_sat)
-        kk = float(square_gradient_coefficient(r, T, h, H, dim, a, b, kB, kernel))
+        dom = float(r * _psi(r, T, b, k) - a * r * r - mu * r + co.p_sat)
+        kk = float(square_gradient_coefficient(r, T, h, H, dim, a, b, k, kernel))
         if kk <= 0.0:
             raise ValueError(f"square-gradient coefficient K <= 0 at rho = {r:.4g}, T = {T}")
         return math.sqrt(2.0 * kk * max(dom, 0.0))
@@ -602,7 +598,7 @@ def tolman_length(interface, **kw):
     it = interface if isinstance(interface, PlanarInterface) else planar_interface(interface, **kw)
     w = it.box.dy * it.box.tau
     moment = float(np.sum(w * it.y * it.omega_excess))
-    G_h = 0.5 * float(np.sum(w * it.rho * _dpsi(it.rhobar, it.T, it.b, it.kB, it.theta)
+    G_h = 0.5 * float(np.sum(w * it.rho * _dpsi(it.rhobar, it.T, it.b, it.k, it.theta)
                              * _first_moment_conv(it, it.h)))
     G_H = -0.5 * it.a * float(np.sum(w * it.rho * _first_moment_conv(it, it.H)))
     return Tolman(-(moment + G_h + G_H) / it.gamma, -moment / it.gamma, moment / it.gamma,
@@ -621,7 +617,7 @@ Drop = namedtuple("Drop", "mu R_e R_s gamma_s delta d_omega dp rho_l rho_g r rho
                           "iterations residual")
 
 
-def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
+def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, k=K, dr=None, margin=None,
                    kh_band=None, planar=None, tol=1e-12, max_iter=40, kernel=None):
     """The critical drop of the 3d functional at the chemical potential where Laplace's
     p_l - p_g = 2 gamma/R holds with the planar gamma (a saddle point of the grand potential,
@@ -635,7 +631,7 @@ def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
     equimolar R_e from the excess mass, and delta(R) = R_e - R_s.  kernel: the kernel's name
     (KERNELS); by default planar's, or Lucy's without it."""
     H = 2.0 * h if H is None else float(H)
-    _check_T(T, a, b, kB)
+    _check_T(T, a, b, k)
     if kernel is None:
         kernel = "lucy" if planar is None else planar.kernel
     _kernel(kernel)
@@ -643,36 +639,36 @@ def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
         raise ValueError(f"spherical_drop: kernel {kernel!r} but planar has {planar.kernel!r}")
     kh_band = _kernel(kernel).band[3] if kh_band is None else float(kh_band)
     dr = h / 8.0 if dr is None else float(dr)
-    planar = planar_interface(T, h, H, 3, a, b, kB, kh_c=math.inf, kh_band=kh_band,
+    planar = planar_interface(T, h, H, 3, a, b, k, kh_c=math.inf, kh_band=kh_band,
                               kernel=kernel) if planar is None else planar
     margin = 12.0 * H if margin is None else float(margin)
     co = planar.coexistence
     dp_target = 2.0 * planar.gamma / R
-    dp_of_mu = lambda m: float(vdw.pressure(_density_at_mu(m, T, 1, a, b, kB), T, a, b, kB)
-                               - vdw.pressure(_density_at_mu(m, T, 0, a, b, kB), T, a, b, kB))
+    dp_of_mu = lambda m: float(vdw.pressure(_density_at_mu(m, T, 1, a, b, k), T, a, b, k)
+                               - vdw.pressure(_density_at_mu(m, T, 0, a, b, k), T, a, b, k))
     mu_c = planar.mu_coex
     dmu = dp_target / (co.rho_liquid - co.rho_gas)
-    mu_spinodal = float(bulk_chemical_potential(vdw.spinodal(T, a, b, kB)[0], T, a, b, kB))
+    mu_spinodal = float(bulk_chemical_potential(vdw.spinodal(T, a, b, k)[0], T, a, b, k))
     mu_hi = min(mu_c + 5.0 * dmu, mu_c + (1.0 - 1e-9) * (mu_spinodal - mu_c))
     mu = brentq(lambda m: dp_of_mu(m) - dp_target, mu_c + 1e-3 * dmu, mu_hi,
                 xtol=1e-15, rtol=1e-15)
-    rl, rg = _density_at_mu(mu, T, 1, a, b, kB), _density_at_mu(mu, T, 0, a, b, kB)
+    rl, rg = _density_at_mu(mu, T, 1, a, b, k), _density_at_mu(mu, T, 0, a, b, k)
 
     n = int(math.ceil((R + margin) / dr))
     r = dr * np.arange(n + 1)
     Rb = r[-1]
-    k = math.pi * np.arange(1, n) / Rb                      # DST-I modes on r_1 .. r_{n-1}
-    Kb = int(np.searchsorted(k, kh_band / h))
-    Wh, WH = kernel_transform(k, h, 3, kernel=kernel), kernel_transform(k, H, 3, kernel=kernel)
+    q = math.pi * np.arange(1, n) / Rb                      # DST-I modes on r_1 .. r_{n-1}
+    Kb = int(np.searchsorted(q, kh_band / h))
+    Wh, WH = kernel_transform(q, h, 3, kernel=kernel), kernel_transform(q, H, 3, kernel=kernel)
     ri = r[1:-1]
-    S = np.sin(np.outer(ri, k[:Kb]))                        # interior points x band modes
+    S = np.sin(np.outer(ri, q[:Kb]))                        # interior points x band modes
     norm = 2.0 * n                                          # dst(idst(x)) = x; dst = norm/2 S^T
 
     def radial_conv(Wk, f_minus_inf):
         """(W * (r f)) / r on the interior points for f decaying to 0."""
         return idst(Wk * dst(ri * f_minus_inf, type=1), type=1) / ri
 
-    g_inf = rg * float(_dpsi(rg, T, b, kB))
+    g_inf = rg * float(_dpsi(rg, T, b, k))
 
     def fields(beta):
         u = S @ beta
@@ -683,8 +679,8 @@ def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
 
     def el(beta):
         rho, rb, rH = fields(beta)
-        g = rho * _dpsi(rb, T, b, kB)
-        return _psi(rb, T, b, kB) + g_inf + radial_conv(Wh, g - g_inf) - 2.0 * a * rH, rho, rb, rH
+        g = rho * _dpsi(rb, T, b, k)
+        return _psi(rb, T, b, k) + g_inf + radial_conv(Wh, g - g_inf) - 2.0 * a * rH, rho, rb, rH
 
     scale = dr * float(np.sum(ri * ri))
 
@@ -694,8 +690,8 @@ def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
 
     def jac(beta):
         rho, rb, _ = fields(beta)
-        d1 = _dpsi(rb, T, b, kB)
-        d2 = rho * _d2psi(rb, T, b, kB)
+        d1 = _dpsi(rb, T, b, k)
+        d2 = rho * _d2psi(rb, T, b, k)
         S1 = S.T @ (d1[:, None] * S)
         S2 = S.T @ (d2[:, None] * S)
         wv, wH = Wh[:Kb], WH[:Kb]
@@ -716,9 +712,9 @@ def spherical_drop(T, R, h=5.0, H=None, a=A, b=B, kB=K, dr=None, margin=None,
         raise RuntimeError(f"spherical_drop: no convergence at T = {T}, R = {R} (residual "
                            f"{res:.1e}); large cold drops are nearly marginal saddles")
     E, rho, rb, rH = el(beta)
-    om = rho * _psi(rb, T, b, kB) - a * rho * rH - mu * rho
-    p_g = float(vdw.pressure(rg, T, a, b, kB))
-    dp = float(vdw.pressure(rl, T, a, b, kB)) - p_g
+    om = rho * _psi(rb, T, b, k) - a * rho * rH - mu * rho
+    p_g = float(vdw.pressure(rg, T, a, b, k))
+    dp = float(vdw.pressure(rl, T, a, b, k)) - p_g
     d_omega = 4.0 * math.pi * dr * float(np.sum(ri * ri * (om + p_g)))
     gamma_s = (3.0 * d_omega * dp * dp / (16.0 * math.pi)) ** (1.0 / 3.0)
     R_s = 2.0 * gamma_s / dp

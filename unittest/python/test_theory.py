@@ -95,8 +95,8 @@ def test_uniform_limit_is_the_vdw_fluid(T, theta):
     dp_h = T / (1 - 0.5 * rho) ** 2 + theta
     np.testing.assert_allclose(rho * rho * theory._d2psi(rho, T, 0.5, 1.0, theta),
                                dp_h - 2 * p_h / rho, rtol=1e-12, atol=1e-13)
-    np.testing.assert_allclose(theory.bulk_pressure(rho, T, theta=theta),
-                               vdw.pressure(rho, T, theta=theta), rtol=1e-12)
+    np.testing.assert_allclose(rho * rho * theory._dpsi(rho, T, 0.5, 1.0, theta) - 2.0 * rho * rho,
+                               vdw.pressure(rho, T, theta=theta), rtol=1e-12)    # p = rho^2 psi' - a rho^2
     np.testing.assert_allclose(theory.bulk_chemical_potential(rho, T, theta=theta),
                                vdw.chemical_potential(rho, T, theta=theta), rtol=1e-12, atol=1e-13)
 
