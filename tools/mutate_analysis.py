@@ -20,7 +20,7 @@ PKG = "python/spam_analysis/"
 DRIVER = PKG + "reproduce/"
 VDW, IO, FITS, PAPER = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG + "paper.py"
 SLAB, FIG6, A3D = PKG + "slab.py", DRIVER + "analysis_fig6.py", DRIVER + "analysis3d.py"
-LAYERS = "unittest/python/test_layers.py"
+LAYERS, OUTPUTS = "unittest/python/test_layers.py", "unittest/python/test_outputs.py"
 TH, TEST_TH = PKG + "theory.py", "unittest/python/test_theory.py"
 TEST = "unittest/python/test_analysis.py"
 
@@ -70,14 +70,14 @@ MUTATIONS = [
     ("fig6: error of the mean without 1/sqrt(n)", FIG6, "v.std(ddof=1) / np.sqrt(v.size)", "v.std(ddof=1)"),
     ("fig6: non-circular drops averaged in", FIG6, 'if d.get("state") == "circular drop" and "gamma" in d]',
      'if "gamma" in d]'),
-    ("fig6: theory at h = 5 for every drop", FIG6, "theory_gamma(T, h)", "theory_gamma(T)"),
+    ("fig6: theory at h = 5 for every drop", FIG6, "theory_gamma(T, h, run", "theory_gamma(T, 5.0, run"),
     ("fig6: drops compared with the slab without the similarity scale", FIG6,
      'slab[s["T_set"]]["gamma_excess"],\n                      s["gamma_h5"]', 'slab[s["T_set"]]["gamma_excess"],\n                      s["gamma"]'),
-    ("fig6: similarity scale h/5 instead of 5/h", FIG6, 's[k + "_h5"] = 5.0 / h * s[k]', 's[k + "_h5"] = h / 5.0 * s[k]'),
-    ("fig6: the theory row not scaled to h = 5", FIG6, 'theory = 5.0 / s["h"] * s["gamma_theory"]',
+    ("fig6: similarity scale h/5 instead of 5/h", FIG6, 's[k + "_h5"] = UNITS_H / h * s[k]', 's[k + "_h5"] = h / UNITS_H * s[k]'),
+    ("fig6: the theory row not scaled to h = 5", FIG6, 'theory = UNITS_H / s["h"] * s["gamma_theory"]',
      'theory = s["gamma_theory"]'),
-    ("droppressure: P_xy term of P_rr - P_tt doubled", DRIVER + "droppressure.py", "+ 2.0 * stress[:, 3] * np.sin",
-     "+ 4.0 * stress[:, 3] * np.sin", "unittest/python/test_droppressure.py"),
+    ("droppressure: P_xy term of P_rr - P_tt doubled", DRIVER + "droppressure.py", "+ 2.0 * xy * np.sin",
+     "+ 4.0 * xy * np.sin", "unittest/python/test_droppressure.py"),
     ("droppressure: core pressure over twice the area", DRIVER + "droppressure.py",
      "trace[core].sum() / (np.pi * r_core ** 2)", "trace[core].sum() / (2 * np.pi * r_core ** 2)",
      "unittest/python/test_droppressure.py"),
@@ -154,6 +154,27 @@ MUTATIONS = [
     ("theory kernels: the drop's kernels Lucy's", TH,
      "Wh, WH = kernel_transform(q, h, 3, kernel=kernel), kernel_transform(q, H, 3, kernel=kernel)",
      "Wh, WH = kernel_transform(q, h, 3), kernel_transform(q, H, 3)", TEST_TH),
+    # the named outputs (test_outputs.py)
+    ("outputs: R and gamma swapped in compute spam/radial's table", PKG + "outputs.py",
+     '"spam/radial": ("rho_l", "rho_g", "R", "p_l", "p_g", "gamma")',
+     '"spam/radial": ("rho_l", "rho_g", "gamma", "p_l", "p_g", "R")', OUTPUTS),
+    ("outputs: a missing column read as zeros", PKG + "outputs.py", "        return table[column]\n    except KeyError:",
+     "        return table[column]\n    except KeyError:\n        return 0.0 * next(iter(table.values()))\n    except IndexError:",
+     OUTPUTS),
+    ("outputs: the first of two computes of a style taken", PKG + "outputs.py", "        if len(ids) != 1:",
+     "        if not ids:", OUTPUTS),
+    ("outputs: the rk4 mean T read by its position again", DRIVER + "analysis2d.py",
+     'outputs.value(a, out.vector("spam/rk4", "T"), path.name)', 'outputs.value(a, "f_int[5]", path.name)', OUTPUTS),
+    ("outputs: spam/shape's 3d entries in 2d", PKG + "outputs.py",
+     "if self.setup.dimension == 2 and style in VECTOR_2D:", "if False:", OUTPUTS),
+    ("run parameters: the slab's theory at a literal h, H and dim again", DRIVER + "analysis_slab.py",
+     'surface_tension(T, **d["model"])', 'surface_tension(T, h=5.0, H=10.0, dim=2)',
+     "unittest/python/test_run_parameters.py"),
+    ("run parameters: the first echo of a command taken", PKG + "lammpsio.py",
+     '        if "${" in line or "$(" in line:      # echoed before its variables were substituted\n            continue\n',
+     "", OUTPUTS),
+    ("run parameters: H not 2h by default", PKG + "lammpsio.py", 'float(kw.get("H", 2.0 * h))', 'float(kw.get("H", h))',
+     OUTPUTS),
     # the layers of python/ (test_layers.py) and the installed package (test_install.py)
     ("layers: an import cycle through a function-level import", DRIVER + "scripts.py",
      "from .. import vdw\n", "from .. import vdw\n\n\ndef _jobs():\n    from . import jobs\n    return jobs\n", LAYERS),

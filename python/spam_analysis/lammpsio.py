@@ -1,11 +1,14 @@
 """Readers for LAMMPS output: log files (thermo blocks), text dumps (`dump custom`) and
-`fix ave/time` files (vector mode: blocks of rows; scalar mode: one row per step).
+`fix ave/time` files (vector mode: blocks of rows; scalar mode: one row per step), and what a
+log says the run was set up with (`read_setup`: dimension, h, H, kernel, masses, computes and
+fixes).
 
 Every reader takes a path (str or Path; '.gz' is read through gzip) or the text itself
 (any string containing a newline).
 """
 import gzip
 import re
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -191,3 +194,70 @@ def read_ave_time_scalar(source):
     rows = [r for r in rows if len(r) == len(names)]
     data = np.array(rows, dtype=float).reshape(-1, len(names))
     return {n: data[:, j] for j, n in enumerate(names)}
+
+
+# --- what a run was set up with -----------------------------------------------------------------
+
+@dataclass
+class RunSetup:
+    """What a run's log says it was set up with, from the commands LAMMPS echoes into it (each
+    command's last echo, with its variables substituted): the dimension, pair_style spam/vdw's
+    h, H (default 2h) and kernel (default lucy), the time step, the masses ({type or "*": mass}), and the IDs
+    of the computes and fixes with their styles and arguments."""
+    dimension: int = 3
+    h: float = None
+    H: float = None
+    kernel: str = None
+    timestep: float = None
+    masses: dict = field(default_factory=dict)
+    computes: dict = field(default_factory=dict)        # ID -> style
+    fixes: dict = field(default_factory=dict)
+    compute_args: dict = field(default_factory=dict)    # ID -> the words after the style
+
+    @property
+    def mass(self):
+        """The particles' mass, when all have the same."""
+        values = set(self.masses.values())
+        if len(values) != 1:
+            raise ValueError(f"the run's masses are not one: {self.masses}")
+        return values.pop()
+
+
+def _spam_vdw(words):
+    """h, H and kernel of a pair_style line's spam/vdw part (hybrid/overlay too)."""
+    if "spam/vdw" not in words and "spam/vdw/omp" not in words:
+        return None
+    i = words.index("spam/vdw" if "spam/vdw" in words else "spam/vdw/omp") + 1
+    kw = {}
+    while i + 1 < len(words) and words[i] in ("h", "H", "kernel"):
+        kw[words[i]] = words[i + 1]
+        i += 2
+    h = float(kw["h"])
+    return h, float(kw.get("H", 2.0 * h)), kw.get("kernel", "lucy")
+
+
+def read_setup(source):
+    """The RunSetup of a LAMMPS log (path or text)."""
+    s = RunSetup()
+    for line in _text(source).splitlines():
+        if "${" in line or "$(" in line:      # echoed before its variables were substituted
+            continue
+        words = line.split("#")[0].split()
+        if len(words) < 2:
+            continue
+        cmd = words[0]
+        if cmd == "dimension":
+            s.dimension = int(words[1])
+        elif cmd == "timestep":
+            s.timestep = float(words[1])
+        elif cmd == "pair_style":
+            got = _spam_vdw(words[1:])
+            if got:
+                s.h, s.H, s.kernel = got
+        elif cmd == "mass" and len(words) == 3:
+            s.masses[words[1]] = float(words[2])
+        elif cmd in ("compute", "fix") and len(words) >= 4:
+            (s.computes if cmd == "compute" else s.fixes)[words[1]] = words[3]
+            if cmd == "compute":
+                s.compute_args[words[1]] = words[4:]
+    return s

@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import outputs
 from .lammpsio import _text, read_ave_time, read_ave_time_scalar
 
 BlockMean = namedtuple("BlockMean", "mean stderr n")
@@ -177,13 +178,17 @@ Slab = namedtuple("Slab", "t gamma_blocks pn_blocks pt_blocks T_blocks T_kin_blo
                           "profile_steps n P_N P_T gamma_profile rho rho_i T_i count")
 
 
-def read_run(directory, dim=2, dt=0.1, log="log.lammps", gamma="slab.gamma",
+def read_run(directory, dim=None, dt=None, log="log.lammps", gamma="slab.gamma",
              profile="slab.profile", stress="slab.stress"):
     """Everything of one in.slab run in `directory` as a Slab: the block series of slab.gamma
     (t in time units from the start of stage 2; T the mean T_i, T_kin the particles' kinetic
     temperature), and per profile block the P_N, P_T profiles, their gamma, and the density,
-    rho_i and T_i profiles (arrays (nblocks, nbins))."""
+    rho_i and T_i profiles (arrays (nblocks, nbins)).  The dimension and the time step are the
+    run's own (its log) unless given; every column is found by its name (outputs)."""
     d = Path(directory)
+    out = outputs.of_run(d / log)
+    dim = out.setup.dimension if dim is None else dim
+    dt = out.setup.timestep if dt is None else dt
     lo, hi = read_box(d / log)
     side = hi - lo
     cross = side[0] if dim == 2 else side[0] * side[1]
@@ -191,12 +196,14 @@ def read_run(directory, dim=2, dt=0.1, log="log.lammps", gamma="slab.gamma",
     steps, st, cols = read_chunks(d / stress)
     n = st[0, :, cols.index("Coord1")]
     dbin = n[1] - n[0]
-    S = st[..., [cols.index(f"c_stress[{k}]") for k in (1, 2, 3)]]
+    S = st[..., [outputs.index_of(cols, out.peratom("stress/atom", k), stress) for k in ("xx", "yy", "zz")]]
     pn, pt = pressure_profiles(S, cross, dbin, dim)
     psteps, pr, pcols = read_chunks(d / profile)
-    col = lambda name: pr[..., pcols.index(name)]  # noqa: E731
-    return Slab(g["TimeStep"] * dt, g["v_gamma"], g["v_pnormal"], g["v_ptangent"], g["f_int[5]"],
-                g["c_thermo_temp"],
+    col = lambda name: pr[..., outputs.index_of(pcols, name, profile)]  # noqa: E731
+    val = lambda name: outputs.value(g, name, gamma)                   # noqa: E731
+    return Slab(val("TimeStep") * dt, val("v_gamma"), val("v_pnormal"), val("v_ptangent"),
+                val(out.vector("spam/rk4", "T")), val("c_thermo_temp"),
                 gamma_from_tensor(g["v_pnormal"], g["v_ptangent"], side[dim - 1]),
                 psteps, n, pn, pt, gamma_from_profile(pn, pt, dbin),
-                col("density/mass"), col("c_spam[1]"), col("c_spam[2]"), col("Ncount"))
+                col("density/mass"), col(out.peratom("spam/atom", "rho")), col(out.peratom("spam/atom", "temp")),
+                col("Ncount"))

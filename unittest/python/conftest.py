@@ -116,6 +116,17 @@ def run_lmp(script, tmp_path, nprocs=1, args=(), check=True):
     return proc
 
 
+def setup_lines(dim=2, m=1.0, h=5.0, H=10.0, dt=0.05, computes=("spam all spam/atom",
+                "rad all spam/radial rmax 35 nbins 70", "shape all spam/shape rhomin 0.5"),
+                fixes=("int all spam/rk4 temp 0.6",)):
+    """The commands of a log that declare a run's set-up as the example scripts do (what
+    spam_analysis.lammpsio.read_setup reads), for synthetic run folders."""
+    lines = [f"dimension       {dim}", f"mass            * {m}", f"pair_style      spam/vdw h {h} H {H}",
+             f"timestep        {dt}"]
+    lines += [f"compute         {c}" for c in computes] + [f"fix             {x}" for x in fixes]
+    return "\n".join(lines) + "\n"
+
+
 def thermo_table(logtext):
     """All thermo blocks of a LAMMPS log as a list of (columns, 2d array)."""
     return [(block.columns, block.data) for block in read_log(logtext)]

@@ -18,6 +18,7 @@ from scipy.optimize import brentq
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 
 from spam_analysis import fits, lammpsio, paper, vdw  # noqa: E402
+from conftest import setup_lines  # noqa: E402
 
 NEEDS_LAMMPS = False    # pure Python: runs without build/lmp (conftest.py)
 
@@ -534,8 +535,8 @@ def test_fig2b_planar_profile(tmp_path):
 
 def _drop(T, gamma, state="circular drop", R=21.0, h=5.0):
     c = vdw.coexistence(T)
-    return {"T_set": T, "T": T, "h": h, "state": state, "gamma": gamma, "R": R, "rho_l": c.rho_liquid,
-            "rho_g": c.rho_gas, "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
+    return {"T_set": T, "T": T, "h": h, "H": 2 * h, "dim": 2, "kernel": "lucy", "state": state, "gamma": gamma,
+            "R": R, "rho_l": c.rho_liquid, "rho_g": c.rho_gas, "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
 
 
 def test_fig6_drops_mean_and_standard_error_over_histories():
@@ -757,12 +758,15 @@ def test_3d_report_rows_name_the_resolution_and_the_stretch(tmp_path):
     for folder, name in ((drop, "drop3d.laplace"), (osc, "osc3d.laplace")):
         folder.mkdir()
         (folder / name).write_text(header + row)
+        (folder / "log.lammps").write_text(setup_lines(3, m=6.0 if folder == drop else 12.0))
     t = np.arange(0, 300, 1.0)
     swing = 4 * np.exp(-t / 150) * np.cos(2 * np.pi * t / 60)
     rows = "\n".join(f"{10 * i} {ti:g} {71 + s:.6f} {71 - 2 * s:.6f}" for i, (ti, s) in enumerate(zip(t, swing)))
-    (osc / "log.lammps").write_text(f"Step Time v_gxx v_gzz\n{rows}\nLoop time of 1 on 1 procs\n")
+    (osc / "log.lammps").write_text(setup_lines(3, m=12.0) + f"Step Time v_gxx v_gzz\n{rows}\n"
+                                    "Loop time of 1 on 1 procs\n")
     vapour = tmp_path / "vapour"
     vapour.mkdir()
+    (vapour / "log.lammps").write_text(setup_lines(3, m=3.0))
     (vapour / "drop3d.laplace").write_text(header + "3000 1.52 0.08 19.0 0.30 0.06 2.2 0.8 0.8\n")
     results = {"3d_drop_T0.6_m6": Result(Job("3d_drop_T0.6_m6", "drop3d", {"T": "0.6", "m": "6.0"}), drop, 0, 0.0),
                "3d_drop_T0.8_m3_vapour": Result(Job("3d_drop_T0.8_m3_vapour", "drop3d",
@@ -805,7 +809,8 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
         folder.mkdir()
         (folder / "osc3d.laplace").write_text(header + f"3000 {rho} 0.08 {R} {p_eos} {pg_eos} "
                                               f"{(p_eos - pg_eos) * R / 2} 0.61 0.62 {p_core} 0.6 {p_vap}\n")
-        (folder / "log.lammps").write_text(f"Step Time v_gxx v_gzz\n{rows}\nLoop time of 1 on 1 procs\n")
+        (folder / "log.lammps").write_text(setup_lines(3, m=12.0) + f"Step Time v_gxx v_gzz\n{rows}\n"
+                                           "Loop time of 1 on 1 procs\n")
         tag = f"3d_oscillation_T0.6_noise{noise}"
         vapour = {"rhog": "0.08", "L": "64"} if noise != "0.0" else {}
         results[tag] = Result(Job(tag, "oscillation3d", {"T": "0.6", "s": "1.03", "kTnoise": noise, **vapour}),
@@ -874,7 +879,8 @@ def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):
             rows = "\n".join(f"{i} {ti:.6g} {1e5 * np.exp(-ti / tau):.10g}" for i, ti in enumerate(t))
             folder = tmp_path / tag
             folder.mkdir()
-            (folder / "log.lammps").write_text(f"Step Time c_shape[6]\n{rows}\nLoop time of 1 on 1 procs\n")
+            (folder / "log.lammps").write_text(setup_lines(3, m=8.0, h=h, H=2 * h) +
+                                               f"Step Time c_shape[6]\n{rows}\nLoop time of 1 on 1 procs\n")
             job = Job(tag, "rotation3d", {"n": str(n), "h": str(h), "eta": str(eta)})
             results[tag] = Result(job, folder, 0, 0.0)
     summary, report_rows = analysis3d.analyse(results)

@@ -8,11 +8,15 @@ uniform stress, however anisotropic, has no divergence and adds nothing to a pre
 import numpy as np
 import pytest
 
+from spam_analysis import outputs
+from spam_analysis.lammpsio import read_dump, read_setup
 from spam_analysis.reproduce import droppressure
-from spam_analysis.lammpsio import read_dump
 
 SPACING, NSIDE, T = 0.8, 48, 0.8      # rho = 1.5625: the vdW p = 0.83
 STRETCH = 1.05                        # x spacing SPACING * STRETCH, y spacing SPACING / STRETCH
+# what the log of a run of in.drops with N = 2500 (m = 1) says
+RUN = outputs.Outputs(read_setup("dimension 2\nmass * 1\npair_style spam/vdw h 5.0 H 10.0\n"
+                                 "compute spam all spam/atom\n"))
 
 
 def lattice_dump():
@@ -30,14 +34,14 @@ def lattice_dump():
 def test_core_pressure_of_a_uniform_lattice_is_the_virial_pressure():
     snap = lattice_dump()
     v = droppressure.script_vars({"N": 2500})                 # m = 1
-    lmp = droppressure.rebuild(snap, v)
+    lmp = droppressure.rebuild(snap, v, RUN)
     snap.columns["c_spam[1]"] = droppressure.gather(lmp, "c_spam", 3)[:, 0]   # the dump's rho_i column
     lmp.command("compute pv all pressure NULL virial")
     lmp.command("run 0")
     p_global = lmp.extract_compute("pv", 0, 0)
     pxx, pyy = (lmp.extract_compute("pv", 0, 1)[k] for k in (0, 1))
     lmp.close()
-    p = droppressure.pressures(snap, v, R=30.0, r90=26.0)     # interior 6 < r < 16
+    p = droppressure.pressures(snap, v, R=30.0, out=RUN, r90=26.0)     # interior 6 < r < 16
     assert p["rho_error"] < 1e-12
     assert p_global > 0.05 and abs(pxx - pyy) > 0.005 * p_global    # anisotropic
     assert p["p_core_mech"] == pytest.approx(p_global, rel=0.03)

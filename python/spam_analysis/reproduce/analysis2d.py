@@ -4,15 +4,36 @@ spam_analysis.reproduce.running), and their flat summary for results.json (all g
 analysis; the 3d runs: analysis3d)."""
 import numpy as np
 
-from .. import vdw
+from .. import outputs, vdw
 from ..fits import fit_exponential, fit_inverse_square, fit_period_xy
 from ..lammpsio import read_ave_time, read_ave_time_scalar, read_dump, read_log
+from ..paper import SETUP
 from .scripts import script_defaults
 
 
 def _last_block(res, i=-1):
     blocks = read_log(res.dir / "log.lammps")
     return blocks[i] if blocks else None
+
+
+def run_outputs(res):
+    """The named outputs of a run (spam_analysis.outputs, from its log); None without a log."""
+    log = res.dir / "log.lammps"
+    return outputs.of_run(log) if log.exists() else None
+
+
+LAPLACE = ("rho_l", "rho_g", "R", "p_l", "p_g", "gamma")
+
+
+def laplace_averages(out, path):
+    """The last averages of compute spam/radial's vector (LAPLACE), of fix spam/rk4's mean T
+    (T_mean) and, by their names, of the script's variables and computes in a fix ave/time file
+    (the drop-centre T, v_Tc: T; ...)."""
+    a = read_ave_time_scalar(path)
+    d = {k: float(v[-1]) for k, v in out.vector_values(a, "spam/radial", path.name, LAPLACE).items()}
+    d["T_mean"] = float(outputs.value(a, out.vector("spam/rk4", "T"), path.name)[-1])
+    d["T"] = float(outputs.value(a, "v_Tc", path.name)[-1])     # drop-centre temperature
+    return d, a
 
 
 def variant(job):
@@ -24,37 +45,36 @@ def variant(job):
 def analyse_drop(res):
     """Numbers of one drops run: averages of drops.laplace, the profile, the last snapshot
     and its classification (drop / bridged to its periodic images / stopped)."""
+    out = run_outputs(res)
+    # h and H of the run's own pair_style (the job's settings for a run that has no log)
+    h, H = (out.setup.h, out.setup.H) if out else (float(res.job.var("h")), float(res.job.var("H")))
     d = {"tag": res.job.tag, "T_set": float(res.job.var("T")), "L": float(res.job.var("L")),
-         "h": float(res.job.var("h")), "H": float(res.job.var("H")), "variant": variant(res.job), "status": res.status, "error": res.error}
+         "h": h, "H": H, "dim": out.setup.dimension if out else None, "kernel": out.setup.kernel if out else None,
+         "variant": variant(res.job), "status": res.status, "error": res.error}
     snaps = read_dump(res.dir / "drops.dump") if (res.dir / "drops.dump").exists() else []
     if snaps:
         s = snaps[-1]
-        d["snapshot"] = (s["x"], s["y"], s["c_spam[1]"], s.timestep)
+        rho = outputs.value(s, out.peratom("spam/atom", "rho"), "drops.dump")
+        d["snapshot"] = (s["x"], s["y"], rho, s.timestep)
         # circularity: farthest dense particle from the dense centre over the half extent
         # (1 for a disk, 1.41 for a square)
-        dense = s["c_spam[1]"] >= 0.5
+        dense = rho >= 0.5
         if dense.sum() > 10:
             x, y = s["x"][dense], s["y"][dense]
             rmax = np.max(np.hypot(x - x.mean(), y - y.mean()))
             d["roundness"] = float(rmax / (0.25 * (np.ptp(x) + np.ptp(y))))
     blk = _last_block(res)
     if blk is not None and len(blk["Step"]):
-        ext = max(blk["c_shape[3]"][-1], blk["c_shape[4]"][-1])
-        d["extent"] = float(ext)
-        d["aspect"] = float(max(blk["c_shape[3]"][-1], blk["c_shape[4]"][-1])
-                            / min(blk["c_shape[3]"][-1], blk["c_shape[4]"][-1]))
+        x, y = (outputs.value(blk, out.vector("spam/shape", k), "log.lammps")[-1] for k in ("x_extent", "y_extent"))
+        d["extent"] = float(max(x, y))
+        d["aspect"] = float(max(x, y) / min(x, y))
     lap = res.dir / "drops.laplace"
     if res.ok and lap.exists() and lap.stat().st_size > 0:
-        a = read_ave_time_scalar(lap)
-        keys = ("rho_l", "rho_g", "R", "p_l", "p_g", "gamma")
-        for j, k in enumerate(keys, 1):
-            d[k] = float(a[f"c_rad[{j}]"][-1])
-        d["T_mean"] = float(a["f_int[5]"][-1])
-        d["T"] = float(a["v_Tc"][-1])           # drop-centre temperature
+        d.update(laplace_averages(out, lap)[0])
         prof = read_ave_time(res.dir / "drops.profile")
         if prof:
-            arr = prof[-1][1]
-            d["profile"] = {"r": arr[:, 1], "rho": arr[:, 2], "T": arr[:, 3], "p": arr[:, 4]}
+            p = out.array_values(prof, "spam/radial", "drops.profile")
+            d["profile"] = {"r": p["r"], "rho": p["rho"], "T": p["T"], "p": p["p"]}
     # a drop is "bridged" if its dense part spans the periodic box to within H/2
     if not res.ok:
         d["state"] = "stopped"
@@ -74,12 +94,12 @@ def analyse_oscillation(res):
     d = {"status": res.status, "error": res.error}
     if not res.ok:
         return d
-    a = read_ave_time_scalar(res.dir / "osc.laplace")
-    for j, k in enumerate(("rho_l", "rho_g", "R", "p_l", "p_g", "gamma"), 1):
-        d[k] = float(a[f"c_rad[{j}]"][-1])
-    d["T"] = float(a["v_Tc"][-1])
+    out = run_outputs(res)
+    lap = laplace_averages(out, res.dir / "osc.laplace")[0]
+    d.update({k: lap[k] for k in LAPLACE + ("T",)})
     blk = _last_block(res)
-    t, x, y = blk["Time"], blk["c_shape[3]"], blk["c_shape[4]"]
+    t, x, y = (outputs.value(blk, k, "log.lammps") for k in
+               ("Time", out.vector("spam/shape", "x_extent"), out.vector("spam/shape", "y_extent")))
     fit = fit_period_xy(t, x, y)
     d.update(t=t, x=x, y=y, fit=fit, tau=fit.tau, tau_err=fit.tau_err,
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase),
@@ -93,16 +113,18 @@ def analyse_squeeze(res):
     d = {"status": res.status, "error": res.error, "dt": float(res.job.var("dt"))}
     if not res.ok:
         return d
+    out = run_outputs(res)
     blocks = read_log(res.dir / "log.lammps")
-    sq, free = blocks[-2], blocks[-1]
-    d["aspect_release"] = float(sq["c_shape[5]"][-1])
-    d["x_release"], d["y_release"] = float(sq["c_shape[3]"][-1]), float(sq["c_shape[4]"][-1])
-    t, ar = free["Time"], free["c_shape[5]"]
+    shape = {k: out.vector("spam/shape", k) for k in ("x_extent", "y_extent", "aspect")}
+    sq, free = ({k: outputs.value(b, c, "log.lammps") for k, c in shape.items()} for b in blocks[-2:])
+    d["aspect_release"] = float(sq["aspect"][-1])
+    d["x_release"], d["y_release"] = float(sq["x_extent"][-1]), float(sq["y_extent"][-1])
+    t, ar = blocks[-1]["Time"], free["aspect"]
     # long axis: +aspect when x is longer, -aspect when y is longer; its first return
-    signed = np.where(free["c_shape[3]"] >= free["c_shape[4]"], ar, -ar)
+    signed = np.where(free["x_extent"] >= free["y_extent"], ar, -ar)
     d["t"], d["signed_aspect"] = t, signed
     # first time circular: where x - y first changes sign, interpolated between the samples
-    gap = free["c_shape[3]"] - free["c_shape[4]"]
+    gap = free["x_extent"] - free["y_extent"]
     flips = np.nonzero(np.diff(np.sign(gap)) != 0)[0]
     if len(flips):
         k = flips[0]
@@ -110,22 +132,24 @@ def analyse_squeeze(res):
     else:
         d["t_round"] = float("nan")
     d["aspect_min_after"] = float(np.min(signed))                        # most elongated along y
-    d["snapshots"] = [(s["x"], s["y"], s["c_spam[1]"], s.timestep)
+    rho = out.peratom("spam/atom", "rho")
+    d["snapshots"] = [(s["x"], s["y"], outputs.value(s, rho, "squeeze.dump"), s.timestep)
                       for s in read_dump(res.dir / "squeeze.dump")]
     return d
 
 
 T_SKIP = 0.2
+FIG9_H = SETUP["appendix"]["h_fig9"]    # the paper's h of its N scan (Figs. 9, 11)
 
 
 def analyse_rotation(res):
-    job = res.job
-    d = {"tag": job.tag, "N": int(job.var("N")), "h": float(job.var("h")), "eta": float(job.var("eta")),
-         "status": res.status, "error": res.error}
+    job, out = res.job, run_outputs(res)
+    d = {"tag": job.tag, "N": int(job.var("N")), "h": out.setup.h if out else float(job.var("h")),
+         "eta": float(job.var("eta")), "status": res.status, "error": res.error}
     if not res.ok:
         return d
     blk = _last_block(res)
-    t, L = blk["Time"], blk["c_shape[6]"]
+    t, L = blk["Time"], outputs.value(blk, out.vector("spam/shape", "Lz"), "log.lammps")
     # the first fifth of the record is left out of the fit: the flow inside the drop adjusts
     # to the free rotation after the spin-up (a viscous time R^2 rho/eta ~ 100)
     keep = t >= T_SKIP * t[-1]
@@ -158,8 +182,8 @@ def summarise(drops, osc, squeeze, rot, n_h):
         pw = fit_inverse_square([d["h"] for d in h_scan], [d["tau"] for d in h_scan])
         S["rotation_fit"] = {"N": n_h, "c": pw.c, "c_err": pw.c_err, "exponent": pw.exponent,
                              "exponent_err": pw.exponent_err}
-    base = next((d for d in rot if "tau" in d and d["N"] == n_h and d["h"] == 15 and d["eta"] == 5), None)
-    half = next((d for d in rot if "tau" in d and d["N"] == n_h and d["h"] == 15 and d["eta"] == 2.5), None)
+    base = next((d for d in rot if "tau" in d and d["N"] == n_h and d["h"] == FIG9_H and d["eta"] == 5), None)
+    half = next((d for d in rot if "tau" in d and d["N"] == n_h and d["h"] == FIG9_H and d["eta"] == 2.5), None)
     if base and half:
         S["rotation_eta_ratio"] = half["tau"] / base["tau"]
     return S

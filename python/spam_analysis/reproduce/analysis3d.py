@@ -14,14 +14,16 @@ What each run is compared with:
 """
 import numpy as np
 
-from .. import vdw
+from .. import outputs, vdw
 from ..fits import fit_exponential, fit_inverse_square, fit_period_xy
-from ..lammpsio import read_ave_time_scalar, read_log
+from ..lammpsio import read_log
 from ..slab import block_average, bulk_densities, gamma_excess
 from ..slab import read_run as read_slab
+from .analysis2d import laplace_averages, run_outputs
 
 QUICK = {"T": (0.6,), "h": (7.5,), "eta": ()}
 FULL = {"T": (0.6, 0.8), "h": (6.0, 7.5, 10.0), "eta": (2.5, 10.0)}
+ETA_SCAN_H = 7.5    # the h of the rotations' eta scan (tau eta against the eta = 5 run at this h)
 # full-mode stage lengths in steps of the scripts' dt = 0.1
 FULL_DROP = dict(nprep=1000, nrun=3000, nave=2000)
 # the resolution check: twice the particles per volume (m = 6, 144 neighbours within h)
@@ -124,23 +126,22 @@ def jobs(mode, add):
         add(f"3d_rotation_h{h:g}", "rotation3d", f"3d rotation, h = {h:g}", h=h,
             **(dict(ndecay=rotation_steps(h, 5.0)) if full else {}))
     for eta in sets["eta"]:
-        add(f"3d_rotation_h7.5_eta{eta:g}", "rotation3d", f"3d rotation, h = 7.5, eta = {eta:g}",
-            h=7.5, eta=eta, **(dict(ndecay=rotation_steps(7.5, eta)) if full else {}))
+        add(f"3d_rotation_h{ETA_SCAN_H:g}_eta{eta:g}", "rotation3d", f"3d rotation, h = {ETA_SCAN_H:g}, eta = {eta:g}",
+            h=ETA_SCAN_H, eta=eta, **(dict(ndecay=rotation_steps(ETA_SCAN_H, eta)) if full else {}))
     if full:
         for h in sets["h"]:
             add(f"3d_rotation_n20_h{h:g}", "rotation3d", f"3d rotation, N = 8000, h = {h:g}", h=h,
                 ndecay=rotation_steps(h, 5.0, c=5.4e4, decays=1.6, dt=BIG_ROT["dt"]), **BIG_ROT)
         for eta in sets["eta"]:
-            add(f"3d_rotation_n20_h7.5_eta{eta:g}", "rotation3d", f"3d rotation, N = 8000, h = 7.5, eta = {eta:g}",
-                h=7.5, eta=eta, ndecay=rotation_steps(7.5, eta, c=5.4e4, decays=1.6, dt=BIG_ROT["dt"]), **BIG_ROT)
+            add(f"3d_rotation_n20_h{ETA_SCAN_H:g}_eta{eta:g}", "rotation3d",
+                f"3d rotation, N = 8000, h = {ETA_SCAN_H:g}, eta = {eta:g}", h=ETA_SCAN_H, eta=eta,
+                ndecay=rotation_steps(ETA_SCAN_H, eta, c=5.4e4, decays=1.6, dt=BIG_ROT["dt"]), **BIG_ROT)
 
 
-def _laplace(path):
-    a = read_ave_time_scalar(path)
-    d = {k: float(a[f"c_rad[{j}]"][-1]) for j, k in
-         enumerate(("rho_l", "rho_g", "R", "p_l", "p_g", "gamma"), 1)}
-    d["T"] = float(a["v_Tc"][-1])
-    d["T_mean"] = float(a["f_int[5]"][-1])
+def _laplace(out, path):
+    """laplace_averages of a 3d run, with the script's optional columns (by their names) and the
+    mechanical Laplace gamma."""
+    d, a = laplace_averages(out, path)
     if "c_rhocore" in a:
         d["rho_core"] = float(a["c_rhocore"][-1])
     if "c_tkin" in a:     # the kinetic temperature of the drop (in.oscillation3d)
@@ -149,7 +150,7 @@ def _laplace(path):
         d["p_vap"] = float(a["v_pvap"][-1])
     if "v_pcore" in a:    # Laplace with the mechanical pressures of the drop's core and the vapour
         d["p_core"] = float(a["v_pcore"][-1])
-        d["gamma_mech"] = vdw.gamma_laplace(d["p_core"], d.get("p_vap", d["p_g"]), d["R"], dim=3)
+        d["gamma_mech"] = vdw.gamma_laplace(d["p_core"], d.get("p_vap", d["p_g"]), d["R"], dim=out.setup.dimension)
     return d
 
 
@@ -158,12 +159,18 @@ def compressed_liquid(T, gamma, R):
     return vdw.liquid_density(vdw.coexistence(T).p_sat + 2.0 * gamma / R, T)
 
 
+def _mass(res):
+    """The particles' mass: the run's own (its log), the job's for a run without a log."""
+    out = run_outputs(res)
+    return out.setup.mass if out else float(res.job.var("m"))
+
+
 def analyse_drop(res):
-    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
-         "status": res.status}
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": _mass(res), "status": res.status}
     if not res.ok:
         return d
-    d.update(_laplace(res.dir / "drop3d.laplace"))
+    out = run_outputs(res)
+    d.update(_laplace(out, res.dir / "drop3d.laplace"))
     coex = vdw.coexistence(d["T_set"])
     d["maxwell_rho_l"], d["maxwell_rho_g"], d["p_sat"] = coex.rho_liquid, coex.rho_gas, coex.p_sat
     d["rho_l_expected"] = compressed_liquid(d["T_set"], d["gamma"], d["R"])
@@ -171,57 +178,66 @@ def analyse_drop(res):
         d["rhog_seeded"] = float(res.job.vars["rhog"])
     try:
         from ..theory import planar_interface
-        d["gamma_theory"] = float(planar_interface(d["T_set"], h=5.0, H=10.0, dim=3).gamma)
+        d["gamma_theory"] = float(planar_interface(d["T_set"], **theory_setup(out.setup)).gamma)
     except ImportError:
         pass
     return d
 
 
 def analyse_oscillation(res):
-    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": _mass(res),
          "s": float(res.job.var("s")), "kTnoise": float(res.job.var("kTnoise")),
          "status": res.status}
     if not res.ok:
         return d
-    d.update(_laplace(res.dir / "osc3d.laplace"))
+    out = run_outputs(res)
+    dim = out.setup.dimension
+    d.update(_laplace(out, res.dir / "osc3d.laplace"))
     blk = read_log(res.dir / "log.lammps")[-1]
     # the mean squared x and z distances from the centre: the oblate-prolate l = 2 mode
     fit = fit_period_xy(blk["Time"], blk["v_gxx"], blk["v_gzz"])
     d.update(tau=fit.tau, tau_err=fit.tau_err, cycles=float(fit.fit_x.cycles),
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase))
-    d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=3))
-    d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3))
+    d["tau_rayleigh"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma"], dim=dim))
+    d["gamma_tau"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=dim))
     rho_outer = d["rho_g"] if float(res.job.var("rhog")) > 0.0 else 0.0
     if rho_outer > 0.0:    # the drop moves its vapour, too (Lamb)
-        d["gamma_tau_vapour"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3, rho_outer=rho_outer))
+        d["gamma_tau_vapour"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=dim, rho_outer=rho_outer))
     if 0.0 < d["t_d"] < np.inf:    # the undamped frequency; the mode of a viscous drop (gamma, nu)
-        d["gamma_tau_damped"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=3, rho_outer=rho_outer,
+        d["gamma_tau_damped"] = float(vdw.gamma_tau(fit.tau, d["R"], d["rho_l"], dim=dim, rho_outer=rho_outer,
                                                     t_d=d["t_d"]))
         try:
             d["gamma_tau_viscous"], d["nu_tau"] = (float(x) for x in vdw.gamma_tau_viscous(
-                fit.tau, d["t_d"], d["R"], d["rho_l"], dim=3, rho_outer=rho_outer))
+                fit.tau, d["t_d"], d["R"], d["rho_l"], dim=dim, rho_outer=rho_outer))
         except ValueError:
             pass
     if "gamma_mech" in d:
-        d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=3))
+        d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=dim))
     d.update(late_period(blk["Time"], blk["v_gxx"], blk["v_gzz"]))
-    d.update(mean_field(d["T"], d["m"], d.get("T_kin", 0.0) if d["kTnoise"] > 0.0 else 0.0))
+    d.update(mean_field(d["T"], out.setup, d.get("T_kin", 0.0) if d["kTnoise"] > 0.0 else 0.0))
     return d
 
 
-def mean_field(T, m, T_kin):
-    """The mean-field planar gamma (3d kernels) at the drop's T, and, for particles with
-    thermal motion, with their kinetic pressure rho T_kin/m (theory's theta); {} without
-    scipy's theory module or for T outside (0, T_c)."""
+def theory_setup(setup):
+    """The keywords of theory.planar_interface for the model a run ran (lammpsio.RunSetup):
+    its h, H, dimension and kernel."""
+    return dict(h=setup.h, H=setup.H, dim=setup.dimension, kernel=setup.kernel)
+
+
+def mean_field(T, setup, T_kin):
+    """The mean-field planar gamma of the run's model (setup: its h, H, dimension, kernel and
+    mass m) at the drop's T, and, for particles with thermal motion, with their kinetic
+    pressure rho T_kin/m (theory's theta); {} without scipy's theory module or for T outside
+    (0, T_c)."""
     try:
         from ..theory import planar_interface
     except ImportError:
         return {}
     try:
-        d = {"gamma_theory": float(planar_interface(T, h=5.0, H=10.0, dim=3).gamma)}
+        d = {"gamma_theory": float(planar_interface(T, **theory_setup(setup)).gamma)}
         if T_kin > 0.0:
-            d["theta"] = T_kin / m
-            d["gamma_theory_kinetic"] = float(planar_interface(T, h=5.0, H=10.0, dim=3,
+            d["theta"] = T_kin / setup.mass
+            d["gamma_theory_kinetic"] = float(planar_interface(T, **theory_setup(setup),
                                                                theta=d["theta"]).gamma)
     except ValueError:
         return {}
@@ -248,11 +264,11 @@ def late_period(t, x, z, start=LATE_START):
 def analyse_slab(res):
     """A 3d thermal slab (examples/slab/in.slab -var dim 3 -var kTnoise ...): the second half
     of stage 2 (block means of slab.gamma; the profile blocks in it for gamma_excess)."""
-    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": float(res.job.var("m")),
-         "status": res.status}
+    d = {"tag": res.job.tag, "T_set": float(res.job.vars["T"]), "m": _mass(res), "status": res.status}
     if not res.ok:
         return d
-    run = read_slab(res.dir, dim=3, dt=float(res.job.var("dt")))
+    setup = run_outputs(res).setup
+    run = read_slab(res.dir, dim=setup.dimension, dt=float(res.job.var("dt")))
     late = run.t > 0.5 * run.t[-1]
     d["T"] = float(run.T_blocks[late].mean())
     d["T_kin"] = float(run.T_kin_blocks[late].mean())
@@ -265,7 +281,7 @@ def analyse_slab(res):
     bulk = bulk_densities(run.n, rho, SLAB_MARGIN)
     d["rho_l"], d["rho_g"] = float(bulk.rho_liquid), float(bulk.rho_vapour)
     d["gamma_excess"] = float(np.mean([gamma_excess(run.n, run.P_N[b], run.P_T[b], dbin, bulk) for b in blocks]))
-    d.update(mean_field(d["T"], d["m"], d["T_kin"]))
+    d.update(mean_field(d["T"], setup, d["T_kin"]))
     if "theta" in d:
         coex = vdw.coexistence(d["T"], theta=d["theta"])
         d["rho_l_coex"], d["rho_g_coex"], d["p_sat"] = coex.rho_liquid, coex.rho_gas, coex.p_sat
@@ -273,12 +289,13 @@ def analyse_slab(res):
 
 
 def analyse_rotation(res):
-    d = {"tag": res.job.tag, "n": int(res.job.var("n")), "h": float(res.job.var("h")),
+    out = run_outputs(res)
+    d = {"tag": res.job.tag, "n": int(res.job.var("n")), "h": out.setup.h if out else float(res.job.var("h")),
          "eta": float(res.job.var("eta")), "status": res.status}
     if not res.ok:
         return d
     blk = read_log(res.dir / "log.lammps")[-1]
-    t, L = blk["Time"], blk["c_shape[6]"]
+    t, L = blk["Time"], outputs.value(blk, out.vector("spam/shape", "Lz"), "log.lammps")
     keep = t >= T_SKIP * t[-1]
     fit = fit_exponential(t[keep], L[keep])
     d.update(tau=fit.tau, tau_err=fit.tau_err, exp_residual=fit.max_rel_residual,
@@ -391,7 +408,7 @@ def analyse(by_tag):
             pw = fit_inverse_square([d["h"] for d in base], [d["tau"] for d in base])
             rows.append((f"3d rotation, N = {n ** 3}: exponent n of τ ∝ h^−n (c = τh²: 2)", 2.0,
                          pw.exponent, "3d"))
-        ref = next((d for d in base if d["h"] == 7.5), None)
+        ref = next((d for d in base if d["h"] == ETA_SCAN_H), None)
         for d in size:
             if d["eta"] != 5.0 and ref:
                 rows.append((f"3d rotation, N = {n ** 3}: τη at η = {d['eta']:g} (η = 5)", ref["tau_eta"],

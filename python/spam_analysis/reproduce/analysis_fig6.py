@@ -24,6 +24,9 @@ from .scripts import full_vars
 # the slab group's full-mode temperatures: each T's drops are compared with the slab at that T
 FIG6_T = SLAB_T_FULL
 SEEDS = (4928, 1234, 777)
+# the h of the units Fig. 6 is drawn in: a drop of smoothing length h is the drop of h = 5
+# scaled by h/5 (similarity: lengths and gamma scale with h, rho, T and p do not)
+UNITS_H = 5.0
 # in.oscillation's free boundaries: the drop evaporates and cools, to T = 0.64 from 0.7; from 0.8
 # it loses half its mass (R = 10.5, T = 0.61 after the preparation), so no higher T
 OSC_T = (0.6, 0.7)
@@ -64,10 +67,11 @@ def jobs(mode, add):
             T=T, **full_vars("oscillation"))
 
 
-def theory_gamma(T, h=5.0):
-    """The planar mean-field gamma of the model at T (2d, H = 2h) and its Tolman length delta."""
+def theory_gamma(T, h=UNITS_H, H=None, dim=2, kernel="lucy"):
+    """The planar mean-field gamma of the model at T (H = 2h unless given) and its Tolman
+    length delta."""
     from .. import theory
-    it = theory.planar_interface(T, h=h, H=2.0 * h, dim=2)
+    it = theory.planar_interface(T, h=h, H=2.0 * h if H is None else H, dim=dim, kernel=kernel)
     return float(it.gamma), float(theory.tolman_length(it).delta)
 
 
@@ -101,11 +105,12 @@ def summarise_drops(drops):
                 s["core_clear"] = all(d["core_clear"] for d in ok)
             c = vdw.coexistence(T)
             s["maxwell_rho_g"], s["p_sat"] = float(c.rho_gas), float(c.p_sat)
-            s["gamma_theory"], s["delta"] = theory_gamma(T, h)
+            run = ok[0]     # the model the drops ran (their logs): h, H, dimension, kernel
+            s["gamma_theory"], s["delta"] = theory_gamma(T, h, run["H"], run["dim"], run["kernel"])
             for k in ("gamma", "gamma_err", "R", "gamma_mech", "gamma_mech_err", "gamma_mech_interface"):
                 if k in s:
-                    s[k + "_h5"] = 5.0 / h * s[k]
-        out[f"{T:g}" if h == 5.0 else f"{T:g}, h = {h:g}"] = s
+                    s[k + "_h5"] = UNITS_H / h * s[k]
+        out[f"{T:g}" if h == UNITS_H else f"{T:g}, h = {h:g}"] = s
     return out
 
 
@@ -168,7 +173,7 @@ def rows(S, slab_summary=None):
             continue
         n = f"{s['circular']} histories, ±{s['gamma_err_h5']:.2g}" if s["circular"] > 1 else "one history"
         what = f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, {n}; in the units of h = 5)"
-        theory = 5.0 / s["h"] * s["gamma_theory"]
+        theory = UNITS_H / s["h"] * s["gamma_theory"]
         if s["T_set"] in slab:
             R.append((f"Fig. 6: {what} vs the slab's γ_excess", slab[s["T_set"]]["gamma_excess"],
                       s["gamma_h5"], "fig6"))

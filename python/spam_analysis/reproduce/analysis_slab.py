@@ -4,7 +4,7 @@ their mechanical surface tension against the mean-field theory of the model (doc
 What each run is compared with:
 - gamma_excess, the interfacial part of (1/2) int (P_N - P_T) dn with each bulk phase's own
   anisotropy removed (the frozen paired arrangement carries one), from the last profile block,
-  against theory.surface_tension(T, h = 5, H = 10, dim = 2);
+  against theory.surface_tension at T with the run's h, H, dimension and kernel (its log);
 - the normal pressure P_N (the global P_yy, the same on every plane) against p_sat(T).
 The raw (L_y/2)(P_yy - P_xx) is reported beside them, without a reference: it depends on the
 box and the history (doc/slab.md).  In the small box L_x = 10 (2 or 3 h along the interface).
@@ -13,6 +13,7 @@ import numpy as np
 
 from .. import vdw
 from ..slab import block_average, bulk_densities, gamma_excess, read_run
+from .analysis2d import run_outputs
 
 SLAB_T_QUICK = (0.8,)
 SLAB_T_FULL = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
@@ -45,7 +46,8 @@ def analyse_slab(res):
     d = {"tag": res.job.tag, "T_set": T, "status": res.status}
     if not res.ok:
         return d
-    run = read_run(res.dir, dim=2, dt=float(res.job.var("dt")))
+    setup = run_outputs(res).setup
+    run = read_run(res.dir, dim=setup.dimension, dt=float(res.job.var("dt")))
     bulk = bulk_densities(run.n, run.rho[-1], bulk_margin(T))
     excess = lambda b: float(gamma_excess(run.n, run.P_N[b], run.P_T[b], run.n[1] - run.n[0], bulk))  # noqa: E731
     d["gamma_excess"] = excess(-1)
@@ -62,7 +64,8 @@ def analyse_slab(res):
     d["p_sat"] = float(vdw.coexistence(T).p_sat)
     d["rho_l"], d["rho_g"] = float(bulk.rho_liquid), float(bulk.rho_vapour)
     from ..theory import surface_tension
-    d["gamma_theory"] = float(surface_tension(T, h=5.0, H=10.0, dim=2))
+    d["model"] = dict(h=setup.h, H=setup.H, dim=setup.dimension, kernel=setup.kernel)    # the run's (its log)
+    d["gamma_theory"] = float(surface_tension(T, **d["model"]))
     return d
 
 

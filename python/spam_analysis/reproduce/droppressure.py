@@ -36,11 +36,14 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import outputs
 from ..lammpsio import read_ave_time, read_ave_time_scalar, read_dump
 from .scripts import script_defaults, script_path
 
 T_STEP = 1e-3          # resolution of the particles' temperatures in the rebuilt state
 RHO_TOLERANCE = 1e-5   # the rebuilt rho_i against the dump's (written with 8 digits)
+SPAM_FIELDS = ("rho", "temp", "press")     # the rebuilt state's compute spam/atom, in this order
+STRESS = outputs.PERATOM["stress/atom"]   # its compute stress/atom: xx, yy, zz, xy, xz, yz
 
 
 def command_vars(run):
@@ -59,8 +62,9 @@ def pair_coeff(v):
     return re.sub(r"\$\{(\w+)\}", lambda m: v[m.group(1)], line.group(1).split("#")[0]).strip()
 
 
-def rebuild(snap, v):
-    """A LAMMPS instance holding the snapshot, its forces evaluated once."""
+def rebuild(snap, v, out):
+    """A LAMMPS instance holding the snapshot of the 2d run with the Outputs out (its log: the
+    mass, h, H and the dump's columns) and the -var settings v, its forces evaluated once."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     (xlo, xhi), (ylo, yhi) = snap.box[0][:2], snap.box[1][:2]
@@ -72,17 +76,18 @@ def rebuild(snap, v):
     x = np.column_stack([snap["x"], snap["y"], np.zeros(n)]).ravel()
     vel = np.column_stack([snap["vx"], snap["vy"], np.zeros(n)]).ravel()
     lmp.create_atoms(n, [int(i) for i in snap["id"]], [1] * n, x.tolist(), vel.tolist())
-    for line in (f"mass * {2500.0 / float(v['N'])}\npair_style spam/vdw h {v['h']} H {v['H']}\n"
+    for line in (f"mass * {out.setup.mass!r}\npair_style spam/vdw h {out.setup.h!r} H {out.setup.H!r} "
+                 f"kernel {out.setup.kernel}\n"
                  f"pair_coeff * * {pair_coeff(v)}\nneighbor 1.0 bin\nneigh_modify one 4000").splitlines():
         lmp.command(line)
-    levels = np.round(snap["c_spam[2]"] / T_STEP).astype(int)
+    levels = np.round(outputs.value(snap, out.peratom("spam/atom", "temp"), "the dump") / T_STEP).astype(int)
     lmp.command("group level empty")
     for lev in np.unique(levels):                # one group reused: LAMMPS allows 32
         ids = snap["id"][levels == lev]
         lmp.command("group level clear")
         lmp.command("group level id " + " ".join(str(int(i)) for i in ids))
         lmp.command(f"spam_temp level {lev * T_STEP}")
-    for line in ("compute spam all spam/atom rho temp press\ncompute stress all stress/atom NULL\n"
+    for line in (f"compute spam all spam/atom {' '.join(SPAM_FIELDS)}\ncompute stress all stress/atom NULL\n"
                  "fix int all spam/rk4\nrun 0").splitlines():
         lmp.command(line)
     return lmp
@@ -97,7 +102,8 @@ def radial_minus_tangential(stress, d):
     stress is minus the pressure) at offsets d = (dx, dy) from the centre:
     P_rr - P_tt = (P_xx - P_yy) cos 2theta + 2 P_xy sin 2theta."""
     theta = np.arctan2(d[:, 1], d[:, 0])
-    return -((stress[:, 0] - stress[:, 1]) * np.cos(2 * theta) + 2.0 * stress[:, 3] * np.sin(2 * theta))
+    xx, yy, xy = (stress[:, STRESS.index(k)] for k in ("xx", "yy", "xy"))
+    return -((xx - yy) * np.cos(2 * theta) + 2.0 * xy * np.sin(2 * theta))
 
 
 def area_beyond(box, radius, n=800):
@@ -107,17 +113,19 @@ def area_beyond(box, radius, n=800):
     return box[0] * box[1] * float(np.mean(np.hypot(X, Y) > radius))
 
 
-def pressures(snap, v, R, r90=None):
-    """Mechanical and EOS pressures of the core and the vapour of one snapshot, and the interior's
-    anisotropy term (NaN without a bulk interior, r_90 - H <= r_core, or without r90)."""
-    h, H = float(v["h"]), float(v["H"])
-    lmp = rebuild(snap, v)
+def pressures(snap, v, R, out, r90=None):
+    """Mechanical and EOS pressures of the core and the vapour of one snapshot of the run with
+    the Outputs out, and the interior's anisotropy term (NaN without a bulk interior,
+    r_90 - H <= r_core, or without r90)."""
+    h, H = out.setup.h, out.setup.H
+    lmp = rebuild(snap, v, out)
     x = gather(lmp, "x", 3)
-    stress = gather(lmp, "c_stress", 6)
-    spam = gather(lmp, "c_spam", 3)
+    stress = gather(lmp, "c_stress", len(STRESS))
+    spam = gather(lmp, "c_spam", len(SPAM_FIELDS))
     lmp.close()
-    rho, p = spam[:, 0], spam[:, 2]
-    rho_error = float(np.max(np.abs(rho - snap["c_spam[1]"]) / snap["c_spam[1]"]))   # dump sorted by id
+    rho, p = (spam[:, SPAM_FIELDS.index(k)] for k in ("rho", "press"))
+    rho_dump = outputs.value(snap, out.peratom("spam/atom", "rho"), "the dump")
+    rho_error = float(np.max(np.abs(rho - rho_dump) / rho_dump))   # dump sorted by id
     if rho_error > RHO_TOLERANCE:
         raise RuntimeError(f"droppressure: the rebuilt state is not the run's (rho_i off by {rho_error:.1e})")
     box = np.array([snap.box[0][1] - snap.box[0][0], snap.box[1][1] - snap.box[1][0]])
@@ -127,7 +135,7 @@ def pressures(snap, v, R, r90=None):
     r = np.hypot(d[:, 0], d[:, 1])
     r_core, r_vap = 1.2 * h, R + 2.0 * H
     core, vap = r < r_core, r > r_vap
-    trace = -(stress[:, 0] + stress[:, 1]) / 2.0
+    trace = -(stress[:, STRESS.index("xx")] + stress[:, STRESS.index("yy")]) / 2.0
     r_in = np.nan if r90 is None else r90 - H
     interior = (r > r_core) & (r < r_in)
     aniso = float(np.sum(radial_minus_tangential(stress, d)[interior] / (2.0 * np.pi * r[interior] ** 2))) \
@@ -136,7 +144,8 @@ def pressures(snap, v, R, r90=None):
     return dict(p_core_mech=trace[core].sum() / (np.pi * r_core ** 2), p_core_eos=p[core].mean(),
                 interior_anisotropy=aniso,
                 p_vap_mech=trace[vap].sum() / area_vap if vap.any() else np.nan,
-                p_vap_eos=p[vap].mean() if vap.any() else np.nan, T_core=snap["c_spam[2]"][core].mean(),
+                p_vap_eos=p[vap].mean() if vap.any() else np.nan,
+                T_core=outputs.value(snap, out.peratom("spam/atom", "temp"), "the dump")[core].mean(),
                 rho_error=rho_error)
 
 
@@ -153,22 +162,24 @@ def analyse(run, variables=None):
     variables: the run's -var settings (default: read from its command)."""
     run = Path(run)
     v = script_vars(command_vars(run) if variables is None else variables)
-    lap = read_ave_time_scalar(run / "drops.laplace")
-    R = float(lap["c_rad[3]"][-1])
-    prof = read_ave_time(run / "drops.profile")[-1][1]
-    r90 = inner_edge(prof[:, 1], prof[:, 2])
+    out = outputs.of_run(run / "log.lammps")
+    lap = out.vector_values(read_ave_time_scalar(run / "drops.laplace"), "spam/radial", "drops.laplace")
+    R = float(lap["R"][-1])
+    prof = out.array_values(read_ave_time(run / "drops.profile"), "spam/radial", "drops.profile")
+    r90 = inner_edge(prof["r"], prof["rho"])
     first = int(v["nprep"]) + int(v["nrun"]) - int(v["nave"])
     snaps = [s for s in read_dump(run / "drops.dump") if s.timestep >= first]
-    each = [pressures(s, v, R, r90) for s in snaps]
-    out = {k: float(np.mean([e[k] for e in each])) for k in each[0]}
-    out["rho_error"] = max(e["rho_error"] for e in each)
-    out.update(R=R, r90=r90, h=float(v["h"]), snapshots=len(snaps), gamma_eos=float(lap["c_rad[6]"][-1]),
-               p_l_laplace=float(lap["c_rad[4]"][-1]), p_g_laplace=float(lap["c_rad[5]"][-1]),
-               core_clear=bool(1.2 * float(v["h"]) + float(v["H"]) <= r90))
-    out["gamma_mech"] = (out["p_core_mech"] - out["p_vap_mech"]) * R
-    out["gamma_mech_interface"] = (out["p_core_mech"] - out["p_vap_mech"] - out["interior_anisotropy"]) * R
-    out["gamma_mech_snapshots"] = [float((e["p_core_mech"] - e["p_vap_mech"]) * R) for e in each]
-    return out
+    each = [pressures(s, v, R, out, r90) for s in snaps]
+    m = {k: float(np.mean([e[k] for e in each])) for k in each[0]}
+    m["rho_error"] = max(e["rho_error"] for e in each)
+    h, H = out.setup.h, out.setup.H
+    m.update(R=R, r90=r90, h=h, snapshots=len(snaps), gamma_eos=float(lap["gamma"][-1]),
+             p_l_laplace=float(lap["p_l"][-1]), p_g_laplace=float(lap["p_g"][-1]),
+             core_clear=bool(1.2 * h + H <= r90))
+    m["gamma_mech"] = (m["p_core_mech"] - m["p_vap_mech"]) * R
+    m["gamma_mech_interface"] = (m["p_core_mech"] - m["p_vap_mech"] - m["interior_anisotropy"]) * R
+    m["gamma_mech_snapshots"] = [float((e["p_core_mech"] - e["p_vap_mech"]) * R) for e in each]
+    return m
 
 
 def finished(run):

@@ -10,7 +10,12 @@ from pathlib import Path
 import numpy as np
 
 from ..fits import fit_inverse_square
-from ..paper import PAPER, paper_table, row
+from ..paper import PAPER, SETUP, paper_table, row
+
+# the paper's set-ups the table and the figures pick their runs by: the drops' H (Fig. 1-6), the
+# rotations' h of Fig. 9 (the runs keep their own in their logs: analysis2d)
+PAPER_H = SETUP["drop"]["H"]
+FIG9_H = SETUP["appendix"]["h_fig9"]
 
 
 def figure_order(key):
@@ -28,7 +33,7 @@ def draw_figures(out, a, log=print):
     want = [0.2, 0.6, 0.87, 1.05]
     panels, labels = [], []
     for T in want:
-        cand = [d for d in drops if d["T_set"] == T and d["H"] == 10 and d["L"] != 50]
+        cand = [d for d in drops if d["T_set"] == T and d["H"] == PAPER_H and d["L"] != 50]
         dd = min(cand, key=lambda d: d["state"] == "stopped", default=None)
         if dd and "snapshot" in dd:
             x, y, rho, step = dd["snapshot"]
@@ -45,7 +50,7 @@ def draw_figures(out, a, log=print):
         figs["fig2"] = figures.fig2_temperature_profile(out / "fig2.png", p["r"], p["T"], d91["T_mean"])
         figs["fig3"] = figures.fig3_density_profile(out / "fig3.png", p["r"], p["rho"], d91["R"])
         figs["fig4"] = figures.fig4_pressure_profile(out / "fig4.png", p["r"], p["p"], d91.get("p_sat"))
-    good = [d for d in drops if d["state"] == "circular drop" and "rho_l" in d and d["H"] == 10
+    good = [d for d in drops if d["state"] == "circular drop" and "rho_l" in d and d["H"] == PAPER_H
             and not d["variant"]]
     if osc.get("rho_l") is not None:
         good_osc = {"T": osc["T"], "rho_l": osc["rho_l"], "rho_g": osc["rho_g"], "gamma": osc["gamma"]}
@@ -67,10 +72,10 @@ def draw_figures(out, a, log=print):
                                                       [sn[i][:3] for i in pick],
                                                       [round(sn[i][3] * dt, 1) for i in pick])
     okrot = [d for d in rot if "fit" in d]
-    n_scan = {d["N"]: (d["t"], d["L"]) for d in okrot if d["h"] == 15 and d["eta"] == 5}
+    n_scan = {d["N"]: (d["t"], d["L"]) for d in okrot if d["h"] == FIG9_H and d["eta"] == 5}
     if n_scan:
         figs["fig9"] = figures.fig9_decay_vs_N(out / "fig9.png", dict(sorted(n_scan.items())),
-                                               {d["N"]: d["fit"] for d in okrot if d["h"] == 15 and d["eta"] == 5})
+                                               {d["N"]: d["fit"] for d in okrot if d["h"] == FIG9_H and d["eta"] == 5})
     h_scan = sorted((d for d in okrot if d["N"] == n_h and d["eta"] == 5), key=lambda d: d["h"])
     if h_scan:
         figs["fig10"] = figures.fig10_decay_vs_h(out / "fig10.png", {d["h"]: (d["t"], d["L"]) for d in h_scan},
@@ -92,15 +97,15 @@ def surface_tension_figures(out, a, drop_points):
     groups ran."""
     from .. import figures
     from ..theory import planar_interface, surface_tension
-    from .analysis_fig6 import gamma_tau_error
+    from .analysis_fig6 import UNITS_H, gamma_tau_error
     F6, slabs = a.summary.get("fig6", {}), a.summary.get("slab", {})
     drops = [d for d in F6.get("drops", {}).values() if "gamma" in d]
     no_bar = lambda e: 0.0 if e is None or math.isnan(e) else e      # noqa: E731 (one history, one block)
     series = []
     for h in sorted({d["h"] for d in drops}, reverse=True):
         dh = [d for d in drops if d["h"] == h]
-        label = "drops in vapour at coexistence (± s.e. over histories)" if h == 5.0 else \
-            f"drops with R/h × {5.0 / h:g} (h = {h:g}; γ × {5.0 / h:g})"
+        label = "drops in vapour at coexistence (± s.e. over histories)" if h == UNITS_H else \
+            f"drops with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})"
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
                        [no_bar(d["gamma_err_h5"]) for d in dh]))
     mech = [d for d in drops if "gamma_mech_h5" in d]
@@ -127,14 +132,15 @@ def surface_tension_figures(out, a, drop_points):
     theory = None
     if slab or drops:
         Ts = sorted({round(t, 3) for _, T, _, _ in series for t in T if t < 1.18} | {1.1, 1.15})
-        theory = (Ts, [surface_tension(t, h=5.0, H=10.0, dim=2) for t in Ts])
+        # the paper's 2d model (h = 5, H = 10: the units of Fig. 6, analysis_fig6.UNITS_H)
+        theory = (Ts, [surface_tension(t, h=SETUP["drop"]["h"], H=PAPER_H, dim=2) for t in Ts])
     figs["fig6"] = figures.fig6_surface_tension(out / "fig6.png", series, theory,
                                                 paper=([0.54], [PAPER["sec4_gamma"]["value"]]))
     with_profile = [d for d in slab if "profile" in d]
     if with_profile:
         curves = []
         for d in with_profile[::max(1, len(with_profile) // 3)]:
-            it = planar_interface(d["T_set"], h=5.0, H=10.0, dim=2)
+            it = planar_interface(d["T_set"], **d["model"])       # the slab's own h, H, dim, kernel
             n, rho = equimolar_half(np.asarray(d["profile"]["n"]), np.asarray(d["profile"]["rho"]),
                                     d["rho_l"], d["rho_g"])
             curves.append((f"T = {d['T_set']:g}", n, rho, it.y, it.rho))
@@ -156,27 +162,27 @@ def table_rows(a):
     """The rows of the table "paper vs this run" from the Analysis a."""
     drops, osc, squeeze, rot, S, n_h = a.drops, a.osc, a.squeeze, a.rot, a.summary, a.n_h
     R = []
-    for d in sorted((d for d in drops if d["H"] == 10 and d["L"] != 50), key=lambda d: d["T_set"]):
+    for d in sorted((d for d in drops if d["H"] == PAPER_H and d["L"] != 50), key=lambda d: d["T_set"]):
         if d["T_set"] in PAPER["fig1_T"]["value"]:
             local = f" ({d['variant']})" if d["variant"] else ""
             R.append((f"Fig. 1: drop at T = {d['T_set']:g}{local}", "stable circular drop", d["state"], "Fig. 1"))
     for d in drops:
-        if d["L"] == 50 and d["H"] == 10:
+        if d["L"] == 50 and d["H"] == PAPER_H:
             R.append((f"Fig. 1 set-up: periodic L = 50, T = {d['T_set']:g}", "stable circular drop",
                       d["state"], "Sec. III"))
     for d in drops:
-        if d["H"] == 5:
+        if d["H"] == d["h"]:      # the H = h runs
             run = ("stopped: " + re.sub(r"\(src/.*", "", d["error"]).replace("ERROR: ", "")[:70]
                    if d["error"] else f"runs; gamma = {d.get('gamma', float('nan')):.3g} ({d['state']})")
             R.append((f"H = h, T = {d['T_set']:g}" + (" (microcanonical)" if d["tag"].endswith("0.3") else ""),
                       PAPER["fig1_Hh"]["value"], run, "Sec. III"))
     for d in sorted(drops, key=lambda d: d["T_set"]):
-        if d["H"] == 10 and d["L"] != 50 and "rho_l" in d and "maxwell_rho_l" in d:
+        if d["H"] == PAPER_H and d["L"] != 50 and "rho_l" in d and "maxwell_rho_l" in d:
             local = f", {d['variant']}" if d["variant"] else ""
             R.append((f"Fig. 5: ρ_l at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_l"], d["rho_l"], "Fig. 5"))
             R.append((f"Fig. 5: ρ_g at T = {d['T']:.3f} (vdW coexistence{local})", d["maxwell_rho_g"], d["rho_g"], "Fig. 5"))
     for d in sorted(drops, key=lambda d: d["T_set"]):
-        if d["H"] == 10 and d["L"] != 50 and "gamma" in d and d["state"] == "circular drop":
+        if d["H"] == PAPER_H and d["L"] != 50 and "gamma" in d and d["state"] == "circular drop":
             local = f" ({d['variant']})" if d["variant"] else ""
             R.append((f"Fig. 6: γ at T = {d['T']:.3f}{local}", None, d["gamma"], "Fig. 6"))
     if "rho_l" in osc:
@@ -192,10 +198,10 @@ def table_rows(a):
               row("fig7_gamma_tau", osc["gamma_tau"], "Fig. 7: γ_τ, Eq. (19)")]
     if "aspect_release" in squeeze:
         R.append(row("fig8_aspect", squeeze["aspect_release"], "Fig. 8: aspect ratio at release"))
-    base = [d for d in rot if "tau" in d and d["h"] == 15 and d["eta"] == 5]
+    base = [d for d in rot if "tau" in d and d["h"] == FIG9_H and d["eta"] == 5]
     for d in sorted(base, key=lambda d: d["N"]):
         R.append(row("appendix_tau_h15", d["tau"], f"Fig. 9: τ at h = 15, N = {d['N']}"))
-    for d in sorted((d for d in rot if "tau" in d and d["N"] == n_h and d["eta"] == 5 and d["h"] != 15),
+    for d in sorted((d for d in rot if "tau" in d and d["N"] == n_h and d["eta"] == 5 and d["h"] != FIG9_H),
                     key=lambda d: d["h"]):
         R.append((f"Fig. 10: τ at h = {d['h']:g}, N = {n_h}", PAPER["fig11_c"]["value"] / d["h"] ** 2,
                   d["tau"], "Fig. 11 (c/h²)"))
