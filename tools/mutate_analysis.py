@@ -175,6 +175,13 @@ MUTATIONS = [
      "", OUTPUTS),
     ("run parameters: H not 2h by default", PKG + "lammpsio.py", 'float(kw.get("H", 2.0 * h))', 'float(kw.get("H", h))',
      OUTPUTS),
+    # the runner's stateless fixes from the package (test_stage_fixes.py)
+    ("stage fixes: a second list in the runner again", DRIVER + "lmprun.py",
+     'RESTART_COMPLETE = frozenset({"spam/rk4", "nve",', 'RESTART_COMPLETE = frozenset({"spam/rk4", "addforce", "nve",',
+     "unittest/python/test_stage_fixes.py"),
+    ("stage fixes: the package not asked", DRIVER + "lmprun.py",
+     '        return frozenset(lmp.extract_variable("_stage_fixes").split())', '        return frozenset()',
+     "unittest/python/test_stage_fixes.py"),
     # the layers of python/ (test_layers.py) and the installed package (test_install.py)
     ("layers: an import cycle through a function-level import", DRIVER + "scripts.py",
      "from .. import vdw\n", "from .. import vdw\n\n\ndef _jobs():\n    from . import jobs\n    return jobs\n", LAYERS),

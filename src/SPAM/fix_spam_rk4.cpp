@@ -145,6 +145,18 @@ void FixSPAMRK4::parse_target(const char *text, Target &target, const char *comm
 
 int FixSPAMRK4::modify_param(int narg, char **arg)
 {
+  // fix_modify ID stage_fixes NAME: the string variable NAME lists STAGE_FIX_STYLES, for a
+  // program that must know which fixes this fix applies in every stage (stateless forces)
+  if (strcmp(arg[0], "stage_fixes") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "fix_modify stage_fixes", error);
+    std::string styles;
+    for (const char *name : STAGE_FIX_STYLES) {
+      if (!styles.empty()) styles += ' ';
+      styles += name;
+    }
+    input->variable->set(fmt::format("{} string \"{}\"", arg[1], styles));
+    return 2;
+  }
   if (strcmp(arg[0], "thermostat") != 0) return 0;
   if (narg >= 2 && strcmp(arg[1], "off") == 0) {
     thermostat = 0;

@@ -112,9 +112,11 @@ def test_first_window_is_lammps_nextvalid(step, args, expected):
 
 def test_ave_time_blocks_checkpoints_from_its_first_sample():
     words = "fix lap all ave/time 10 100 4000 c_rad[1] file drops.laplace".split()
-    assert lmprun.fix_blocks_from(words, 2000) == 3010
-    assert lmprun.fix_blocks_from("fix int all spam/rk4".split(), 0) is None
-    assert lmprun.fix_blocks_from("fix t all langevin 1 1 1 4".split(), 50) == 50   # unknown: now
+    stateless = lmprun.RESTART_COMPLETE | {"setforce"}
+    assert lmprun.fix_blocks_from(words, 2000, stateless) == 3010
+    assert lmprun.fix_blocks_from("fix int all spam/rk4".split(), 0, stateless) is None
+    assert lmprun.fix_blocks_from("fix w all setforce 0 NULL NULL".split(), 0, stateless) is None
+    assert lmprun.fix_blocks_from("fix t all langevin 1 1 1 4".split(), 50, stateless) == 50   # unknown: now
 
 
 def test_segments_end_at_multiples_of_the_interval():

@@ -25,7 +25,8 @@ round-off of a run against an unsplit one, so K also enters the reproduction dri
 fingerprint; runs of at most K steps are executed exactly as written.  `fix ave/time` (and
 the other ave/* fixes) keep their sums outside the restart file, so no checkpoint is written
 while one of them has begun to average (a run is then resumed from an earlier checkpoint), nor
-while a fix that this module does not know to be stateless exists.  read_log joins the thermo
+while a fix exists that is not known to be stateless (RESTART_COMPLETE here, and the force
+fixes that fix spam/rk4 applies in every stage, which the package lists: package_stage_fixes).  read_log joins the thermo
 blocks of a split run (the CONTINUED line between them).
 
 Not supported (the script then runs without checkpoints): include, jump, label, next, loop,
@@ -67,9 +68,10 @@ SETTINGS = {"variable", "compute", "fix", "dump", "dump_modify", "fix_modify", "
             "pair_modify", "mass", "neighbor", "neigh_modify", "comm_modify", "timestep", "region",
             "lattice", "if", "group", "run_style", "special_bonds"}
 KNOWN = SYSTEM | ATOM_CHANGES | OUTPUT | SETTINGS
-# fixes whose state is in the restart file or that have none
-STATELESS_FIXES = {"spam/rk4", "viscous", "addtorque", "addforce", "setforce", "aveforce", "wall/reflect",
-                   "enforce2d", "nve", "momentum", "recenter", "gravity"}
+# fixes whose state is in the restart file or that have none, besides the force fixes that fix
+# spam/rk4 applies in every stage (stateless functions of the current state), which the package
+# itself lists (package_stage_fixes)
+RESTART_COMPLETE = frozenset({"spam/rk4", "nve", "momentum", "recenter", "wall/reflect"})
 # fixes that sum over windows of steps, not kept in the restart file
 AVERAGING_FIXES = {"ave/time", "ave/chunk", "ave/histo", "ave/atom", "ave/correlate"}
 DEFINE = {"fix": "fix", "compute": "compute", "dump": "dump"}
@@ -265,12 +267,29 @@ def first_window(step, nevery, nrepeat, nfreq, start=0):
     return nvalid + nfreq if nvalid < step else nvalid
 
 
-def fix_blocks_from(words, step):
+def package_stage_fixes():
+    """The fix styles that fix spam/rk4 applies in every RK4 stage, as the package lists them
+    (fix_modify ID stage_fixes NAME, in a LAMMPS instance of its own); none if this LAMMPS has no
+    fix spam/rk4 (a plugin not loaded yet), which only means fewer checkpoints."""
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        for cmd in ("units lj", "atom_style sph", "region _box block 0 1 0 1 0 1", "create_box 1 _box",
+                    "fix _rk4 all spam/rk4", "fix_modify _rk4 stage_fixes _stage_fixes"):
+            lmp.command(cmd)
+        return frozenset(lmp.extract_variable("_stage_fixes").split())
+    except Exception:     # noqa: BLE001 (LAMMPS's errors: no such style)
+        return frozenset()
+    finally:
+        lmp.close()
+
+
+def fix_blocks_from(words, step, stateless):
     """The first step at which a new fix (its command's words) holds state that a restart
-    file would lose: never (None) for a stateless one, its first sample for ave/*, now for
-    any other."""
+    file would lose: never (None) for a stateless one (a style of stateless), its first sample
+    for ave/*, now for any other."""
     style = words[3]
-    if style in STATELESS_FIXES:
+    if style in stateless:
         return None
     if style in AVERAGING_FIXES:
         start = int(words[words.index("start") + 1]) if "start" in words else 0
@@ -342,6 +361,7 @@ class Runner:
         args = ["-log", log, "-nocite"]
         for name, value in self.vars:
             args += ["-var", name, value]
+        self.stateless = RESTART_COMPLETE | package_stage_fixes()
         self.lmp = lammps(cmdargs=args)
         self.rank = self.lmp.extract_setting("world_rank")
 
@@ -416,7 +436,7 @@ class Runner:
         if words[0] in ("fix", "unfix"):
             self.blocking.pop(words[1], None)
         if words[0] == "fix":
-            self.blocking[words[1]] = fix_blocks_from(words, self.step())
+            self.blocking[words[1]] = fix_blocks_from(words, self.step(), self.stateless)
 
     def thermo_every(self):
         every = next((w[1] for w in map(str.split, reversed(self.journal)) if w[0] == "thermo"), "0")
