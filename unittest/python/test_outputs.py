@@ -63,7 +63,7 @@ def test_compute_spam_shape_vector_is_the_codes():
 
 
 def test_fix_spam_rk4_vector_is_the_codes():
-    enum = re.search(r"enum \{ (VEC_\w+(?:,\s*VEC_\w+)*), NVECTOR \}",
+    enum = re.search(r"enum\s*\{\s*(VEC_\w+(?:,\s*VEC_\w+)*),\s*NVECTOR\s*\}",
                      (SRC / "fix_spam_rk4.cpp").read_text()).group(1)
     names = {"kinetic": "VEC_KINETIC", "internal": "VEC_INTERNAL", "total": "VEC_TOTAL", "Lz": "VEC_LZ",
              "T": "VEC_TEMP", "Lx": "VEC_LX", "Ly": "VEC_LY"}
