@@ -11,17 +11,14 @@
 import numpy as np
 import pytest
 
-from conftest import VDW, commands, gather, new_lammps, run_lmp, system3d, thermo_table
+from conftest import commands, gather, new_lammps, run_lmp, system3d, thermo_table
+from helpers import SPIN, lucy3_w, run_cube
 
 H3 = 2.5
 DTS = (0.1, 0.05, 0.025)
 
 
 # ---- Lucy's kernel in 3d, independent of the C++ code
-
-def lucy3_w(r, h):
-    q = r / h
-    return np.where(q < 1.0, 105.0 / (16.0 * np.pi * h**3) * (1.0 + 3.0 * q) * (1.0 - q) ** 3, 0.0)
 
 
 def lucy3_dw_over_r(r, h):
@@ -46,30 +43,6 @@ def lattice_sum3(h):
 
 
 # ---- conservation
-
-def run_cube(dt, coeff=VDW, boundary="p p p", spin=(0.0, 0.0, 0.0), kick=0.0, t_end=10.0, nout=50,
-             kernel=None):
-    """The 512-particle cube at T = 0.54 (+ random velocities, a rigid rotation with angular
-    velocity spin and a drift); returns the fix vector [ke, u, e, Lz, T, Lx, Ly] and the total
-    momentum at nout+1 times."""
-    lmp = new_lammps()
-    commands(lmp, system3d(boundary=boundary, dt=dt, coeff=coeff, kernel=kernel))
-    commands(lmp, "fix int all spam/rk4 temp 0.54")
-    n = lmp.extract_global("nlocal")
-    x = lmp.numpy.extract_atom("x")[:n]
-    v = lmp.numpy.extract_atom("v")
-    rng = np.random.default_rng(11)
-    v[:n] = np.cross(np.asarray(spin), x - x.mean(axis=0)) + kick * rng.standard_normal((n, 3))
-    v[:n, 0] += 0.05                      # net drift, so momentum conservation is not trivial
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        vec = [lmp.extract_fix("int", 0, 1, i) for i in range(7)]
-        vel = lmp.numpy.extract_atom("v")[: lmp.extract_global("nlocal")]
-        out.append(vec + list(vel.sum(axis=0)))
-    lmp.close()
-    return np.array(out)
 
 
 def max_drift(data, column):
@@ -101,7 +74,6 @@ def test_total_energy_drift_scales_as_dt4(energy_runs):
 
 
 INVISCID = "eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.1 kappa 5.0"
-SPIN = (0.004, -0.006, 0.01)    # an oblique axis: all three components of L are large
 
 
 @pytest.fixture(scope="module")

@@ -14,8 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps, run_lmp, system3d
-from test_3d import lucy3_w
-from test_radial import extract
+from helpers import extract, lucy3_w
 
 H3 = 2.5
 GOLDEN = np.pi * (3.0 - np.sqrt(5.0))

@@ -9,30 +9,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps
-
-TWO = """
-units lj
-dimension 2
-atom_style sph
-atom_modify map array
-boundary f f p
-comm_modify vel yes
-region box block 0 20 0 20 -0.5 0.5 units box
-create_box 1 box
-create_atoms 1 single {xleft} 10.0 0.0 units box
-create_atoms 1 single {xright} 10.0 0.0 units box
-mass * 1.0
-pair_style spam/vdw h 3.0 H 6.0 kernel {kernel}
-pair_coeff * * {coeff}
-fix int all spam/rk4 temp 0.5
-compute spam all spam/atom
-timestep 0.05
-"""
-
-
-def two(coeff, kernel="lucy", half=2.5):
-    """TWO with the particles 2 half apart about x = 10"""
-    return TWO.format(coeff=coeff, kernel=kernel, xleft=10.0 - half, xright=10.0 + half)
+from helpers import two
 
 
 @pytest.mark.parametrize("kernel", ["lucy", "wendland/c2", "wendland/c4"])

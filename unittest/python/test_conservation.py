@@ -9,36 +9,10 @@
 import numpy as np
 import pytest
 
-from conftest import VDW, commands, new_lammps, system
+from conftest import VDW
+from helpers import run_drop
 
-T_END = 20.0
 DTS = (0.1, 0.05, 0.025)
-
-
-def run_drop(dt, coeff=VDW, boundary="p p p", spin=0.0, kick=0.0, t_end=T_END, nout=100,
-             kernel=None):
-    """Square of 400 particles at T = 0.54 (+ random velocities / rigid rotation); returns
-    the fix spam/rk4 vector [ke, u, e, Lz, T] and the total momentum at nout+1 times."""
-    lmp = new_lammps()
-    commands(lmp, system(boundary=boundary, dt=dt, coeff=coeff, kernel=kernel))
-    commands(lmp, "fix int all spam/rk4 temp 0.54")
-    n = lmp.extract_global("nlocal")
-    x = lmp.numpy.extract_atom("x")
-    v = lmp.numpy.extract_atom("v")
-    rng = np.random.default_rng(7)
-    centre = x[:n, :2].mean(axis=0)
-    v[:n, 0] = -spin * (x[:n, 1] - centre[1]) + kick * rng.standard_normal(n)
-    v[:n, 1] = spin * (x[:n, 0] - centre[0]) + kick * rng.standard_normal(n)
-    v[:n, 0] += 0.05                      # net drift, so momentum conservation is not trivial
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        vec = [lmp.extract_fix("int", 0, 1, i) for i in range(5)]
-        vel = lmp.numpy.extract_atom("v")[: lmp.extract_global("nlocal"), :2]
-        out.append(vec + list(vel.sum(axis=0)))
-    lmp.close()
-    return np.array(out)
 
 
 def test_linear_momentum_to_round_off():

@@ -7,7 +7,7 @@ import re
 import numpy as np
 import pytest
 
-from test_paper_examples import column, reference
+from helpers import column, example_reference as reference
 import spam_analysis as sa
 
 

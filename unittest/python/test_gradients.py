@@ -10,20 +10,11 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps, system
+from helpers import lucy_dw_over_r, lucy_w
 
 H_SHORT = 3.0
 G = np.array([[0.013, -0.021], [0.034, 0.008]])    # v_beta = sum_alpha G[alpha, beta] x_alpha
 GRAD_T = np.array([0.0017, -0.0029])
-
-
-def lucy_dw_over_r(r, h):
-    q = r / h
-    return np.where(q < 1.0, -60.0 / (np.pi * h**4) * (1.0 - q) ** 2, 0.0)
-
-
-def lucy_w(r, h):
-    q = r / h
-    return np.where(q < 1.0, 5.0 / (np.pi * h * h) * (1.0 + 3.0 * q) * (1.0 - q) ** 3, 0.0)
 
 
 def lattice_sum(h):

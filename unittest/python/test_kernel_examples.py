@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO, run_lmp, thermo_table
-from test_paper_examples import SHORT
+from helpers import SHORT
 
 EXAMPLES = REPO / "examples"
 SMOKE = dict(SHORT,

@@ -15,28 +15,11 @@ compute spam/radial with a Wendland kernel: test_radial.py; the examples: test_k
 import numpy as np
 import pytest
 
-import test_3d
-import test_conservation
-from test_parallel import DYNAMICS, TOL
+import helpers
+from helpers import DYNAMICS, SHAPES, TOL, kernel_w
 from conftest import VDW, commands, gather, new_lammps, run_lmp, system, system3d
 
 KERNELS = ["wendland/c2", "wendland/c4"]
-
-# w = C_d/h^d W(q), (dw/dr)/r = C_d/h^(d+2) W'(q)/q, from Wendland's functions (Dehnen & Aly
-# 2012, Table 1): W, W'(q)/q and C_2, C_3
-SHAPES = {
-    "wendland/c2": (lambda q: (1 - q) ** 4 * (1 + 4 * q), lambda q: -20 * (1 - q) ** 3,
-                    {2: 7 / np.pi, 3: 21 / (2 * np.pi)}),
-    "wendland/c4": (lambda q: (1 - q) ** 6 * (1 + 6 * q + 35 * q * q / 3),
-                    lambda q: -56 / 3 * (1 + 5 * q) * (1 - q) ** 5,
-                    {2: 9 / np.pi, 3: 495 / (32 * np.pi)}),
-}
-
-
-def kernel_w(kernel, r, h, dim):
-    shape, _, norm = SHAPES[kernel]
-    q = np.minimum(r / h, 1.0)
-    return np.where(r < h, norm[dim] / h**dim * shape(q), 0.0)
 
 
 def kernel_dw_over_r(kernel, r, h, dim):
@@ -120,8 +103,8 @@ INVISCID = "eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.1 kappa 5.0"
 def run(dim, kernel, dt, **kw):
     """The Lucy tests' runs (2d t = 20, 3d t = 10): shorter ones show RK4's order less clearly"""
     if dim == 2:
-        return test_conservation.run_drop(dt, kernel=kernel, nout=50, **kw)
-    return test_3d.run_cube(dt, kernel=kernel, nout=25, **kw)
+        return helpers.run_drop(dt, kernel=kernel, nout=50, **kw)
+    return helpers.run_cube(dt, kernel=kernel, nout=25, **kw)
 
 
 def max_drift(data, column):
@@ -159,7 +142,7 @@ def spin_runs(request):
     if dim == 2:
         spin = dict(boundary="s s p", spin=0.01)
     else:
-        spin = dict(boundary="s s s", spin=test_3d.SPIN)
+        spin = dict(boundary="s s s", spin=helpers.SPIN)
     return dim, {dt: run(dim, kernel, dt, coeff=INVISCID, **spin) for dt in DTS}
 
 

@@ -109,3 +109,29 @@ def test_a_cycle_through_a_function_level_import_is_found(tmp_path):
     assert cycle(graph(tmp_path)) == ["pkg.a", "pkg.b", "pkg.c", "pkg.a"]
     (pkg / "c.py").write_text("import pkg\n")
     assert cycle(graph(tmp_path)) == []
+
+
+TESTS = Path(__file__).resolve().parent
+
+
+def imported_tests(path):
+    """The test modules (test_*) that the file at path imports."""
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+            [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level else []
+        found |= {n.split(".")[0] for n in names if n.split(".")[0].startswith("test_")}
+    return found
+
+
+def test_no_test_module_imports_another():
+    """Tests share helpers through conftest.py and helpers.py, not by importing each other."""
+    files = sorted(TESTS.glob("test_*.py"))
+    assert len(files) > 30
+    assert not {f.name: sorted(imported_tests(f)) for f in files if imported_tests(f)}
+
+
+def test_an_import_of_a_test_module_is_found(tmp_path):
+    f = tmp_path / "test_a.py"
+    f.write_text("import helpers\nimport test_x\n\ndef test_b():\n    from test_y import z\n")
+    assert imported_tests(f) == {"test_x", "test_y"}

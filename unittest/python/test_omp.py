@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from conftest import VDW, run_lmp, system, thermo_table
-from test_parallel import DUMP, DYNAMICS, TOL, final_state
+from helpers import DUMP, DYNAMICS, TOL, final_state
 
 THERMO = """
 compute         pea all pe/atom

@@ -15,29 +15,12 @@ import shutil
 import numpy as np
 import pytest
 
-from conftest import REPO, run_lmp, thermo_table
+from conftest import run_lmp, thermo_table
+from helpers import EXAMPLES, SHORT, column, example_reference as reference
 
-EXAMPLES = REPO / "examples"
 NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d", "wall")
 
-# the first stage shortened to 400 steps, the rest to a few steps
-SHORT = {
-    "drops": dict(nprep=400, nrun=100, nave=100),
-    "oscillation": dict(nprep=400, nrelax=100, nave=100, nosc=10),
-    "squeeze": dict(nprep=400, nrelax=0, ratio0=1.2, nhold=0, nfree=0),
-    "rotation": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
-    "drop3d": dict(nprep=200, nrun=100, nave=100, image="no"),
-    "oscillation3d": dict(nprep=200, nrelax=100, nave=100, nosc=10),
-    "rotation3d": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
-    "wall": dict(nprep=200, nrun=10),
-}
 NOISE = ("f_int[4]", "c_shape[6]", "c_shape[8]")   # L_z, L_z/I: zero up to round-off at first
-
-
-def reference(name, nprocs):
-    logs = sorted((EXAMPLES / name).glob(f"log.*.{name}.g++.{nprocs}"))
-    assert len(logs) == 1, logs
-    return thermo_table(logs[0].read_text())
 
 
 def fresh(name, tmp_path, nprocs, **v):
@@ -85,11 +68,6 @@ def test_reference_logs_agree_in_first_stage(name):
     cols, a = one[0]
     assert four[0][0] == cols and four[0][1].shape == a.shape
     compare(cols, four[0][1], a, lz_scale(one, cols))
-
-
-def column(block, name):
-    cols, data = block
-    return data[:, cols.index(name)]
 
 
 @pytest.mark.parametrize("name,blocks", [("drops", [1]), ("oscillation", [1, 2]), ("squeeze", [1, 3]),

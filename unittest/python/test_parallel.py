@@ -8,18 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import VDW, run_lmp, system
-
-DYNAMICS = """
-fix             int all spam/rk4 temp 0.54
-velocity        all create 0.3 4928 dist gaussian loop geom
-compute         e all property/atom esph
-"""
-DUMP = "write_dump all custom {name} id x y vx vy c_e modify sort id format float %.17g\n"
-TOL = dict(rtol=1e-10, atol=1e-11)
-
-
-def final_state(path):
-    return np.loadtxt(path, skiprows=9)
+from helpers import DUMP, DYNAMICS, TOL, final_state
 
 
 def evolve(tmp_path, nprocs=1, newton="on", boundary="p p p", coeff=VDW):

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps, run_lmp, system, thermo_table
-from test_kernels import kernel_w
+from helpers import extract, kernel_w
 
 H = 3.0
 RUN = """
@@ -33,13 +33,6 @@ compute         xu all property/atom xu yu
 def lucy_w(r, h):
     q = r / h
     return np.where(q < 1.0, 5.0 / (np.pi * h * h) * (1.0 + 3.0 * q) * (1.0 - q) ** 3, 0.0)
-
-
-def extract(lmp, cid):
-    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY, LMP_TYPE_VECTOR
-    vec = np.array(lmp.numpy.extract_compute(cid, LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR))
-    arr = np.array(lmp.numpy.extract_compute(cid, LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY))
-    return vec, arr
 
 
 def reference(x, xu, m, rho, temp, press, box, h, rmax, nbins, nangle=None, far=None, w=lucy_w):

@@ -82,7 +82,7 @@ def test_wall_reflect_keeps_particles_inside():
 def test_thermostat_relaxes_each_particle_exponentially():
     # two particles farther apart than H feel nothing but the thermostat:
     # T(t) = Tt + (T0 - Tt) exp(-t/Tdamp), in every RK4 stage (else the rate would be 1/6)
-    from test_cohesion import two
+    from helpers import two
     script = two("eos vdw a 2.0 b 0.5 kB 1.0").replace("7.5 10.0", "2.0 10.0")
     script = script.replace("spam/rk4 temp 0.5", "spam/rk4 temp 0.5 thermostat 0.8 2.0")
     lmp = new_lammps()

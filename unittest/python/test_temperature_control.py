@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps, run_lmp, system, thermo_table
-from test_cohesion import two
+from helpers import two
 
 START = "velocity all create 0.2 4928 dist gaussian loop geom\n"
 

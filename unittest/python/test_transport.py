@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps
-from test_gradients import lucy_dw_over_r, lucy_w
+from helpers import lucy_dw_over_r, lucy_w
 
 L, H_SHORT = 40, 3.0
 K = 2.0 * np.pi / L
