@@ -4,7 +4,7 @@ kernels (lucy, wendland/c2, wendland/c4), at the same h = 5, H = 10 and particle
 Lucy's reference runs, in 2d and 3d.
 
 Runs (each serial, two at a time; a run whose log ends with "Total wall time" is kept):
-- rest_fresh_{2,3}d, rest_aged_{2,3}d: tools/in.packing_shear at T = 0.6 (2d: m = 1, rho = 1.633,
+- rest_fresh_{2,3}d, rest_aged_{2,3}d: examples/diagnostics/in.packing_shear at T = 0.6 (2d: m = 1, rho = 1.633,
   the vdW liquid at coexistence, 1600 particles; 3d: its defaults, m = 12, rho = 1.65, 1728
   particles), relaxed for t = 200 (fresh) or aged to t = 1000 (aged): the packing's residual
   anisotropic stress N1, its shear modulus G at once and after t = 50 free, the rms velocity
@@ -52,7 +52,7 @@ REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_RES
 REST_FINE = dict(dim=3, T=T_REST, m=6.0, n=13, disp=0.3)
 FINE_KERNELS = ("lucy", "wendland/c2")
 AGE_STEPS = 8000                     # t = 800 after the t = 200 of the relaxation
-PACKING = REPO / "tools" / "in.packing_shear"
+PACKING = REPO / "examples" / "diagnostics" / "in.packing_shear"
 DROP_2D = dict(T=0.6, N=2500, dt=0.1, nprep=5000, nrun=10000, nave=5000, ndump=2500)
 DROP_3D = dict(T=0.6, image="no", nprep=1000, nrun=3000, nave=2000, snapshot="yes")
 _COEX08 = vdw.coexistence(0.8)
@@ -282,7 +282,7 @@ def analyse(outdir, kernels):
         if finished(path):
             rows[f"{kernel}, 3d m = 6"] = {"rest_aged_3d": dict(structure(path, 3),
                                                               **packing_numbers(path, 3, REST_FINE["m"]))}
-    # Lucy's 3d packing from the lattice displaced by 0.3 spacings (tools/in.packing_shear's
+    # Lucy's 3d packing from the lattice displaced by 0.3 spacings (examples/diagnostics/in.packing_shear's
     # default, the reference of doc/reproduce.md), kept in rest_*_3d_disp0.3 if it was run
     extra = {}
     for age in ("fresh", "aged"):

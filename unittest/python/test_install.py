@@ -34,6 +34,7 @@ def test_a_fresh_virtual_environment_installs_the_package_and_plans_quick_mode(t
     assert where.returncode == 0, where.stderr
     module, examples, rho = where.stdout.split()
     assert Path(module).is_relative_to(venv) and Path(examples).is_relative_to(venv)
+    assert (Path(examples) / "drops" / "in.drops").is_file() and not (Path(examples) / "diagnostics").exists()
     assert abs(float(rho) - 1.679) < 1e-3
     out = tmp_path / "plan"
     plan = run(str(venv / "bin" / "spam-reproduce"), "quick", "--plan", "--out", str(out))

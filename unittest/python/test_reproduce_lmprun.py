@@ -23,7 +23,7 @@ def test_commands_join_continuations_and_drop_comments():
 
 def test_every_command_of_the_examples_is_known():
     from spam_analysis.reproduce.scripts import examples_dir
-    scripts = sorted(examples_dir().glob("*/in.*"))
+    scripts = sorted(p for p in examples_dir().glob("*/in.*") if p.parent.name != "diagnostics")
     assert len(scripts) >= 10
     for script in scripts:
         assert not lmprun.unsupported(lmprun.commands(script.read_text())), script

@@ -8,9 +8,10 @@ control's L(t), which removes the torque of the flows left over from the prepara
 the same in every run, the runs being one history until the spin-up).  One serial run each,
 about 3 min on one core.  Results and their reading: doc/reproduce.md, "tau(omega)".
 
-    /usr/bin/python3 tools/tau_omega.py OUTDIR [--omega 0.0005,0.001,0.002,0.005,0.01,0.02]
-    /usr/bin/python3 tools/tau_omega.py OUTDIR --analyse   # tables from the logs in OUTDIR
-    /usr/bin/python3 tools/tau_omega.py OUTDIR --omega 0.002,0.01 --kernel wendland/c2
+    /usr/bin/python3 examples/diagnostics/tau_omega.py OUTDIR [--omega 0.0005,0.001,0.002,0.005,0.01,0.02]
+    /usr/bin/python3 examples/diagnostics/tau_omega.py OUTDIR --analyse   # tables from the logs in OUTDIR
+    /usr/bin/python3 examples/diagnostics/tau_omega.py OUTDIR --omega 0.002,0.01 --kernel wendland/c2
+    /usr/bin/python3 examples/diagnostics/tau_omega.py OUTDIR --var N 100 --var ndecay 500   # other settings
 """
 import argparse
 import sys
@@ -18,11 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis.reproduce import lammpsrun  # noqa: E402
+from spam_analysis import outputs  # noqa: E402
 from spam_analysis.fits import fit_exponential, subtract_control  # noqa: E402
 from spam_analysis.lammpsio import read_log  # noqa: E402
+from spam_analysis.reproduce import lammpsrun  # noqa: E402
 
 SETTINGS = dict(N=900, h=10, dt=0.1, nprep=1000, nsettle=1000, nspin=500, ndecay=15000, nevery=25)
 SKIP = 0.2    # the first fifth of the record, where the flow adjusts to the free rotation
@@ -32,11 +34,11 @@ def log_path(outdir, omega):
     return Path(outdir) / f"log.rotation.{omega:g}"
 
 
-def run(outdir, omega, kernel="lucy"):
+def run(outdir, omega, kernel="lucy", settings=SETTINGS):
     path = log_path(outdir, omega)
     if path.exists():
         return
-    args = [f"-var {k} {v}" for k, v in dict(SETTINGS, omega=omega, kernel=kernel).items()]
+    args = [f"-var {k} {v}" for k, v in dict(settings, omega=omega, kernel=kernel).items()]
     args = " ".join(args).split() + ["-log", path.name + ".part", "-screen", "none"]
     proc = lammpsrun.run_lmp(REPO / "examples/rotation/in.rotation", outdir, args=args)
     if proc.returncode != 0:
@@ -46,8 +48,10 @@ def run(outdir, omega, kernel="lucy"):
 
 def decay_record(outdir, omega):
     """t, L_z about the centre of mass, moment of inertia and -L/torque of the free decay"""
-    block = read_log(log_path(outdir, omega))[-1]
-    return block["Time"], block["c_shape[6]"], block["c_shape[7]"], block["v_tau_now"]
+    log = log_path(outdir, omega)
+    block, out = read_log(log)[-1], outputs.of_run(log)
+    L, inertia = (outputs.value(block, out.vector("spam/shape", k), log.name) for k in ("Lz", "I"))
+    return block["Time"], L, inertia, block["v_tau_now"]
 
 
 def analyse(outdir, omegas):
@@ -76,12 +80,14 @@ def main():
     parser.add_argument("--omega", default="0.0005,0.001,0.002,0.005,0.01,0.02")
     parser.add_argument("--analyse", action="store_true", help="only the tables, from existing logs")
     parser.add_argument("--kernel", default="lucy", help="pair_style spam/vdw kernel (one per OUTDIR)")
+    parser.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                        help="a setting of in.rotation other than SETTINGS' (one OUTDIR per set)")
     opts = parser.parse_args()
     omegas = [float(w) for w in opts.omega.split(",")]
     Path(opts.outdir).mkdir(parents=True, exist_ok=True)
     if not opts.analyse:
         for omega in [0.0] + omegas:
-            run(opts.outdir, omega, opts.kernel)
+            run(opts.outdir, omega, opts.kernel, dict(SETTINGS, **dict(opts.var)))
     analyse(opts.outdir, omegas)
 
 

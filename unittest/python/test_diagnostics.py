@@ -1,0 +1,35 @@
+"""examples/diagnostics: each diagnostic runs (a few steps, small systems) and prints its result."""
+import re
+import subprocess
+import sys
+
+from conftest import REPO, run_lmp
+from spam_analysis.reproduce import lammpsrun
+
+DIAG = REPO / "examples" / "diagnostics"
+
+
+def test_packing_shear_prints_its_moduli(tmp_path):
+    proc = run_lmp((DIAG / "in.packing_shear").read_text(), tmp_path,
+                   args=["-var", "dim", "2", "-var", "m", "1", "-var", "rho", "1.52", "-var", "T", "0.8",
+                         "-var", "n", "12", "-var", "nrelax", "20", "-var", "nfree", "40"])
+    out = proc.stdout
+    assert re.search(r"^residual: N1 = \S+ N2 = \S+ pressure = \S+", out, re.M), out[-2000:]
+    assert re.search(r"^affine: G = [-\d.e+]+$", out, re.M) and re.search(r"^after t = \S+: G = ", out, re.M)
+
+
+def test_shear_wave_runs(tmp_path):
+    proc = run_lmp((DIAG / "in.shear_wave").read_text(), tmp_path,
+                   args=["-var", "nx", "8", "-var", "nprep", "20", "-var", "nrelax", "20", "-var", "nwave", "20"])
+    assert re.search(r"^wave: L_z = \S+ k = \S+ U = 0.2", proc.stdout, re.M), proc.stdout[-2000:]
+    assert "Total wall time" in proc.stdout
+
+
+def test_tau_omega_runs_and_tabulates(tmp_path):
+    short = ["--var", "N", "400", "--var", "h", "15", "--var", "nprep", "200", "--var", "nsettle", "100",
+             "--var", "nspin", "50", "--var", "ndecay", "300", "--var", "nevery", "10"]
+    proc = subprocess.run([sys.executable, str(DIAG / "tau_omega.py"), str(tmp_path), "--omega", "0.01", *short],
+                          env=lammpsrun.lmprun_env(), capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert re.search(r"^\| 0.01 \| \S+ \| \d+ ± \d+ \|", proc.stdout, re.M), proc.stdout
+    assert "control (no spin)" in proc.stdout
