@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Break python/spam_analysis on purpose and check that its tests go red (test_analysis.py, or
-the test file a mutation names, e.g. test_slab.py).
+"""Break python/spam_analysis on purpose and check that its tests go red (the pure-Python tests
+of the library, TEST, or the test file a mutation names, e.g. test_slab.py).
 
 Each mutation edits one place of the package, runs the analysis tests (pure Python, a few
 seconds, no LAMMPS) and restores the file.  A mutation that leaves the tests green is reported
@@ -22,7 +22,7 @@ VDW, IO, FITS, PAPER = PKG + "vdw.py", PKG + "lammpsio.py", PKG + "fits.py", PKG
 SLAB, FIG6, A3D = PKG + "slab.py", DRIVER + "analysis_fig6.py", DRIVER + "analysis3d.py"
 LAYERS, OUTPUTS = "unittest/python/test_layers.py", "unittest/python/test_outputs.py"
 TH, TEST_TH = PKG + "theory.py", "unittest/python/test_theory.py"
-TEST = "unittest/python/test_analysis.py"
+TEST = [f"unittest/python/test_{m}.py" for m in ("vdw", "lammpsio", "fits", "figures", "paper", "reproduce_analysis")]
 
 MUTATIONS = [
     # name, file, original text, broken text
@@ -93,15 +93,15 @@ MUTATIONS = [
     ("slab: drift error without the degrees of freedom", SLAB, "/ (len(x) - 2) / sxx)", "/ len(x) / sxx)",
      "unittest/python/test_slab.py"),
     ("3d late period: over the whole record", A3D, "LATE_START = 0.4 ", "LATE_START = 0.0 ",
-     "unittest/python/test_analysis.py"),
+     "unittest/python/test_reproduce_analysis.py"),
     ("3d late period: no signal-to-noise check", A3D, "signal > 3.0 and ", "signal > 0.0 and ",
-     "unittest/python/test_analysis.py"),
+     "unittest/python/test_reproduce_analysis.py"),
     ("3d late period: no antiphase check", A3D, "fit.antiphase and signal", "True and signal",
-     "unittest/python/test_analysis.py"),
+     "unittest/python/test_reproduce_analysis.py"),
     ("3d rotation: sizes mixed in one h scan", A3D, 'if "tau" in d and d["n"] == n]', 'if "tau" in d]',
-     "unittest/python/test_analysis.py"),
+     "unittest/python/test_reproduce_analysis.py"),
     ("3d rotation: c = tau h", A3D, "c=fit.tau * d[\"h\"] ** 2", "c=fit.tau * d[\"h\"]",
-     "unittest/python/test_analysis.py"),
+     "unittest/python/test_reproduce_analysis.py"),
     # the mean-field theory's kernels (kernel=)
     ("theory kernels: Lucy 3d normalisation 105/15", TH, "norm={2: (5.0, 1.0), 3: (105.0, 16.0)}",
      "norm={2: (5.0, 1.0), 3: (105.0, 15.0)}", TEST_TH),
@@ -214,7 +214,7 @@ def main(filters):
             continue
         try:
             path.write_text(text.replace(old, new))
-            proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *(tests or [TEST])],
+            proc = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *(tests or TEST)],
                                   cwd=REPO, env=env, capture_output=True, text=True)
         finally:
             path.write_text(text)
