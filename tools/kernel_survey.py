@@ -37,7 +37,7 @@ from scipy.spatial import cKDTree
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis import theory, vdw  # noqa: E402
+from spam_analysis import outputs, theory, vdw  # noqa: E402
 from spam_analysis.reproduce import analysis3d, analysis_slab, jobs, lammpsrun, running  # noqa: E402
 from spam_analysis.lammpsio import read_ave_time_scalar, read_dump, read_log  # noqa: E402
 
@@ -182,7 +182,7 @@ def drop_core_structure(path, radius, margin=5.0):
     d = x - centre
     d -= box * np.round(d / box)
     core = np.hypot(d[:, 0], d[:, 1]) < radius - margin
-    rho = np.asarray(snap["c_spam[1]"])[core]
+    rho = np.asarray(snap[outputs.of_run(path / "log.lammps").peratom("spam/atom", "rho")])[core]
     a0 = (1.0 / np.median(rho)) ** 0.5
     nn = nearest_distances(x, box)[core] / a0
     return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
@@ -198,7 +198,8 @@ def drop3d_core_structure(path, radius, margin=5.0):
     x = np.column_stack([snap[c] for c in "xyz"])
     centre = x.mean(axis=0)
     core = np.linalg.norm(x - centre, axis=1) < radius - margin
-    a0 = (12.0 / np.median(np.asarray(snap["c_spam[1]"])[core])) ** (1.0 / 3.0)
+    out = outputs.of_run(path / "log.lammps")
+    a0 = (out.setup.mass / np.median(np.asarray(snap[out.peratom("spam/atom", "rho")])[core])) ** (1.0 / 3.0)
     dist, _ = cKDTree(x).query(x[core], k=2)
     nn = dist[:, 1] / a0
     return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
@@ -226,11 +227,12 @@ def packing_numbers(path, dim, mass=None):
 
 
 def laplace(path, name):
-    a = read_ave_time_scalar(path / name)
-    d = {k: float(a[f"c_rad[{j}]"][-1]) for j, k in enumerate(("rho_l", "rho_g", "R", "p_l", "p_g", "gamma"), 1)}
+    a, out = read_ave_time_scalar(path / name), outputs.of_run(path / "log.lammps")
+    d = {k: float(v[-1]) for k, v in out.vector_values(a, "spam/radial", name).items()}
     d["T"] = float(a["v_Tc"][-1])
     if "v_pcore" in a:
-        d["gamma_mech"] = float(vdw.gamma_laplace(float(a["v_pcore"][-1]), d["p_g"], d["R"], dim=3))
+        d["gamma_mech"] = float(vdw.gamma_laplace(float(a["v_pcore"][-1]), d["p_g"], d["R"],
+                                                  dim=out.setup.dimension))
     return d
 
 
