@@ -4,7 +4,7 @@ kernels (lucy, wendland/c2, wendland/c4), at the same h = 5, H = 10 and particle
 Lucy's reference runs, in 2d and 3d.
 
 Runs (each serial, two at a time; a run whose log ends with "Total wall time" is kept):
-- rest_fresh_{2,3}d, rest_aged_{2,3}d: tools/in.packing_shear at T = 0.6 (2d: m = 1, rho = 1.633,
+- rest_fresh_{2,3}d, rest_aged_{2,3}d: examples/diagnostics/in.packing_shear at T = 0.6 (2d: m = 1, rho = 1.633,
   the vdW liquid at coexistence, 1600 particles; 3d: its defaults, m = 12, rho = 1.65, 1728
   particles), relaxed for t = 200 (fresh) or aged to t = 1000 (aged): the packing's residual
   anisotropic stress N1, its shear modulus G at once and after t = 50 free, the rms velocity
@@ -37,7 +37,8 @@ from scipy.spatial import cKDTree
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "python"))
-from spam_analysis import analysis3d, analysis_slab, jobs, lammpsrun, running, theory, vdw  # noqa: E402
+from spam_analysis import outputs, theory, vdw  # noqa: E402
+from spam_analysis.reproduce import analysis3d, analysis_slab, jobs, lammpsrun, running  # noqa: E402
 from spam_analysis.lammpsio import read_ave_time_scalar, read_dump, read_log  # noqa: E402
 
 KERNELS = ("lucy", "wendland/c2", "wendland/c4")
@@ -51,7 +52,7 @@ REST = {2: dict(dim=2, m=1.0, rho=1.633, n=40, T=T_REST), 3: dict(dim=3, T=T_RES
 REST_FINE = dict(dim=3, T=T_REST, m=6.0, n=13, disp=0.3)
 FINE_KERNELS = ("lucy", "wendland/c2")
 AGE_STEPS = 8000                     # t = 800 after the t = 200 of the relaxation
-PACKING = REPO / "tools" / "in.packing_shear"
+PACKING = REPO / "examples" / "diagnostics" / "in.packing_shear"
 DROP_2D = dict(T=0.6, N=2500, dt=0.1, nprep=5000, nrun=10000, nave=5000, ndump=2500)
 DROP_3D = dict(T=0.6, image="no", nprep=1000, nrun=3000, nave=2000, snapshot="yes")
 _COEX08 = vdw.coexistence(0.8)
@@ -181,7 +182,7 @@ def drop_core_structure(path, radius, margin=5.0):
     d = x - centre
     d -= box * np.round(d / box)
     core = np.hypot(d[:, 0], d[:, 1]) < radius - margin
-    rho = np.asarray(snap["c_spam[1]"])[core]
+    rho = np.asarray(snap[outputs.of_run(path / "log.lammps").peratom("spam/atom", "rho")])[core]
     a0 = (1.0 / np.median(rho)) ** 0.5
     nn = nearest_distances(x, box)[core] / a0
     return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
@@ -197,7 +198,8 @@ def drop3d_core_structure(path, radius, margin=5.0):
     x = np.column_stack([snap[c] for c in "xyz"])
     centre = x.mean(axis=0)
     core = np.linalg.norm(x - centre, axis=1) < radius - margin
-    a0 = (12.0 / np.median(np.asarray(snap["c_spam[1]"])[core])) ** (1.0 / 3.0)
+    out = outputs.of_run(path / "log.lammps")
+    a0 = (out.setup.mass / np.median(np.asarray(snap[out.peratom("spam/atom", "rho")])[core])) ** (1.0 / 3.0)
     dist, _ = cKDTree(x).query(x[core], k=2)
     nn = dist[:, 1] / a0
     return dict(core_atoms=int(core.sum()), core_paired=float(np.mean(nn < 0.5)),
@@ -225,11 +227,12 @@ def packing_numbers(path, dim, mass=None):
 
 
 def laplace(path, name):
-    a = read_ave_time_scalar(path / name)
-    d = {k: float(a[f"c_rad[{j}]"][-1]) for j, k in enumerate(("rho_l", "rho_g", "R", "p_l", "p_g", "gamma"), 1)}
+    a, out = read_ave_time_scalar(path / name), outputs.of_run(path / "log.lammps")
+    d = {k: float(v[-1]) for k, v in out.vector_values(a, "spam/radial", name).items()}
     d["T"] = float(a["v_Tc"][-1])
     if "v_pcore" in a:
-        d["gamma_mech"] = float(vdw.gamma_laplace(float(a["v_pcore"][-1]), d["p_g"], d["R"], dim=3))
+        d["gamma_mech"] = float(vdw.gamma_laplace(float(a["v_pcore"][-1]), d["p_g"], d["R"],
+                                                  dim=out.setup.dimension))
     return d
 
 
@@ -281,7 +284,7 @@ def analyse(outdir, kernels):
         if finished(path):
             rows[f"{kernel}, 3d m = 6"] = {"rest_aged_3d": dict(structure(path, 3),
                                                               **packing_numbers(path, 3, REST_FINE["m"]))}
-    # Lucy's 3d packing from the lattice displaced by 0.3 spacings (tools/in.packing_shear's
+    # Lucy's 3d packing from the lattice displaced by 0.3 spacings (examples/diagnostics/in.packing_shear's
     # default, the reference of doc/reproduce.md), kept in rest_*_3d_disp0.3 if it was run
     extra = {}
     for age in ("fresh", "aged"):

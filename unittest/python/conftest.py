@@ -13,7 +13,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "python"))    # spam_analysis, for the tests that use it
-from spam_analysis import lammpsrun  # noqa: E402  (runs lmp: binary, mpirun, environment)
+from spam_analysis.reproduce import lammpsrun  # noqa: E402  (runs lmp: binary, mpirun, environment)
 from spam_analysis.lammpsio import read_log  # noqa: E402
 
 BUILD = Path(os.environ.get("SPAM_BUILD", REPO / "build"))
@@ -114,6 +114,17 @@ def run_lmp(script, tmp_path, nprocs=1, args=(), check=True):
     if check and proc.returncode != 0:
         raise AssertionError(f"lmp failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc
+
+
+def setup_lines(dim=2, m=1.0, h=5.0, H=10.0, dt=0.05, computes=("spam all spam/atom",
+                "rad all spam/radial rmax 35 nbins 70", "shape all spam/shape rhomin 0.5"),
+                fixes=("int all spam/rk4 temp 0.6",)):
+    """The commands of a log that declare a run's set-up as the example scripts do (what
+    spam_analysis.lammpsio.read_setup reads), for synthetic run folders."""
+    lines = [f"dimension       {dim}", f"mass            * {m}", f"pair_style      spam/vdw h {h} H {H}",
+             f"timestep        {dt}"]
+    lines += [f"compute         {c}" for c in computes] + [f"fix             {x}" for x in fixes]
+    return "\n".join(lines) + "\n"
 
 
 def thermo_table(logtext):

@@ -1,10 +1,10 @@
-"""spam_analysis.lmprun without LAMMPS: how a script is read into commands, what a resumed run
+"""spam_analysis.reproduce.lmprun without LAMMPS: how a script is read into commands, what a resumed run
 replays of the journal (the squeeze's stages as the example), when a fix ave/time blocks a
 checkpoint, where a long run is split, and how read_log joins the parts of a split run."""
 import numpy as np
 import pytest
 
-from spam_analysis import lmprun
+from spam_analysis.reproduce import lmprun
 from spam_analysis.lammpsio import CONTINUED, read_log
 
 NEEDS_LAMMPS = False    # pure Python (conftest.py)
@@ -22,8 +22,10 @@ def test_commands_join_continuations_and_drop_comments():
 
 
 def test_every_command_of_the_examples_is_known():
-    from spam_analysis.jobs import EXAMPLES
-    for script in EXAMPLES.glob("*/in.*"):
+    from spam_analysis.reproduce.scripts import examples_dir
+    scripts = sorted(p for p in examples_dir().glob("*/in.*") if p.parent.name != "diagnostics")
+    assert len(scripts) >= 10
+    for script in scripts:
         assert not lmprun.unsupported(lmprun.commands(script.read_text())), script
 
 
@@ -110,9 +112,11 @@ def test_first_window_is_lammps_nextvalid(step, args, expected):
 
 def test_ave_time_blocks_checkpoints_from_its_first_sample():
     words = "fix lap all ave/time 10 100 4000 c_rad[1] file drops.laplace".split()
-    assert lmprun.fix_blocks_from(words, 2000) == 3010
-    assert lmprun.fix_blocks_from("fix int all spam/rk4".split(), 0) is None
-    assert lmprun.fix_blocks_from("fix t all langevin 1 1 1 4".split(), 50) == 50   # unknown: now
+    stateless = lmprun.RESTART_COMPLETE | {"setforce"}
+    assert lmprun.fix_blocks_from(words, 2000, stateless) == 3010
+    assert lmprun.fix_blocks_from("fix int all spam/rk4".split(), 0, stateless) is None
+    assert lmprun.fix_blocks_from("fix w all setforce 0 NULL NULL".split(), 0, stateless) is None
+    assert lmprun.fix_blocks_from("fix t all langevin 1 1 1 4".split(), 50, stateless) == 50   # unknown: now
 
 
 def test_segments_end_at_multiples_of_the_interval():
