@@ -182,6 +182,14 @@ MUTATIONS = [
     ("stage fixes: the package not asked", DRIVER + "lmprun.py",
      '        return frozenset(lmp.extract_variable("_stage_fixes").split())', '        return frozenset()',
      "unittest/python/test_stage_fixes.py"),
+    # the fluctuations' KB from the run's log, and theta = KB T/m
+    ("setup: fix spam/rk4 fluctuations KB not read", IO,
+     '        return float(words[words.index("fluctuations") + 1])', '        return 0.0', OUTPUTS),
+    ("setup: theta without the mass", IO, "return self.kb * T / self.mass if self.kb > 0.0 else 0.0",
+     "return self.kb * T if self.kb > 0.0 else 0.0", OUTPUTS),
+    ("oscillation: the dpd/tstat T_kin taken for a run with fluctuations", A3D,
+     "    if setup.kb > 0.0:\n        return setup.kb * d[\"T\"]", "    if False:\n        return setup.kb * d[\"T\"]",
+     OUTPUTS),
     # the layers of python/ (test_layers.py) and the installed package (test_install.py)
     ("layers: an import cycle through a function-level import", DRIVER + "scripts.py",
      "from .. import vdw\n", "from .. import vdw\n\n\ndef _jobs():\n    from . import jobs\n    return jobs\n", LAYERS),

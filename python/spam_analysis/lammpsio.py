@@ -202,8 +202,9 @@ def read_ave_time_scalar(source):
 class RunSetup:
     """What a run's log says it was set up with, from the commands LAMMPS echoes into it (each
     command's last echo, with its variables substituted): the dimension, pair_style spam/vdw's
-    h, H (default 2h) and kernel (default lucy), the time step, the masses ({type or "*": mass}), and the IDs
-    of the computes and fixes with their styles and arguments."""
+    h, H (default 2h) and kernel (default lucy), the time step, the masses ({type or "*": mass}), the IDs
+    of the computes and fixes with their styles and arguments, and the particles' Boltzmann
+    constant KB of the last fix spam/rk4 (its keyword fluctuations; 0 without)."""
     dimension: int = 3
     h: float = None
     H: float = None
@@ -213,6 +214,12 @@ class RunSetup:
     computes: dict = field(default_factory=dict)        # ID -> style
     fixes: dict = field(default_factory=dict)
     compute_args: dict = field(default_factory=dict)    # ID -> the words after the style
+    kb: float = 0.0
+
+    def theta(self, T):
+        """The kinetic pressure's theta = KB T/m of particles at temperature T (theory's and
+        vdw's theta; 0 without fluctuations)."""
+        return self.kb * T / self.mass if self.kb > 0.0 else 0.0
 
     @property
     def mass(self):
@@ -221,6 +228,13 @@ class RunSetup:
         if len(values) != 1:
             raise ValueError(f"the run's masses are not one: {self.masses}")
         return values.pop()
+
+
+def _fluctuations_kb(words):
+    """KB of fix spam/rk4's keyword fluctuations KB SEED among its words, 0 without it."""
+    if "fluctuations" in words[:-1]:
+        return float(words[words.index("fluctuations") + 1])
+    return 0.0
 
 
 def _spam_vdw(words):
@@ -260,4 +274,6 @@ def read_setup(source):
             (s.computes if cmd == "compute" else s.fixes)[words[1]] = words[3]
             if cmd == "compute":
                 s.compute_args[words[1]] = words[4:]
+            elif words[3] == "spam/rk4":
+                s.kb = _fluctuations_kb(words[4:])
     return s

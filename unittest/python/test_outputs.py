@@ -123,6 +123,27 @@ def test_the_setup_is_the_last_echo_of_each_command():
     assert lammpsio.read_setup(log.rsplit("pair_style hybrid", 1)[0]).kernel == "wendland/c2"
 
 
+def test_the_setup_knows_the_fluctuations_of_the_last_spam_rk4():
+    """theta = KB T/m of the kinetic pressure comes from the run's fix spam/rk4 fluctuations."""
+    log = ("mass * 12\nfix int all spam/rk4 temp 0.6 thermostat 0.6 5.0 fluctuations 0.25 4928\n"
+           "fix lap all ave/time 10 30 300 c_rad[1]\n")
+    s = lammpsio.read_setup(log)
+    assert s.kb == 0.25 and s.theta(0.6) == pytest.approx(0.25 * 0.6 / 12.0, rel=1e-15)
+    assert lammpsio.read_setup(log + "unfix int\nfix int all spam/rk4\n").kb == 0.0
+    assert lammpsio.read_setup(log + "fix int all spam/rk4 fluctuations 0.5 7 friction 0.25\n").kb == 0.5
+    assert lammpsio.read_setup("mass * 1\nfix int all spam/rk4 temp 0.6\n").theta(0.6) == 0.0
+
+
+def test_the_oscillation_theory_takes_the_runs_kb():
+    from spam_analysis.reproduce import analysis3d
+    fluct = lammpsio.read_setup("mass * 12\nfix int all spam/rk4 fluctuations 0.25 4928\n")
+    plain = lammpsio.read_setup("mass * 12\nfix int all spam/rk4\n")
+    d = {"T": 0.6, "kTnoise": 0.0, "T_kin": 0.3}
+    assert analysis3d.kinetic_temperature(d, fluct) == pytest.approx(0.15, rel=1e-15)
+    assert analysis3d.kinetic_temperature(d, plain) == 0.0
+    assert analysis3d.kinetic_temperature(dict(d, kTnoise=3.0), plain) == 0.3
+
+
 # --- a drops run by name: reordered columns read right, a renamed one refused --------------------
 
 LAPLACE = {"c_rad[1]": 1.61, "c_rad[2]": 0.02, "c_rad[3]": 21.0, "c_rad[4]": 0.25, "c_rad[5]": 0.01,

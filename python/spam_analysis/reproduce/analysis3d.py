@@ -214,8 +214,18 @@ def analyse_oscillation(res):
     if "gamma_mech" in d:
         d["tau_rayleigh_mech"] = float(vdw.rayleigh_period(d["R"], d["rho_l"], d["gamma_mech"], dim=dim))
     d.update(late_period(blk["Time"], blk["v_gxx"], blk["v_gzz"]))
-    d.update(mean_field(d["T"], out.setup, d.get("T_kin", 0.0) if d["kTnoise"] > 0.0 else 0.0))
+    d["KB"] = out.setup.kb
+    d.update(mean_field(d["T"], out.setup, kinetic_temperature(d, out.setup)))
     return d
+
+
+def kinetic_temperature(d, setup):
+    """The particles' kinetic temperature m <v_a^2> that the theory's kinetic pressure takes:
+    with fix spam/rk4 fluctuations KB T (the run's own KB, from its log), with the dpd/tstat
+    overlay the drop's measured one, else 0."""
+    if setup.kb > 0.0:
+        return setup.kb * d["T"]
+    return d.get("T_kin", 0.0) if d["kTnoise"] > 0.0 else 0.0
 
 
 def theory_setup(setup):
@@ -324,7 +334,7 @@ def analyse(by_tag):
     rots = [analyse_rotation(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_rotation")]
     slabs = [analyse_slab(r) for t, r in sorted(by_tag.items()) if t.startswith("3d_slab")]
     keys = ("T_set", "m", "s", "T", "rho_l", "rho_core", "p_core", "gamma_mech", "rho_g", "R", "p_l", "p_g", "gamma", "maxwell_rho_l", "maxwell_rho_g", "rhog_seeded", "rho_l_expected",
-            "gamma_theory", "gamma_theory_kinetic", "theta", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "gamma_tau_vapour", "gamma_tau_damped", "gamma_tau_viscous", "nu_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
+            "gamma_theory", "gamma_theory_kinetic", "theta", "KB", "tau", "tau_err", "tau_late", "tau_late_err", "tau_rayleigh", "tau_rayleigh_mech", "gamma_tau", "gamma_tau_vapour", "gamma_tau_damped", "gamma_tau_viscous", "nu_tau", "T_kin", "kTnoise", "cycles", "t_d", "n", "h", "eta",
             "exp_residual", "rate_drift", "c", "tau_eta", "gamma_raw", "gamma_raw_err", "gamma_excess",
             "p_normal", "rho_l_coex", "rho_g_coex", "p_sat", "status")
     S = {d["tag"]: {k: d[k] for k in keys if k in d} for d in drops + oscs + rots + slabs}
