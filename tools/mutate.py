@@ -266,6 +266,8 @@ MUTATIONS = [
      [PY + "test_errors.py"]),
     ("hybrid: a later pair_coeff may change the fluid's parameters", PAIR,
      "  if (others && !same_fluid(neos, ncaloric, nwork, values))", "  if (false)", [PY + "test_errors.py"]),
+    ("fix_modify stage_fixes: the list left empty", FIX, "      styles += name;\n", "",
+     [PY + "test_stage_fixes.py"]),
     # thermal fluctuations (fix spam/rk4 fluctuations)
     ("fluctuations: noise variance gamma KB T instead of 2 gamma KB T", FIX,
      "const double noise = sqrt(2.0 * gamma * fluct.kb * theta * dt) * normal[0];",
