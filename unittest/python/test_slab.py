@@ -217,6 +217,19 @@ def test_3d_thermal_slab_is_inviscid_and_compared_with_the_kinetic_mean_field(tm
     assert d["gamma_theory"] > d["gamma_theory_kinetic"]
 
 
+def test_slab_with_fluctuations(tmp_path):
+    """in.slab -var KB: the thermal motion of fix spam/rk4 fluctuations in both stages, no
+    dpd/tstat; slab.gamma carries the particles' kinetic temperature."""
+    args = ["-var", "KB", "0.05", "-var", "nprep", "40", "-var", "nrun", "80", "-var", "nblock", "20",
+            "-var", "nprofile", "40", "-var", "nevery", "10"]
+    run_lmp(f"include {IN_SLAB}\n", tmp_path, args=args)
+    log = (tmp_path / "log.lammps").read_text()
+    assert log.count("Fix spam/rk4 fluctuations: KB = 0.05, seed 4928") == 2
+    assert "dpd/tstat" not in "".join(line for line in log.splitlines() if line.startswith("pair_style"))
+    g = slab.read_gamma(tmp_path / "slab.gamma")
+    assert g["c_thermo_temp"][-1] > 0.1 * 0.05 * 0.8     # KB T: the particles move
+
+
 def test_slab_refuses_a_negative_noise_target(tmp_path):
     # (short stages: were the check gone, the test would fail fast)
     args = ["-var", "kTnoise", "-0.5", "-var", "nprep", "20", "-var", "nrun", "20"]
