@@ -224,7 +224,8 @@ def test_slab_with_fluctuations(tmp_path):
             "-var", "nprofile", "40", "-var", "nevery", "10"]
     run_lmp(f"include {IN_SLAB}\n", tmp_path, args=args)
     log = (tmp_path / "log.lammps").read_text()
-    assert log.count("Fix spam/rk4 fluctuations: KB = 0.05, seed 4928") == 2
+    assert log.count("Fix spam/rk4 fluctuations: KB = 0.05, seed 4928") == 1
+    assert log.count("Fix spam/rk4 fluctuations: KB = 0.05, seed 4929") == 1    # after reset_timestep
     assert "dpd/tstat" not in "".join(line for line in log.splitlines() if line.startswith("pair_style"))
     g = slab.read_gamma(tmp_path / "slab.gamma")
     assert g["c_thermo_temp"][-1] > 0.1 * 0.05 * 0.8     # KB T: the particles move
