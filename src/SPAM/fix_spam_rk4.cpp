@@ -150,6 +150,7 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
   if (fluct.kb > 0.0) {
     comm_forward = 3;
     comm_reverse = 3;
+    time_depend = 1;    // the random numbers are keyed by the step: no reset_timestep
   }
 }
 

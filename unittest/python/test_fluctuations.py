@@ -211,6 +211,14 @@ def test_bad_fluctuation_input_is_an_error(tmp_path, name):
     assert re.search(message, proc.stdout + proc.stderr), (proc.stdout + proc.stderr)[-2000:]
 
 
+def test_reset_timestep_is_refused_while_the_noise_is_keyed_by_the_step(tmp_path):
+    proc = run_lmp(system() + FLUCTUATING + "run 2\nreset_timestep 0\n", tmp_path, check=False)
+    assert "Cannot reset timestep with time-dependent fix spam/rk4 defined" in proc.stdout
+    (tmp_path / "plain").mkdir()
+    plain = FLUCTUATING.replace(f" fluctuations 0.05 {SEED}", "")
+    assert run_lmp(system() + plain + "run 2\nreset_timestep 0\n", tmp_path / "plain").returncode == 0
+
+
 def test_group_smaller_than_the_fluid_is_an_error(tmp_path):
     script = (system() + "region left block INF 20 INF INF INF INF units box\n"
               "group left region left\n"
