@@ -113,6 +113,18 @@ def test_reference_rotation_momentary_decay_time():
     np.testing.assert_allclose(-L[1:-1] / dLdt, tau_now[1:-1], rtol=0.01)
 
 
+def test_rotation_with_fluctuations_keeps_its_angular_momentum(tmp_path):
+    """-var KB: the fluctuations' central friction carries eta and SPAM's non-central viscous
+    stress is gone, so the spun-up drop keeps L_z (the paper's decay is that stress's), while
+    the particles move thermally."""
+    blocks = fresh("rotation", tmp_path, 1, KB=0.25, nprep=100, nsettle=50, nspin=50, ndecay=200,
+                   nevery=20)
+    cols, data = blocks[-1]
+    L = data[:, cols.index("c_shape[6]")]
+    assert L[0] > 0 and np.abs(L - L[0]).max() < 1e-6 * L[0]
+    assert "Fix spam/rk4 fluctuations: KB = 0.25, seed 4929" in (tmp_path / "log.lammps").read_text()
+
+
 def test_drops_vapour_seeded_at_a_given_density(tmp_path):
     """-var rhog seeds the box around the square with round(rhog (L^2 - side^2)/m) vapour atoms,
     none inside the square and none closer than half a lattice spacing to another atom; the
