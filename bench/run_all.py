@@ -2,6 +2,7 @@
 """SPAM's benchmarks, one command, one Markdown report.  Not a test: nothing asserts on time.
 
     PYTHONPATH=build/python python3 bench/run_all.py [--quick] [--only peer,rate,scaling,ranks,threads]
+    PYTHONPATH=build/python python3 bench/run_all.py --only fluctuations
 
 Every figure is a ratio or a rate measured side by side in the same run, the median of several
 interleaved repetitions:
@@ -23,6 +24,9 @@ interleaved repetitions:
   kernels  one spam/vdw force evaluation with each kernel (lucy, wendland/c2, wendland/c4) on the
            same particles and neighbour list (2d liquid at rho = 1.69, the 3d lattice), against
            Lucy's and the SPH peer's step, and its instructions (callgrind) against Lucy's
+  fluctuations  an RK4 step with fix spam/rk4 fluctuations (KB = 0.05 T-units per particle of
+           mass 1) against one without and the SPH peer's step, on the same particles (2d liquid
+           at rho = 1.69, the 3d lattice), with the friction's iterations per step
 """
 import argparse
 import os
@@ -466,9 +470,38 @@ def bench_kernels(quick):
         "evaluation, independent of the machine's load")
 
 
+SPAM_RK4_FLUCTUATING = SPAM + "fix int all spam/rk4 temp 1.5 fluctuations 0.05 4711\n"
+
+
+def fluctuation_rows(label, base, rho, reps, steps):
+    cases = {"rk4": (lammps_instance(base + SPAM_RK4), steps),
+             "fluctuations": (lammps_instance(base + SPAM_RK4_FLUCTUATING), steps),
+             "peer": (lammps_instance(base + PEER.format(rho=rho)), 4 * steps)}
+    natoms = cases["peer"][0].get_natoms()
+    med = interleaved_medians(cases, reps)
+    iterations = cases["fluctuations"][0].extract_fix("int", 0, 1, 7)
+    for lmp, _ in cases.values():
+        lmp.close()
+    return [f"{label} (N = {natoms})", f"{1e3 * med['rk4']:.2f}", f"{1e3 * med['fluctuations']:.2f}",
+            f"**{med['fluctuations'] / med['rk4']:.2f}**", f"{med['fluctuations'] / med['peer']:.2f}",
+            f"{iterations:.0f}"]
+
+
+def bench_fluctuations(quick):
+    reps, steps = (3, 4) if quick else (7, 10)
+    rows = [fluctuation_rows("2d liquid, rho = 1.69", SYSTEM.format(rho=1.69, L=50), 1.69, reps, steps),
+            fluctuation_rows("3d, rho = 1.5", system3d(14 if quick else 20), 1.5, reps, max(1, steps // 4))]
+    header = ["system", "rk4 step (ms)", "with fluctuations (ms)", "/ rk4", "/ SPH peer step",
+              "friction iterations"]
+    return table(header, rows) + (
+        f"\n\nserial, median of {reps} interleaved repetitions of the wall time of a whole step "
+        "(neighbour-list builds included), the same particles for each case")
+
+
 SECTIONS = {"peer": bench_peer, "rate": bench_rate, "scaling": bench_scaling, "ranks": bench_ranks,
             "threads": bench_threads, "timestep": bench_timestep, "peer3d": bench_peer3d,
-            "ranks3d": bench_ranks3d, "scaling3d": bench_scaling3d, "kernels": bench_kernels}
+            "ranks3d": bench_ranks3d, "scaling3d": bench_scaling3d, "kernels": bench_kernels,
+            "fluctuations": bench_fluctuations}
 
 
 def main():
