@@ -67,7 +67,8 @@ class FixSPAMRK4 : public Fix {
   double **x0, **v0, *e0;            // state at the start of the step
   double **xsum, **vsum, *esum;      // weighted sum of the stage derivatives
 
-  // thermal fluctuations (keyword fluctuations): a pairwise friction with its random force
+  // thermal fluctuations (keyword fluctuations): a pairwise friction with its random impulse
+  // and a pairwise conduction with its random heat
   struct Fluctuations {
     double kb = 0.0;                 // the particles' Boltzmann constant KB, 0 = off
     int seed = 0;
