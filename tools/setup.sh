@@ -16,7 +16,8 @@ run_example=1
 packages=(build-essential cmake ccache libopenmpi-dev openmpi-bin libpng-dev libjpeg-dev
           zlib1g-dev xz-utils python3 python3-numpy python3-scipy python3-matplotlib
           python3-pytest python3-venv python3-pip python3-setuptools googletest libyaml-dev patch
-          valgrind snakemake)
+          valgrind snakemake python3-sphinx python3-myst-parser python3-sphinx-rtd-theme
+          libjs-mathjax)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
