@@ -201,6 +201,16 @@ MUTATIONS = [
     ("install: the example scripts not packaged", "python/pyproject.toml",
      '"spam_analysis.reproduce" = ["examples/*/in.*"]', '"spam_analysis.reproduce" = []',
      "unittest/python/test_install.py"),
+    # the manual and the README (not the library, but Python-checked text)
+    ("manual: any :doc: target sent to LAMMPS's manual", "doc/_ext/lammps_manual.py",
+     "if pages is not None and target not in pages:", "if False:",
+     "unittest/python/test_docs.py::test_lammps_page_resolves_and_typo_fails"),
+    ("manual: LAMMPS's lexer not registered", "doc/_ext/lammps_manual.py",
+     'lexers["LAMMPS"] = LAMMPSLexer.LAMMPSLexer(startinline=True)\n            return',
+     "pass", "unittest/python/test_docs.py::test_lammps_code_blocks_are_highlighted"),
+    ("README: first input without its averaged gamma", "README.md",
+     "fix             avg all ave/time", "#ix             avg all ave/time",
+     "unittest/python/test_readme.py"),
 ]
 
 
