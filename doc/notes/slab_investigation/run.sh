@@ -5,7 +5,7 @@
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${LMP:-$here/../../../build/lmp}
 dir=$1; shift
-mkdir -p "$dir" && cd "$dir" && cp "$here/../in.slab" . || exit 1
+mkdir -p "$dir" && cd "$dir" && cp "$here/../../../examples/slab/in.slab" . || exit 1
 cat > in.wrap <<'W'
 include         in.slab
 write_dump      all custom final.dump id x y vx vy mass c_spam[1] c_spam[2] c_spam[3] modify format float %.17g
