@@ -285,7 +285,7 @@ def analyse(outdir, kernels):
             rows[f"{kernel}, 3d m = 6"] = {"rest_aged_3d": dict(structure(path, 3),
                                                               **packing_numbers(path, 3, REST_FINE["m"]))}
     # Lucy's 3d packing from the lattice displaced by 0.3 spacings (examples/diagnostics/in.packing_shear's
-    # default, the reference of doc/reproduce.md), kept in rest_*_3d_disp0.3 if it was run
+    # default, the reference of doc/notes/reproduce.md), kept in rest_*_3d_disp0.3 if it was run
     extra = {}
     for age in ("fresh", "aged"):
         path = run_dir(outdir, f"rest_{age}_3d_disp0.3", "lucy")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every result of Nugent & Posch (2000) as figures and a "paper vs this run" table:
 #   bash tools/reproduce.sh quick [--out DIR] [--np N] [--jobs J]  # minutes
-#   bash tools/reproduce.sh full  [--out DIR] [--np N]      # the paper's parameters: 47 min, --np 2
+#   bash tools/reproduce.sh full  [--out DIR] [--np N]      # the paper's parameters: hours (doc/reproduce.md)
+#   bash tools/reproduce.sh full --only drops --np 2        # one group (drops: 31 min on 2 cores)
 #   bash tools/reproduce.sh full --estimate                 # time a few hundred steps per job
 #   bash tools/reproduce.sh full --only 3d --np 2           # the 3d group (quick mode: only when asked)
 #   bash tools/reproduce.sh full --np 8 --plan              # DIR/jobs.json for workflow/Snakefile

@@ -6,7 +6,7 @@ of t = 1500) spun up to each omega, and once not spun up at all (the control), t
 L(t) = L0 exp(-t/tau) after the first fifth of the record: raw, and after subtracting the
 control's L(t), which removes the torque of the flows left over from the preparation (they are
 the same in every run, the runs being one history until the spin-up).  One serial run each,
-about 3 min on one core.  Results and their reading: doc/reproduce.md, "tau(omega)".
+about 3 min on one core.  Results and their reading: doc/notes/reproduce.md, "tau(omega)".
 
     /usr/bin/python3 examples/diagnostics/tau_omega.py OUTDIR [--omega 0.0005,0.001,0.002,0.005,0.01,0.02]
     /usr/bin/python3 examples/diagnostics/tau_omega.py OUTDIR --analyse   # tables from the logs in OUTDIR

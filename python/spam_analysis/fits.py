@@ -177,7 +177,7 @@ def subtract_control(t, L, t_control, L_control):
     to the times t.  Until the spin-up both runs are the same history, and at small spin the
     dynamics is close to linear in it, so the difference is the spin's own response: what is
     left of the flows of the preparation, whose torque does not scale with the spin, cancels
-    (doc/reproduce.md, "tau(omega)")."""
+    (doc/notes/reproduce.md, "tau(omega)")."""
     t = np.asarray(t, float)
     return np.asarray(L, float) - np.interp(t, np.asarray(t_control, float), np.asarray(L_control, float))
 

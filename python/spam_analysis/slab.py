@@ -99,7 +99,7 @@ def gamma_excess(n, p_normal, p_tangent, dbin, bulk):
     liquid freezes in whatever arrangement it reached (in.slab's liquid pairs up), and such an
     arrangement carries an anisotropic stress (the SPH sums depend on it) that is not
     interfacial; with it, (L_n/2)(P_N - P_T) grows with the widths of the phases and depends on
-    the history (doc/slab.md)."""
+    the history (doc/notes/slab.md)."""
     n, pn, pt = (np.asarray(v, dtype=float) for v in (n, p_normal, p_tangent))
     diff = pn - pt
     d_l, d_v = diff[bulk.liquid_mask].mean(), diff[bulk.vapour_mask].mean()

@@ -220,7 +220,7 @@ def _viscous_mode_matrix(s, nu, R, dim, l, rho_ratio):
     a vortical flow with the radial function f = I_l(qr) (2d) or i_l(qr) (3d), q^2 = s/nu.  Rows:
     the tangential stress and the normal stress at r = R; columns: the potential and the vortical
     amplitudes.  The normal-stress row is P + omega_0^2 Q, omega_0 Rayleigh's frequency in vacuum
-    (rayleigh_factor gamma / (rho R^3)).  Derivation and checks: doc/oscillation.md."""
+    (rayleigh_factor gamma / (rho R^3)).  Derivation and checks: doc/notes/oscillation.md."""
     from scipy.special import ive
     x = np.sqrt(complex(s) / nu) * R
     order = l + 0.5 * (dim - 2)                      # i_l(x) = sqrt(pi / 2x) I_(l+1/2)(x)

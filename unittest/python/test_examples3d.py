@@ -22,7 +22,7 @@ def test_reference_drop_is_a_spherical_liquid_drop():
     p_sat + 2 gamma / R (measured: 0.3 % off, mean of the last 1000 steps; without the Laplace
     compression the comparison is 1.8 % off, with a factor 2 in the cohesion tens of per cent).
     The interpolated rho(0) lies 2.9 % higher: the particles' correlation hole, larger at the 72
-    neighbours within h of this resolution than at the 120 of the 2d drops (doc/reproduce.md)."""
+    neighbours within h of this resolution than at the 120 of the 2d drops (doc/notes/reproduce.md)."""
     last = reference("drop3d", 1)[-1]
     assert column(last, "c_shape[5]")[-1] < 1.1
     tail = slice(-10, None)    # t = 110 ... 200
@@ -43,7 +43,7 @@ def test_reference_rotation_decays():
 def test_drop3d_vapour_seeded_at_a_given_density(tmp_path):
     """-var rhog seeds the box around the cube with round(rhog (L^3 - side^3)/m) vapour atoms,
     none inside the cube and none closer than half a lattice spacing to another atom; the seed
-    picks the gas (the T = 0.8 drop in its vapour at coexistence, doc/reproduce.md)."""
+    picks the gas (the T = 0.8 drop in its vapour at coexistence, doc/notes/reproduce.md)."""
     from conftest import REPO, run_lmp
     from spam_analysis.lammpsio import read_dump
     anchor = "mass            * ${m}\n"    # the atoms as created, before they move

@@ -88,7 +88,7 @@ def test_surface_tension(quick):
 
 def test_slab_against_the_mean_field(quick):
     """the slab group: gamma_excess at T = 0.8 near the mean field of the model (2.146; the
-    runs of doc/slab.md give 2.07-2.12), P_N near p_sat: a factor 2 in either route fails"""
+    runs of doc/notes/slab.md give 2.07-2.12), P_N near p_sat: a factor 2 in either route fails"""
     out, S, _ = quick
     d = S["slab"]["slab_T0.8"]
     assert d["gamma_theory"] == pytest.approx(2.146, rel=1e-3)

@@ -188,7 +188,7 @@ THERMAL = dict(dim=3, m=12, Lx=20, Lnormal=110, width=50, kTnoise=3.0, gdpd=0.5,
 
 
 def test_3d_thermal_slab_is_inviscid_and_compared_with_the_kinetic_mean_field(tmp_path):
-    """in.slab -var dim 3 -var kTnoise (as the T = 0.8 thermal drop, doc/reproduce.md): stage 2
+    """in.slab -var dim 3 -var kTnoise (as the T = 0.8 thermal drop, doc/notes/reproduce.md): stage 2
     runs without viscosity and keeps the strong thermostat, slab.gamma carries the particles'
     kinetic temperature, and analysis3d compares the slab's gamma (its second half) with the
     mean field at the slab's T with theta = T_kin / m.  (A run this short says nothing of the

@@ -287,7 +287,7 @@ def test_viscous_drop_relaxes_as_stokes_at_large_viscosity(dim, l, rate):
     """As nu -> oo the mode l relaxes without inertia at s = -rate gamma / (eta R): in 2d
     l/2, from the biharmonic stream function (r^l + c r^(l+2)) sin(l phi) with a free
     tangential stress; in 3d l(l + 2)(2l + 1) / (2(2l^2 + 4l + 3)), from Lamb's general
-    solution of the Stokes equations (doc/oscillation.md), whose l = 2 value 20/19 is also the
+    solution of the Stokes equations (doc/notes/oscillation.md), whose l = 2 value 20/19 is also the
     lambda -> oo limit of Taylor's 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) for a
     drop of lambda times the outer viscosity."""
     from scipy.optimize import brentq

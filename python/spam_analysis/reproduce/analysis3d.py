@@ -38,7 +38,7 @@ FINE_OSC = {m: dict(n=n, m=m, spacing=round((m / 12.0) ** (1.0 / 3.0) * 2.0, 6),
 T_SKIP = 0.2    # the first fifth of a decay record is left out of the fit (as in 2d)
 # the thermal motion of the particles (in.oscillation3d -var kTnoise, pair dpd/tstat): inside RK4 a
 # target of 3 gives the inviscid oscillating drop a kinetic temperature of about 0.6 = T
-# (doc/reproduce.md, "The 3d drop's l = 2 mode with thermal motion")
+# (doc/notes/reproduce.md, "The 3d drop's l = 2 mode with thermal motion")
 THERMAL_KT = 3.0
 # T = 0.8 needs the m = 3 drop in its vapour (periodic L = 64, as the drop job); the particles'
 # speed, not T_kin = T, is what lets the packing flow, so the target gives the rms speed of the
@@ -48,10 +48,10 @@ THERMAL_KT = 3.0
 VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, kTnoise=THERMAL_KT / 4.0,
                   gdpd=0.5 / 16.0, nprep=1000, nrelax=2000, nave=1000, nosc=4000)
 # the same drop with half that noise target (T_kin 0.08 against 0.17): does less noise bring both
-# gammas to the mean field?  (doc/reproduce.md, "T = 0.8 with half the noise": the mechanical
+# gammas to the mean field?  (doc/notes/reproduce.md, "T = 0.8 with half the noise": the mechanical
 # Laplace gamma, yes; the period, no)
 HALF_NOISE_OSC = dict(VAPOUR_OSC, kTnoise=VAPOUR_OSC["kTnoise"] / 2.0)
-HALF_NOISE_THETA = 0.028    # its drop's T_kin/m (doc/reproduce.md, "T = 0.8 with half the noise")
+HALF_NOISE_THETA = 0.028    # its drop's T_kin/m (doc/notes/reproduce.md, "T = 0.8 with half the noise")
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 # planar slabs of the thermal drops' particles (the same mass, noise, friction and inviscid
 # stage 2): is the noisy model's planar gamma the mean field's, with its kinetic pressure?  Liquid
@@ -93,7 +93,7 @@ def jobs(mode, add):
         # below rho_g = 0.072, as in the 2d slab at m = 1 (dt 0.075: the heat-conduction limit)
         add("3d_drop_T0.8_m3_vapour", "drop3d", "3d drop at T = 0.8, m = 3 (288 neighbours), vapour at coexistence",
             T=0.8, image="no", rhog=vdw.coexistence(0.8).rho_gas, **VAPOUR_DROP)
-        # the amplitude scan: a third and twice the stretch (doc/reproduce.md, "Three dimensions")
+        # the amplitude scan: a third and twice the stretch (doc/notes/reproduce.md, "Three dimensions")
         for s in (1.03, 1.2):
             add(f"3d_oscillation_T0.6_s{s:g}", "oscillation3d", f"3d l = 2 oscillation at T = 0.6, s = {s:g}",
                 T=0.6, s=s, **FULL_OSC)
@@ -256,7 +256,7 @@ def mean_field(T, setup, T_kin):
 
 def late_period(t, x, z, start=LATE_START):
     """The period of the late, small swings (t >= start t_end), where the packing's shear
-    stiffness shows (doc/reproduce.md, "The 3d drop's l = 2 mode at small amplitude is
+    stiffness shows (doc/notes/reproduce.md, "The 3d drop's l = 2 mode at small amplitude is
     elastic"); {} if they are too few, not in antiphase, or not 3 times above the fits' rms
     residual."""
     t = np.asarray(t, float)

@@ -1,5 +1,5 @@
 """The slab group of the reproduction driver: planar slabs (examples/slab/in.slab, 2d) and
-their mechanical surface tension against the mean-field theory of the model (doc/slab.md).
+their mechanical surface tension against the mean-field theory of the model (doc/notes/slab.md).
 
 What each run is compared with:
 - gamma_excess, the interfacial part of (1/2) int (P_N - P_T) dn with each bulk phase's own
@@ -7,7 +7,7 @@ What each run is compared with:
   against theory.surface_tension at T with the run's h, H, dimension and kernel (its log);
 - the normal pressure P_N (the global P_yy, the same on every plane) against p_sat(T).
 The raw (L_y/2)(P_yy - P_xx) is reported beside them, without a reference: it depends on the
-box and the history (doc/slab.md).  In the small box L_x = 10 (2 or 3 h along the interface).
+box and the history (doc/notes/slab.md).  In the small box L_x = 10 (2 or 3 h along the interface).
 """
 import numpy as np
 
@@ -82,6 +82,6 @@ def analyse(by_tag):
         rows.append((f"slab: γ_excess at T = {T:g} (mean-field planar γ, doc/theory.md)",
                      d["gamma_theory"], d["gamma_excess"], "slab"))
         rows.append((f"slab: P_N at T = {T:g} (p_sat)", d["p_sat"], d["p_normal"], "slab"))
-        rows.append((f"slab: raw (L_y/2)(P_yy − P_xx) at T = {T:g} (not a tension: doc/slab.md)",
+        rows.append((f"slab: raw (L_y/2)(P_yy − P_xx) at T = {T:g} (not a tension: doc/notes/slab.md)",
                      None, d["gamma_raw"], "slab"))
     return S, rows

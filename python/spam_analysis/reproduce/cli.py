@@ -23,7 +23,8 @@ which the local runner and workflow/Snakefile (clusters) both read.
 quick: the paper's set-ups with a quarter of the particles (mass rescaled so that the drops
 are the same continuum) and short runs: a few minutes on one core.  full: the paper's
 parameters (N = 2500 etc.) with Delta t = 0.1 (the squeeze 0.2, the rotation at h = 15 0.5):
-47 min with --np 2 on 2 cores (doc/reproduce.md).  tiny: 100 particles, a few hundred steps
+its 2d groups take 47 min with --np 2 on 2 cores, the 3d group about 20 CPU hours
+(doc/reproduce.md).  tiny: 100 particles, a few hundred steps
 (tests).
 
 Modules of spam_analysis.reproduce: scripts (where the example scripts are, a Job), jobs (the

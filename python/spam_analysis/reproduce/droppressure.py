@@ -1,5 +1,5 @@
 """The mechanical pressures of a drop of examples/drops/in.drops, beside the EOS pressures its
-Laplace analysis uses (issue 11, item 4; doc/reproduce.md, "Fig. 6 redone").
+Laplace analysis uses (issue 11, item 4; doc/notes/reproduce.md, "Fig. 6 redone").
 
 compute spam/radial takes p_l and p_g from the particles' equation-of-state pressures p_i,
 interpolated with the kernel.  Mechanical equilibrium holds for the pressure of the forces
@@ -15,7 +15,7 @@ compute stress/atom (s, pressure x area, LAMMPS's sign) over
   term A = int (P_rr - P_tt)/r dr = sum_i (P_rr - P_tt)_i A_i / (2 pi r_i^2).  Force balance
   in polar components, dP_rr/dr = -(P_rr - P_tt)/r, makes P_rr(r_core) - p_vapour the integral
   of (P_rr - P_tt)/r over r > r_core: the interface gives gamma/R, a frozen, anisotropic
-  liquid (doc/slab.md) adds A.
+  liquid (doc/notes/slab.md) adds A.
 
 gamma_mech = (p_core - p_vapour) R with the run's equimolar R (drops.laplace), and
 gamma_mech_interface = (p_core - p_vapour - A) R.  In a homogeneous region the per-atom stresses

@@ -69,7 +69,7 @@ def jobs(mode):
         add(f"drops_T{T:g}", "drops", f"drop at T = {T:g}, L = 80", T=T, **dv)
     # the paper's T = 0.2: with the work of Eq. (5) shared half and half it stops with a negative
     # particle temperature; with each particle's own share of it (work own) it runs
-    # (doc/reproduce.md, "The drop at T = 0.2")
+    # (doc/notes/reproduce.md, "The drop at T = 0.2")
     add("drops_T0.2", "drops", "drop at T = 0.2, L = 80", True, T=0.2,
         **(dict(dv, ndump=int(10 / float(dv["dt"]))) if full else dict(ndump=100)))
     add("drops_T0.2_own", "drops", "drop at T = 0.2, L = 80, work own", T=0.2, work="own", **dv)

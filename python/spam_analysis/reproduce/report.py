@@ -259,7 +259,7 @@ def write_report(out, mode, nprocs, results, wall, log=print):
              + (f"{len(results)} LAMMPS runs on {nprocs} MPI rank(s), {wall:.0f} s wall time in total.  "
                 if wall is not None else f"{len(results)} earlier LAMMPS runs re-analysed (--analyse-only).  ")
              + ("Quick mode: the paper's set-ups with N = 625 (drops) and N = 400 (rotation) "
-                "particles of rescaled mass, and short runs; see doc/reproduce.md for why its "
+                "particles of rescaled mass, and short runs; see doc/validation.md for why its "
                 "numbers differ from the paper's." if mode == "quick" else
                 "Tiny mode: 100 particles and a few hundred steps per run, for tests; the numbers mean "
                 "nothing." if mode == "tiny" else "Full mode: the paper's parameters."),

@@ -87,7 +87,7 @@ def total_steps(job):
 
 # Full mode: the stage lengths as physical times, and the RK4 time step of each group: 0.1,
 # twice the paper's; 0.2 for the squeeze; 0.5 for the rotation at h = 15 (what that does to the
-# results: doc/reproduce.md, "The time step of full mode").
+# results: doc/notes/reproduce.md, "The time step of full mode").
 FULL_DT = {"drops": 0.1, "oscillation": 0.1, "squeeze": 0.2, "rotation": 0.1}
 FULL_TIMES = {"drops": dict(nprep=500, nrun=1000, nave=500, ndump=250),
               "oscillation": dict(nprep=500, nrelax=500, nave=250, nosc=1000),
