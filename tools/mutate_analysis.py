@@ -211,6 +211,9 @@ MUTATIONS = [
     ("README: first input without its averaged gamma", "README.md",
      "fix             avg all ave/time", "#ix             avg all ave/time",
      "unittest/python/test_readme.py"),
+    ("user pages: a dated entry in the guide", "doc/guide/limitations.md",
+     "# Known limitations of the method\n", "# Known limitations of the method (17 Dec 2026)\n",
+     "unittest/python/test_user_pages.py"),
 ]
 
 
