@@ -27,6 +27,7 @@ CENTER = "src/SPAM/spam_center.cpp"
 TEMP = "src/SPAM/compute_spam_temp.cpp"
 SPAMTEMP = "src/SPAM/spam_temp.cpp"
 RANDOM = "src/SPAM/spam_random.h"
+PLUGIN = "plugin/spamplugin.cpp"    # built in build/plugin (tools/build-plugin.sh), not in build/
 PY = "unittest/python/"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
@@ -307,6 +308,13 @@ MUTATIONS = [
     ("fluctuations: conduction's implicit half", FIX,
      "fp.half_lambda_dt = 0.5 * lambda * dt;", "fp.half_lambda_dt = 0.0 * lambda * dt;",
      [PY + "test_fluctuations.py::test_equipartition_in_a_uniform_liquid"]),
+    # the traps a new user hit
+    ("plugin: Loading plugin printed for every style", PLUGIN,
+     "const bool quiet = count++ > 0 && !known(lmp, kind, name);", "const bool quiet = false;",
+     [PY + "test_plugin.py::test_plugin_load_prints_one_line"]),
+    ("plugin: LAMMPS's messages on a second load hidden", PLUGIN,
+     "const bool quiet = count++ > 0 && !known(lmp, kind, name);", "const bool quiet = count++ > 0;",
+     [PY + "test_plugin.py::test_plugin_load_prints_one_line"]),
     # LAMMPS's force-style harness (ctest AtomicPairStyle:spam_*, YAML in unittest/force-styles)
     ("harness: 3d shear stress with 2/d = 1", PAIR,
      "const double diagonal = p - eta_v_sph * div + eta_sph * (2.0 / DIM) * div;",
@@ -330,6 +338,14 @@ def run(cmd):
     return subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True).returncode
 
 
+def build(rel):
+    """Rebuild what the file rel is part of: build/, and build/plugin for the plugin's source."""
+    status = run(["cmake", "--build", "build", "-j2"])
+    if rel == PLUGIN:
+        status = status or run(["cmake", "--build", "build/plugin", "-j2"])
+    return status
+
+
 def main():
     # a terminated run still restores the source it broke (the finally clause below)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
@@ -341,7 +357,7 @@ def main():
         assert original.count(old) == 1, f"{name}: pattern not found once in {rel}"
         try:
             path.write_text(original.replace(old, new))
-            if run(["cmake", "--build", "build", "-j2"]) != 0:
+            if build(rel) != 0:
                 print(f"BUILD FAILED  {name}")
                 survived.append(name)
                 continue
@@ -356,7 +372,7 @@ def main():
                 survived.append(name)
         finally:
             path.write_text(original)
-    run(["cmake", "--build", "build", "-j2"])
+    build(PLUGIN if any(m[1] == PLUGIN for m in selected) else PAIR)
     sys.exit(1 if survived else 0)
 
 

@@ -55,3 +55,16 @@ def test_plugin_provides_every_style_and_the_omp_variant(tmp_path):
     cols, serial = drop_thermo(PLAIN, tmp_path, 1, f"plugin load {PLUGIN}\n")
     _, threads = drop_thermo(PLAIN, tmp_path / "omp", 1, f"plugin load {PLUGIN}\n", ["-sf", "omp", "-pk", "omp", "2"])
     np.testing.assert_allclose(threads, serial, rtol=1e-7, atol=1e-12)
+
+
+def test_plugin_load_prints_one_line(tmp_path):
+    """LAMMPS prints "Loading plugin" for each style it registers: the plugin lets the first
+    style print it, naming all; a second load still shows LAMMPS's line for every style."""
+    out = run(PLAIN, f"plugin load {PLUGIN}\nplugin list\n", tmp_path).stdout
+    assert out.count("Loading plugin:") == 1, out[-2000:]
+    assert ("Loading plugin: SPAM (smoothed-particle van der Waals fluid): pair spam/vdw, fix spam/rk4, "
+            "compute spam/atom|radial|shape|temp, command spam_temp by the SPAM package developers") in out
+    assert out.count(" style plugin ") == 8
+    twice = run(PLAIN, f"plugin load {PLUGIN}\nplugin load {PLUGIN}\n", tmp_path).stdout
+    assert twice.count("Loading plugin:") == 1
+    assert twice.count("Ignoring load of ") == 8, twice[-2000:]
