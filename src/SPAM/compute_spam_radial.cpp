@@ -172,11 +172,12 @@ void ComputeSPAMRadial::evaluate()
   if (group->count(igroup) == 0)
     error->all(FLERR, "Compute spam/radial group {} has no atoms", group->names[igroup]);
   const int dim = domain->dimension;
+  const int thin = SPAM::short_periodic_axis(lmp, 2.0 * h);
+  if (thin >= 0)
+    error->all(FLERR, "Compute spam/radial needs periodic box lengths >= 2h = {}, got {} along {}",
+               2.0 * h, domain->prd[thin], "xyz"[thin]);
   for (int k = 0; k < dim; k++) {
     if (!domain->periodicity[k]) continue;
-    if (domain->prd[k] < 2.0 * h)
-      error->all(FLERR, "Compute spam/radial needs periodic box lengths >= 2h = {}, got {}", 2.0 * h,
-                 domain->prd[k]);
     if (dim == 3 && rmax > 0.5 * domain->prd[k])
       error->all(FLERR,
                  "Compute spam/radial rmax = {} exceeds half the periodic box length {} along {}: "

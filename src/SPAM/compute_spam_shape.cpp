@@ -31,12 +31,13 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
-#include <limits>
 
 using namespace LAMMPS_NS;
 
 namespace {
-const double NaN = std::numeric_limits<double>::quiet_NaN();
+// an extent below this fraction of the longest is round-off (the counted atoms lie in a plane
+// or on a line): the aspect ratio is then undefined, reported as 0
+constexpr double FLAT = 1.0e-10;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -61,7 +62,7 @@ ComputeSPAMShape::ComputeSPAMShape(LAMMPS *lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = (domain->dimension == 3) ? NVALUES3D : NVALUES2D;
   extvector = 0;
-  for (double &v : values) v = NaN;
+  for (double &v : values) v = 0.0;
   vector = values;
 }
 
@@ -113,11 +114,13 @@ void ComputeSPAMShape::compute_vector()
   MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(MPI_IN_PLACE, bounds, 6, MPI_DOUBLE, MPI_MAX, world);
 
+  // no value is NaN: what is undefined is 0 (the extents without a counted atom, the aspect
+  // ratio of a flat set of atoms, L_z / I with I = 0)
   const int dim = domain->dimension;
   const double count = sums[4];
-  double extent[3], shorter = DBL_MAX, longer = 0.0;
+  double extent[3] = {0.0, 0.0, 0.0}, shorter = DBL_MAX, longer = 0.0;
   for (int k = 0; k < dim; k++) {
-    extent[k] = count > 0.0 ? bounds[3 + k] + bounds[k] : NaN;
+    if (count > 0.0) extent[k] = bounds[3 + k] + bounds[k];
     shorter = std::min(shorter, extent[k]);
     longer = std::max(longer, extent[k]);
   }
@@ -125,10 +128,10 @@ void ComputeSPAMShape::compute_vector()
   values[1] = center[1];
   values[2] = extent[0];
   values[3] = extent[1];
-  values[4] = (count > 0.0 && shorter > 0.0) ? longer / shorter : NaN;
+  values[4] = (shorter > FLAT * longer) ? longer / shorter : 0.0;
   values[5] = sums[2];
   values[6] = sums[3];
-  values[7] = sums[3] > 0.0 ? sums[2] / sums[3] : NaN;
+  values[7] = sums[3] > 0.0 ? sums[2] / sums[3] : 0.0;
   values[8] = count;
   if (dim == 3) {
     values[9] = center[2];

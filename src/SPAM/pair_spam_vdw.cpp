@@ -30,6 +30,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "spam_center.h"
 #include "update.h"
 
 #include <cmath>
@@ -1208,6 +1209,18 @@ void PairSPAMVdw::init_style()
   if (strcmp(update->unit_style, "lj") != 0)
     error->all(FLERR, "Pair style spam/vdw requires units lj (reduced units), not {}",
                update->unit_style);
+  // LAMMPS sums the pairs over every image, so the sums are those of the replicated box at any
+  // period; in a period shorter than h, though, every particle lies inside its own kernel
+  // through its images, bound to copies of itself closer than h: a layer or column of images,
+  // not a fluid of the dimension (the 2d box with dimension 3 is one)
+  const int thin = SPAM::short_periodic_axis(lmp, cut_h);
+  if (thin >= 0)
+    error->all(FLERR,
+               "Pair style spam/vdw needs periodic box lengths >= h = {}, got {} along {}: in a "
+               "shorter period each particle lies inside its own kernel through its periodic "
+               "images{}",
+               cut_h, domain->prd[thin], "xyz"[thin],
+               (dim == 3 && thin == 2) ? "; for a 2d fluid use dimension 2" : "");
 
   // the fluid's types: SPAM sums over all of them, so each pair of them must be spam/vdw
   const int ntypes = atom->ntypes;

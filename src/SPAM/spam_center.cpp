@@ -56,6 +56,16 @@ void SPAM::min_image_displacement(LAMMPS *lmp, const double *x, const double *wr
 
 /* ---------------------------------------------------------------------- */
 
+int SPAM::short_periodic_axis(LAMMPS *lmp, double length)
+{
+  const Domain *domain = lmp->domain;
+  for (int k = 0; k < domain->dimension; k++)
+    if (domain->periodicity[k] && domain->prd[k] < length) return k;
+  return -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void SPAM::group_center(LAMMPS *lmp, int igroup, double masstotal, double *c, double *wrapped)
 {
   Domain *domain = lmp->domain;

@@ -13,7 +13,8 @@
 
 /* ----------------------------------------------------------------------
    Contributing authors: the SPAM package developers
-   Centre of a drop in a periodic box, shared by compute spam/radial and spam/shape
+   Centre of a drop in a periodic box, shared by compute spam/radial and spam/shape,
+   and the periodic box lengths they and pair_style spam/vdw need
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_SPAM_CENTER_H
@@ -36,6 +37,13 @@ namespace SPAM {
   /* x - c with c inside the box (wrapped), reduced to the minimum image: |d| <= L/2 in
      periodic dimensions */
   void min_image_displacement(LAMMPS *lmp, const double *x, const double *wrapped, double *d);
+
+  /* the first axis (0, 1, 2; within the dimension) along which the box is periodic and
+     shorter than length, or -1.  pair_style spam/vdw needs h: in a shorter period a particle
+     lies inside its own kernel through its images.  compute spam/radial needs 2h: in a period
+     shorter than the kernel's diameter the minimum image of a displacement no longer finds
+     every particle within h of a point. */
+  int short_periodic_axis(LAMMPS *lmp, double length);
 
 }    // namespace SPAM
 }    // namespace LAMMPS_NS

@@ -4,13 +4,19 @@ import re
 
 import pytest
 
-from conftest import VDW, run_lmp, system
+from conftest import VDW, run_lmp, system, system3d
 
 BASE = system()
 FIX = "fix int all spam/rk4 temp 0.54\n"
 # two types, half the square each, for the pair_coeff I J cases
 TWO_TYPES = system().replace("create_box      1 box", "create_box      2 box").replace(
     "pair_coeff      * * " + VDW + "\n", "") + "set group all type/fraction 2 0.5 4817\n"
+
+
+def slab3d(lz):
+    """The 3d system with h = 2.5, its cube cut to a slab filling a box lz thick along z."""
+    return system3d().replace("region          box block 0 24 0 24 0 24", f"region          box block 0 24 0 24 0 {lz}").replace(
+        "region          cube block 8 15.9 8 15.9 8 15.9", f"region          cube block 8 15.9 8 15.9 0 {lz - 0.1}")
 
 
 def base_with(old, new):
@@ -110,6 +116,13 @@ CASES = {
     "negative temperature": (BASE + "spam_temp all 0.54\nset atom 17 sph/e -100.0\nrun 0",
                              r"atom 17 is unphysical at step 0: T = -\d"),
     "rho b >= 1": (base_with("b 0.5", "b 1.5") + FIX + "run 0", r"unphysical at step 0: .*rho\*b = 1\.\d+"),
+    "3d box thinner than h": (slab3d(2) + FIX + "run 0",
+                              r"Pair style spam/vdw needs periodic box lengths >= h = 2.5, got 2 along z: in a "
+                              r"shorter period each particle lies inside its own kernel through its periodic "
+                              r"images; for a 2d fluid use dimension 2"),
+    "2d box shorter than h": (system(h=41.0, H=41.0) + FIX + "run 0",
+                              r"Pair style spam/vdw needs periodic box lengths >= h = 41, got 40 along x: .*"
+                              r"through its periodic images \("),
     "minimize": (BASE + FIX + "minimize 1e-6 1e-8 100 1000",
                  r"Pair style spam/vdw does not support minimize"),
 }
@@ -155,3 +168,10 @@ def test_compute_spam_atom_before_any_run_is_an_error_not_a_crash():
     commands(lmp, BASE + "compute spam all spam/atom\n")
     with pytest.raises(Exception, match=r"Compute spam/atom needs a force evaluation"):
         lmp.numpy.extract_compute("spam", 1, 2)
+
+
+def test_periodic_length_between_h_and_2h_and_a_thin_free_axis_run(tmp_path):
+    # between h and 2h a kernel sees some neighbours through two images: a narrow slab, valid;
+    # a free axis has no images and may be as thin as the atoms need
+    run_lmp(slab3d(4) + FIX + "run 0\n", tmp_path)
+    run_lmp(slab3d(2).replace("boundary        p p p", "boundary        p p f") + FIX + "run 0\n", tmp_path)

@@ -51,7 +51,7 @@ def test_compute_spam_shape_vector_is_the_codes():
     code = (SRC / "compute_spam_shape.cpp").read_text()
     values = assignments(code, "values")
     rhs = {"x_centre": "center[0]", "y_centre": "center[1]", "x_extent": "extent[0]", "y_extent": "extent[1]",
-           "aspect": "(count > 0.0 && shorter > 0.0) ? longer / shorter", "Lz": "sums[2]", "I": "sums[3]",
+           "aspect": "(shorter > FLAT * longer) ? longer / shorter", "Lz": "sums[2]", "I": "sums[3]",
            "omega": "sums[3] > 0.0 ? sums[2] / sums[3]", "count": "count", "z_centre": "center[2]",
            "z_extent": "extent[2]", "Lx": "sums[0]", "Ly": "sums[1]"}
     assert len(values) == len(outputs.VECTOR["spam/shape"])

@@ -2,7 +2,7 @@
 
 Exact values on a 20 x 10 rectangle of the unit lattice: at rest, rotating rigidly with a drift,
 moved across the periodic boundaries, with a few vapour particles (rhomin), with runaway image
-flags; then input errors.  (1 and 4 ranks: test_radial.py::test_independent_of_rank_count.)
+flags; no NaN where a value is undefined; then input errors.  (1 and 4 ranks: test_radial.py::test_independent_of_rank_count.)
 """
 import re
 
@@ -116,6 +116,50 @@ def test_any_atom_style_without_rhomin():
     lmp.close()
     np.testing.assert_allclose(values[[0, 1, 2, 3, 6, 8]], [19.5, 14.5, 19.0, 9.0, 2 * inertia(), 200],
                                rtol=1e-13)
+
+
+# a 10 x 10 layer of the unit lattice at z = 5 in 3d, without a fluid
+FLAT3D = """
+units           lj
+dimension       3
+atom_style      atomic
+atom_modify     map array
+lattice         sc 1.0
+region          box block 0 20 0 20 0 20 units box
+create_box      1 box
+region          layer block 5 14.9 5 14.9 4.9 5.1 units box
+create_atoms    1 region layer
+mass            * 1.0
+pair_style      zero 3.0
+pair_coeff      * *
+compute         shape all spam/shape
+group           one id 1
+compute         single one spam/shape
+"""
+
+
+@pytest.mark.parametrize("offset", [0.0, 1e-14])
+def test_no_value_is_nan_for_a_flat_layer_or_one_atom(offset):
+    """A layer of atoms has a z extent of 0 (or of round-off, once an atom moves by 1e-14): its
+    aspect ratio is undefined, 0, not NaN or 1e15; one atom has I = 0, so L_z / I is 0 too."""
+    lmp = new_lammps()
+    commands(lmp, FLAT3D + f"displace_atoms one move 0 0 {offset} units box\nrun 0")
+    layer, single = shape(lmp), shape(lmp, "single")
+    lmp.close()
+    assert np.isfinite(layer).all() and np.isfinite(single).all()
+    np.testing.assert_allclose(layer[[2, 3, 10]], [9.0, 9.0, offset], atol=1e-12)
+    assert layer[4] == 0.0 and layer[8] == 100
+    assert single[2] == single[3] == single[10] == 0.0
+    assert single[4] == single[6] == single[7] == 0.0 and single[8] == 1
+
+
+def test_no_value_is_nan_without_a_counted_atom():
+    lmp = rectangle(options="rhomin 100")
+    values = shape(lmp)
+    lmp.close()
+    assert np.isfinite(values).all()
+    np.testing.assert_array_equal(values[[2, 3, 4, 8]], 0.0)
+    assert values[6] == pytest.approx(inertia(), rel=1e-13)
 
 
 THERMO = "thermo_style custom step c_shape[1]\nrun 0\n"
