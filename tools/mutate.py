@@ -309,6 +309,11 @@ MUTATIONS = [
      "fp.half_lambda_dt = 0.5 * lambda * dt;", "fp.half_lambda_dt = 0.0 * lambda * dt;",
      [PY + "test_fluctuations.py::test_equipartition_in_a_uniform_liquid"]),
     # the traps a new user hit
+    ("run log: the fluid's coefficients not printed", PAIR,
+     "  if (update->whichflag == 1 && comm->me == 0) print_fluid();\n", "", [PY + "test_run_log.py"]),
+    ("run log: a transport coefficient of 0 not named", PAIR,
+     ': fmt::format("{} = 0 (no {})", name, what);', ': fmt::format("{} = 0", name + 0 * (what != 0));',
+     [PY + "test_run_log.py"]),
     ("pair style: periodic box thinner than h let through", PAIR,
      "  if (thin >= 0)\n    error->all(FLERR,\n               \"Pair style spam/vdw needs",
      "  if (false)\n    error->all(FLERR,\n               \"Pair style spam/vdw needs", [PY + "test_errors.py"]),

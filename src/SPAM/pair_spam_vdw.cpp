@@ -140,7 +140,6 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
 
   cut_h = cut_H = 0.0;
   kernel = SPAM::KERNEL_LUCY;
-  kernel_echo = 0;
   eos = EOS_VDW;
   avdw = bvdw = aquad = sattr = 0.0;
   kboltz = 1.0;
@@ -1069,7 +1068,6 @@ void PairSPAMVdw::settings(int narg, char **arg)
   cut_h = h;
   cut_H = hlong;
   kernel = (nkernel < 0) ? SPAM::KERNEL_LUCY : nkernel;
-  kernel_echo = 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -1196,11 +1194,6 @@ void PairSPAMVdw::init_style()
   dim = domain->dimension;
   kernel_h.set(cut_h, dim, kernel);
   kernel_H.set(cut_H, dim, kernel);
-  if (kernel_echo && comm->me == 0)
-    utils::logmesg(lmp,
-                   "Pair spam/vdw: kernel {}, h = {}, H = {}, self-density w(0) h^{} = {:.4g}\n",
-                   kernel_h.name(), cut_h, cut_H, dim, kernel_h.w(0.0) * pow(cut_h, dim));
-  kernel_echo = 0;
   if (!atom->rho_flag || !atom->esph_flag)
     error->all(FLERR, "Pair style spam/vdw requires atom attributes rho and esph (atom_style sph)");
   if (atom->rmass_flag) error->all(FLERR, "Pair style spam/vdw requires per-type masses");
@@ -1234,6 +1227,7 @@ void PairSPAMVdw::init_style()
                    "pair_coeff {} {} spam/vdw is missing",
                    i, j, i, j);
   delegate_transport(0.0, 0.0, 0.0);
+  if (update->whichflag == 1 && comm->me == 0) print_fluid();
   setup_check = 1;
   neighbor->add_request(this);
 }
@@ -1245,6 +1239,43 @@ void PairSPAMVdw::delegate_transport(double shear, double bulk, double conductio
   eta_sph = MAX(0.0, eta - shear);
   eta_v_sph = MAX(0.0, eta_v - bulk);
   kappa_sph = MAX(0.0, kappa - conduction);
+}
+
+/* ----------------------------------------------------------------------
+   at the start of each run: the kernel and every coefficient of the fluid,
+   defaults included, naming the transport coefficients that are 0 (a
+   keyword left out of pair_coeff gives no viscosity or no conduction)
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::print_fluid() const
+{
+  std::string types;
+  int nfluid = 0;
+  for (int i = 1; i < (int) fluid.size(); i++)
+    if (fluid[i]) {
+      types += fmt::format(" {}", i);
+      nfluid++;
+    }
+  if (nfluid == atom->ntypes && nfluid > 1) types = "all types";
+  else types = (nfluid > 1 ? "types" : "type") + types;
+  const std::string state = (eos == EOS_VDW) ? fmt::format("eos vdw a = {}, b = {}", avdw, bvdw)
+                                             : fmt::format("eos quadratic A = {}", aquad);
+  auto transport = [](const char *name, double value, const char *what) {
+    return value > 0.0 ? fmt::format("{} = {}", name, value)
+                       : fmt::format("{} = 0 (no {})", name, what);
+  };
+  const bool zero = !(eta > 0.0) || !(eta_v > 0.0) || !(kappa > 0.0);
+  utils::logmesg(lmp,
+                 "Pair spam/vdw: kernel {}, h = {}, H = {}, self-density w(0) h^{} = {:.4g}\n"
+                 "Pair spam/vdw: fluid of {}: {}, s = {}, kB = {}, caloric {}, work {}\n"
+                 "Pair spam/vdw: {}, {}, {}{}\n",
+                 kernel_h.name(), cut_h, cut_H, dim, kernel_h.w(0.0) * pow(cut_h, dim), types,
+                 state, sattr, kboltz, caloric == CALORIC_PAIR ? "pair" : "local",
+                 work_split == WORK_SYMMETRIC ? "symmetric" : "own",
+                 transport("eta", eta, "shear viscosity"),
+                 transport("eta_v", eta_v, "bulk viscosity"),
+                 transport("kappa", kappa, "heat conduction"),
+                 zero ? "; a keyword left out of pair_coeff is 0" : "");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1322,7 +1353,6 @@ void PairSPAMVdw::read_restart_settings(FILE *fp)
   caloric = ints[RI_CALORIC];
   work_split = ints[RI_WORK];
   kernel = ints[RI_KERNEL];
-  kernel_echo = 1;
   cut_h = doubles[RD_CUT_H];
   cut_H = doubles[RD_CUT_HLONG];
   for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = doubles[RD_COEFF + k];

@@ -94,7 +94,6 @@ class PairSPAMVdw : public Pair {
   double cut_h, cut_H;        // short range h of all SPAM terms, long range H of the cohesion
   int kernel;                 // SPAM::KernelKind of both ranges, the pair_style keyword kernel
   SPAM::Kernel kernel_h, kernel_H;
-  int kernel_echo;            // 1 until init_style has printed the kernel
   int eos;                    // EOS_VDW or EOS_QUADRATIC
   int caloric;                // CALORIC_PAIR or CALORIC_LOCAL: which cohesive energy u holds
   int work_split;             // WORK_SYMMETRIC or WORK_OWN: how a pair shares P:grad v
@@ -184,6 +183,7 @@ class PairSPAMVdw : public Pair {
   void finish_densities();
   void check_state();
   void check_run_setup();
+  void print_fluid() const;
   double sound_speed(int i) const;
   void gradient_pass(int iifrom, int iito, Sums &sums);
   template <int DIM, int NEWTON_PAIR> void gradient_pass(int iifrom, int iito, Sums &sums);
