@@ -130,6 +130,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   restartinfo = 1;
   one_coeff = 0;    // pair_coeff I J for a subset of types (with hybrid/overlay); one fluid
   setup_check = 0;
+  setup_state = 0;
   manybody_flag = 1;
   comm_forward = MAXFLUX;
   comm_reverse = MAXGRADIENT;
@@ -545,11 +546,15 @@ void PairSPAMVdw::tally_internal_energy()
 
 /* ----------------------------------------------------------------------
    stop with a clear message if an owned atom has T < 0 or rho b >= 1
-   (or NaN); reports the lowest offending atom ID on all ranks
+   (or NaN); reports the lowest offending atom ID on all ranks.  At the
+   first evaluation of a run (its setup) no step has been taken, so the
+   cause is the starting state, not the time step.
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::check_state()
 {
+  const bool at_setup = setup_state;
+  setup_state = 0;
   const double *rho = atom->rho;
   const tagint *tag = atom->tag;
   const double bmax = (eos == EOS_VDW) ? bvdw : 0.0;
@@ -572,11 +577,22 @@ void PairSPAMVdw::check_state()
   if (badtag != badall) state[0] = state[1] = 0.0;
   MPI_Allreduce(MPI_IN_PLACE, state, 2, MPI_DOUBLE, MPI_SUM, world);
 
+  std::string cause;
+  if (!at_setup)
+    cause = fmt::format("a likely cause is a timestep (now {:.6g}) above the stability limit "
+                        "printed at the start of the run", update->dt);
+  else if (!(state[1] * bmax < 1.0) || !std::isfinite(state[1]))
+    cause = fmt::format("no step has been taken yet, so the cause is the starting density, not "
+                        "the timestep: the particles start too close for b = {} (pair_coeff); "
+                        "start from a lower density, e.g. a larger lattice spacing", bvdw);
+  else
+    cause = "no step has been taken yet, so the cause is the starting state, not the timestep: "
+            "the atom's internal energy (esph, from spam_temp, fix spam/rk4 temp or set sph/e) "
+            "is below that of T = 0 at its density";
   error->all(FLERR,
              "Pair spam/vdw: atom {} is unphysical at step {}: T = {:.8g}, rho = {:.8g}, "
-             "rho*b = {:.8g} (needs T >= 0 and rho*b < 1); a likely cause is a timestep "
-             "(now {:.6g}) above the stability limit printed at the start of the run",
-             badall, update->ntimestep, state[0], state[1], state[1] * bmax, update->dt);
+             "rho*b = {:.8g} (needs T >= 0 and rho*b < 1); {}",
+             badall, update->ntimestep, state[0], state[1], state[1] * bmax, cause);
 }
 
 /* ----------------------------------------------------------------------
@@ -1229,16 +1245,8 @@ void PairSPAMVdw::init_style()
   delegate_transport(0.0, 0.0, 0.0);
   if (update->whichflag == 1 && comm->me == 0) print_fluid();
   setup_check = 1;
+  setup_state = 1;
   neighbor->add_request(this);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairSPAMVdw::delegate_transport(double shear, double bulk, double conduction)
-{
-  eta_sph = MAX(0.0, eta - shear);
-  eta_v_sph = MAX(0.0, eta_v - bulk);
-  kappa_sph = MAX(0.0, kappa - conduction);
 }
 
 /* ----------------------------------------------------------------------
@@ -1276,6 +1284,15 @@ void PairSPAMVdw::print_fluid() const
                  transport("eta_v", eta_v, "bulk viscosity"),
                  transport("kappa", kappa, "heat conduction"),
                  zero ? "; a keyword left out of pair_coeff is 0" : "");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPAMVdw::delegate_transport(double shear, double bulk, double conduction)
+{
+  eta_sph = MAX(0.0, eta - shear);
+  eta_v_sph = MAX(0.0, eta_v - bulk);
+  kappa_sph = MAX(0.0, kappa - conduction);
 }
 
 /* ---------------------------------------------------------------------- */

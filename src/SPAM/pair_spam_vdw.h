@@ -117,6 +117,7 @@ class PairSPAMVdw : public Pair {
   int comm_stage;             // which fields the pack/unpack functions move
   std::vector<char> fluid;    // per type: 1 if the type is SPAM fluid (pair_coeff I I given)
   int setup_check;            // 1 until the first force evaluation of a run has been checked
+  int setup_state;            // 1 until check_state() has checked that evaluation
 
   // where a pass adds its per-atom sums: the atom arrays, or one thread's copies
   struct Sums {

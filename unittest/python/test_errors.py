@@ -17,6 +17,8 @@ def slab3d(lz):
     """The 3d system with h = 2.5, its cube cut to a slab filling a box lz thick along z."""
     return system3d().replace("region          box block 0 24 0 24 0 24", f"region          box block 0 24 0 24 0 {lz}").replace(
         "region          cube block 8 15.9 8 15.9 8 15.9", f"region          cube block 8 15.9 8 15.9 0 {lz - 0.1}")
+DENSE = VDW.replace("b 0.5", "b 1.5")    # rho b > 1 on the unit lattice
+SET_UP = r"no step has been taken yet, so the cause is the starting "
 
 
 def base_with(old, new):
@@ -114,8 +116,14 @@ CASES = {
     "compute field": (BASE + "compute s all spam/atom rho density\n",
                       r"Unknown compute spam/atom field: density \(use rho, temp, press, u, gradv or gradT\)"),
     "negative temperature": (BASE + "spam_temp all 0.54\nset atom 17 sph/e -100.0\nrun 0",
-                             r"atom 17 is unphysical at step 0: T = -\d"),
-    "rho b >= 1": (base_with("b 0.5", "b 1.5") + FIX + "run 0", r"unphysical at step 0: .*rho\*b = 1\.\d+"),
+                             r"atom 17 is unphysical at step 0: T = -\d.*" + SET_UP + r"state, not the timestep: "
+                             r"the atom's internal energy .* is below that of T = 0 at its density"),
+    "rho b >= 1": (base_with("b 0.5", "b 1.5") + FIX + "run 0",
+                   r"unphysical at step 0: .*rho\*b = 1\.\d+ \(needs T >= 0 and rho\*b < 1\); " + SET_UP
+                   + r"density, not the timestep: the particles start too close for b = 1.5 \(pair_coeff\); "
+                   r"start from a lower density, e.g. a larger lattice spacing"),
+    "rho b >= 1 at the start of a later run": (BASE + FIX + "run 5\npair_coeff * * " + DENSE + "\nrun 0",
+                                               r"unphysical at step 5: .*rho\*b = 1\.\d+ .*" + SET_UP + "density"),
     "3d box thinner than h": (slab3d(2) + FIX + "run 0",
                               r"Pair style spam/vdw needs periodic box lengths >= h = 2.5, got 2 along z: in a "
                               r"shorter period each particle lies inside its own kernel through its periodic "
