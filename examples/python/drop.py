@@ -47,7 +47,7 @@ def build(lmp, N, T, h=5.0, H=10.0):
         fix             int all spam/rk4 temp {T} thermostat {T} 5.0
         compute         spam all spam/atom
         thermo_style    custom step time f_int[1] f_int[3] f_int[5]
-        thermo_modify   norm no
+        thermo_modify   norm no colname f_int[1] E_kin colname f_int[3] E_tot colname f_int[5] T_spam
         thermo          500
     """)
     if lmp.get_natoms() != N:

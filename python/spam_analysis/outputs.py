@@ -11,6 +11,16 @@ declares, e.g.
     a = read_ave_time_scalar("runs/drops_T0.6/drops.laplace")
     R = outputs.value(a, out.vector("spam/radial", "R"), "drops.laplace")
 
+A thermo table is read with out.thermo(style, name) instead: the examples rename the entries
+they print with `thermo_modify colname` to the names of COLUMN (c_rad[3] is R_e, f_int[5] is
+T_spam), and a log written before they did, or by an input that does not, heads them c_rad[3];
+value() takes whichever of the two the table holds:
+
+    blk = lammpsio.read_log("runs/rotation/log.lammps")[-1]
+    L = outputs.value(blk, out.thermo("spam/shape", "Lz"), "log.lammps")   # L_z_shape or c_shape[6]
+
+fix ave/time files always head the values c_ID[n] (LAMMPS has no colname for them).
+
 A run whose log does not declare the style (or declares it twice), or a file without the
 column, is refused with a MissingOutput that names what was looked for and what is there.
 """
@@ -24,6 +34,18 @@ VECTOR = {
     "spam/rk4": ("kinetic", "internal", "total", "Lz", "T", "Lx", "Ly", "friction_iterations"),
 }
 VECTOR_2D = {"spam/shape": 9}     # its length in 2d (spam/rk4's L_x and L_y are 0 in 2d)
+# the thermo column names of these entries: every example renames the entries it prints with
+# `thermo_modify colname c_rad[3] R_e ...` to these (unittest/python/test_outputs.py checks the
+# inputs against this table), so that a log's header says what each column is; they are unique
+# across the three styles, so one thermo line can hold them all
+COLUMN = {
+    "spam/radial": ("rho_l", "rho_g", "R_e", "p_l", "p_g", "gamma_Laplace"),
+    "spam/shape": ("x_centre", "y_centre", "x_extent", "y_extent", "aspect", "L_z_shape", "I_shape",
+                   "omega_shape", "n_counted", "z_centre", "z_extent", "L_x_shape", "L_y_shape"),
+    "spam/rk4": ("E_kin", "E_int", "E_tot", "L_z", "T_spam", "L_x", "L_y", "friction_iter"),
+}
+# the IDs the examples give the styles (c_rad, c_shape, f_int)
+EXAMPLE_ID = {"spam/radial": "rad", "spam/shape": "shape", "spam/rk4": "int"}
 # global arrays: the columns of a row
 ARRAY = {"spam/radial": ("r", "rho", "T", "p")}
 # per-atom arrays: compute spam/atom's fields (its keywords select and order them) with their
@@ -32,6 +54,7 @@ PERATOM_FIELDS = {"spam/atom": (("rho", 1), ("temp", 1), ("press", 1), ("u", 1),
                                 ("gradT", "d"))}
 PERATOM = {"stress/atom": ("xx", "yy", "zz", "xy", "xz", "yz")}
 PREFIX = {"compute": "c", "fix": "f"}
+FIXES = ("spam/rk4",)         # the styles above that are fixes (the others are computes)
 
 
 class MissingOutput(KeyError):
@@ -54,7 +77,7 @@ class Outputs:
         self.setup = setup
 
     def _id(self, style):
-        kind = "fix" if style in ("spam/rk4",) else "compute"
+        kind = _kind(style)
         table = self.setup.fixes if kind == "fix" else self.setup.computes
         ids = [i for i, s in table.items() if s == style]
         if len(ids) != 1:
@@ -69,6 +92,12 @@ class Outputs:
         if self.setup.dimension == 2 and style in VECTOR_2D:
             names = names[:VECTOR_2D[style]]
         return f"{self._id(style)}[{_index(names, name, f'{style} in {self.setup.dimension}d')}]"
+
+    def thermo(self, style, name):
+        """The thermo columns of the global vector entry name of style: (its COLUMN name, the
+        positional name), e.g. ("R_e", "c_rad[3]"), for value(), which reads the one there is."""
+        positional = self.vector(style, name)
+        return COLUMN[style][VECTOR[style].index(name)], positional
 
     def array(self, style, name):
         """The column name of column name of style's global array (as fix ave/time mode vector
@@ -111,13 +140,33 @@ def of_run(log):
 
 def value(table, column, where):
     """table[column] (a dict of a thermo block, a dump snapshot or a fix ave/time file), or a
-    MissingOutput naming where and the columns that are there."""
-    try:
-        return table[column]
-    except KeyError:
-        have = getattr(table, "columns", None) or list(table)
-        raise MissingOutput(f"{where} has no column {column}; its columns: {', '.join(map(str, have))}") \
-            from None
+    MissingOutput naming where and the columns that are there.  column may be a tuple of names
+    of the same value (Outputs.thermo: the colname and the positional name): the first that the
+    table holds is read."""
+    names = (column,) if isinstance(column, str) else tuple(column)
+    for name in names:
+        try:
+            return table[name]
+        except KeyError:
+            continue
+    have = getattr(table, "columns", None) or list(table)
+    raise MissingOutput(f"{where} has no column {' or '.join(names)}; its columns: "
+                        f"{', '.join(map(str, have))}") from None
+
+
+def example_column(name):
+    """The thermo columns of an example's output named name, a COLUMN name such as "R_e" or
+    "T_spam": (name, its positional name with the examples' IDs, c_rad[3]); any other name
+    (Step, c_rhocore, v_tau_now) as (name,).  For reading the examples' reference logs, old
+    (c_ID[n]) and new (named) alike."""
+    for style, names in COLUMN.items():
+        if name in names:
+            return name, f"{PREFIX[_kind(style)]}_{EXAMPLE_ID[style]}[{names.index(name) + 1}]"
+    return (name,)
+
+
+def _kind(style):
+    return "fix" if style in FIXES else "compute"
 
 
 def index_of(columns, column, where):

@@ -3,6 +3,7 @@ independent re-implementations of the kernels, the standard small runs, what run
 rank counts and builds share, and the examples' reference logs.  LAMMPS itself: conftest.py."""
 import numpy as np
 
+from spam_analysis import outputs
 from conftest import REPO, VDW, commands, new_lammps, system, system3d, thermo_table
 
 
@@ -182,6 +183,16 @@ def example_reference(name, nprocs):
     return thermo_table(logs[0].read_text())
 
 
+def column_index(cols, name):
+    """The index of the thermo column name in cols: an example's output by its colname
+    (spam_analysis.outputs.COLUMN, e.g. "R_e"), found under its positional name (c_rad[3]) in
+    a log written before the examples named them; any other column by its header."""
+    for n in outputs.example_column(name):
+        if n in cols:
+            return cols.index(n)
+    raise KeyError(f"no column {name} in {cols}")
+
+
 def column(block, name):
     cols, data = block
-    return data[:, cols.index(name)]
+    return data[:, column_index(cols, name)]

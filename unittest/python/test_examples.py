@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO, run_lmp, thermo_table
+from helpers import column_index
 
 EXAMPLE = REPO / "examples" / "drop"
 
@@ -29,10 +30,10 @@ def fresh(tmp_path, nprocs, nsteps=None):
 
 
 def compare(cols, got, want):
-    assert cols[:3] == ["Step", "Time", "f_int[1]"]
+    assert cols[:3] == ["Step", "Time", "E_kin"]      # thermo_modify colname: the names say what
     want = want[: len(got)]
     np.testing.assert_array_equal(got[:, 0], want[:, 0])
-    lz = cols.index("f_int[4]")
+    lz = column_index(cols, "L_z")
     others = [c for c in range(2, len(cols)) if c != lz]
     np.testing.assert_allclose(got[:, others], want[:, others], rtol=1e-6)
     np.testing.assert_allclose(got[:, lz], want[:, lz], atol=1e-8)
@@ -40,7 +41,7 @@ def compare(cols, got, want):
 
 def test_reference_logs_conserve_energy_and_agree():
     (cols, one), (_, four) = reference(1), reference(4)
-    e = one[:, cols.index("f_int[3]")]
+    e = one[:, column_index(cols, "E_tot")]
     assert np.abs(e - e[0]).max() < 1e-7 * abs(e[0])
     assert one.shape == four.shape
     compare(cols, four, one)
@@ -57,5 +58,5 @@ def test_drop_full_run_four_ranks(tmp_path):
     compare(cols, got, reference(4)[1])
     assert (tmp_path / "drop.png").stat().st_size > 10000
     # the drop has condensed: little kinetic energy left, temperature near its start
-    assert got[-1, cols.index("f_int[1]")] < 0.2 * got[:, cols.index("f_int[1]")].max()
-    assert got[-1, cols.index("f_int[5]")] == pytest.approx(0.6, abs=0.05)
+    assert got[-1, column_index(cols, "E_kin")] < 0.2 * got[:, column_index(cols, "E_kin")].max()
+    assert got[-1, column_index(cols, "T_spam")] == pytest.approx(0.6, abs=0.05)

@@ -24,18 +24,18 @@ def test_reference_drop_is_a_spherical_liquid_drop():
     The interpolated rho(0) lies 2.9 % higher: the particles' correlation hole, larger at the 72
     neighbours within h of this resolution than at the 120 of the 2d drops (doc/notes/reproduce.md)."""
     last = reference("drop3d", 1)[-1]
-    assert column(last, "c_shape[5]")[-1] < 1.1
+    assert column(last, "aspect")[-1] < 1.1
     tail = slice(-10, None)    # t = 110 ... 200
-    T = column(last, "f_int[5]")[tail].mean()
-    rho_core, R, gamma = (column(last, c)[tail].mean() for c in ("c_rhocore", "c_rad[3]", "c_rad[6]"))
+    T = column(last, "T_spam")[tail].mean()
+    rho_core, R, gamma = (column(last, c)[tail].mean() for c in ("c_rhocore", "R_e", "gamma_Laplace"))
     assert gamma > 0 and 17.0 < R < 21.0
     p_in = sa.coexistence(T).p_sat + 2.0 * gamma / R
     assert rho_core == pytest.approx(sa.liquid_density(p_in, T), rel=0.01)
-    assert column(last, "c_rad[1]")[tail].mean() > rho_core
+    assert column(last, "rho_l")[tail].mean() > rho_core
 
 
 def test_reference_rotation_decays():
-    L = column(reference("rotation3d", 1)[-1], "c_shape[6]")
+    L = column(reference("rotation3d", 1)[-1], "L_z_shape")
     assert L[0] > 0 and np.all(np.diff(L) < 0)
     assert L[-1] / L[0] < 0.5
 
@@ -97,7 +97,7 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
         run.mkdir()
         blocks = _oscillation3d(run, T=T, kTnoise=noise)
         lap = read_ave_time_scalar(run / "osc3d.laplace")
-        ke0 = column(blocks[-1], "f_int[1]")[0]
+        ke0 = column(blocks[-1], "E_kin")[0]
         executed = (run / "log.lammps").read_text().splitlines()
         inviscid = next(k for k, line in enumerate(executed)
                         if line.startswith("pair_coeff") and "eta 0.0" in line)
@@ -107,7 +107,7 @@ def test_oscillation3d_thermal_motion_keeps_the_drop_isothermal(tmp_path):
         if noise == 0.0:
             assert ke0 == 0.0
             assert "unfix int" in executed
-            e = column(blocks[1], "f_int[3]")
+            e = column(blocks[1], "E_tot")
             assert np.abs(e - e[0]).max() < 1e-6 * np.abs(e[0])
         else:
             assert lap["c_tkin"][-1] > 0.1 * T       # thermal motion
@@ -126,8 +126,8 @@ def test_oscillation3d_with_fluctuations(tmp_path):
     lap = read_ave_time_scalar(tmp_path / "osc3d.laplace")
     log = (tmp_path / "log.lammps").read_text()
     assert lap["c_tkin"][-1] > 0.1 * T
-    assert column(blocks[-1], "f_int[1]")[0] > 0.0
-    e = column(blocks[1], "f_int[3]")
+    assert column(blocks[-1], "E_kin")[0] > 0.0
+    e = column(blocks[1], "E_tot")
     assert np.abs(e - e[0]).max() < 1e-6 * np.abs(e[0])
     assert "pair friction of shear viscosity 0.25" in log
     assert "dpd/tstat" not in "".join(line for line in log.splitlines() if line.startswith("pair_style"))

@@ -194,8 +194,108 @@ def test_a_thermo_column_missing_from_the_log_is_refused(tmp_path):
     res = drops_run(tmp_path / "d")
     log = res.dir / "log.lammps"
     log.write_text(log.read_text().replace("c_shape[4]", "v_yext"))
-    with pytest.raises(outputs.MissingOutput, match=r"log.lammps has no column c_shape\[4\]"):
+    with pytest.raises(outputs.MissingOutput, match=r"log.lammps has no column y_extent or c_shape\[4\]"):
         analysis2d.analyse_drop(res)
+
+
+def test_named_thermo_columns_are_read_as_the_positional_ones(tmp_path):
+    """The examples name their thermo columns (thermo_modify colname); a log written before
+    (c_shape[3]) and one written after (x_extent) give the same analysis."""
+    res = drops_run(tmp_path / "e")
+    log = res.dir / "log.lammps"
+    log.write_text(log.read_text().replace("c_shape[3] c_shape[4]", "x_extent y_extent"))
+    assert "c_shape" not in log.read_text().split("Step")[1]
+    d = analysis2d.analyse_drop(res)
+    assert d["extent"] == 44.5 and d["aspect"] == 44.5 / 44
+
+
+# --- the thermo column names of the examples -----------------------------------------------------
+
+def test_the_column_names_match_the_tables():
+    assert set(outputs.COLUMN) == set(outputs.VECTOR) == set(outputs.EXAMPLE_ID)
+    names = [n for style in outputs.COLUMN for n in outputs.COLUMN[style]]
+    assert len(names) == len(set(names))                   # one thermo line may hold them all
+    for style, cols in outputs.COLUMN.items():
+        assert len(cols) == len(outputs.VECTOR[style])
+        assert all(re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,13}", c) for c in cols)   # fits %14.8g's column
+    assert outputs.example_column("R_e") == ("R_e", "c_rad[3]")
+    assert outputs.example_column("T_spam") == ("T_spam", "f_int[5]")
+    assert outputs.example_column("L_y_shape") == ("L_y_shape", "c_shape[13]")
+    assert outputs.example_column("v_tau_now") == ("v_tau_now",)
+    out = outputs.Outputs(lammpsio.read_setup(setup_lines(3)))
+    assert out.thermo("spam/radial", "gamma") == ("gamma_Laplace", "c_rad[6]")
+    assert out.thermo("spam/rk4", "Lz") == ("L_z", "f_int[4]")
+    assert out.thermo("spam/shape", "Lz") == ("L_z_shape", "c_shape[6]")
+
+
+EXAMPLE_INPUTS = sorted((REPO / "examples").glob("*/in.*")) + [REPO / "examples" / "python" / "drop.py"]
+SPAM_OUTPUT = re.compile(r"\b([cf])_(\w+)\[(\d+)\]")
+
+
+def input_commands(path):
+    """The commands of an input (continuation lines joined, comments dropped); for a Python
+    example the lines of its LAMMPS command strings that start with a command word."""
+    lines = path.read_text().splitlines()
+    if path.suffix == ".py":
+        lines = [ln.strip() for ln in lines if re.match(r"\s+(thermo\w*|run|fix|compute)\s", ln)]
+    commands, cur = [], ""
+    for ln in lines:
+        ln = ln.split("#")[0].rstrip()
+        cur += " " + ln.rstrip("&")
+        if not ln.endswith("&"):
+            if cur.strip():
+                commands.append(cur.split())
+            cur = ""
+    return commands
+
+
+def thermo_names(commands):
+    """[(the thermo_style's SPAM outputs, {column: name} of the thermo_modify colname after it)]"""
+    found = []
+    for words in commands:
+        if words[0] == "thermo_style":
+            found.append(([w for w in words if SPAM_OUTPUT.fullmatch(w)], {}))
+        elif words[0] == "thermo_modify" and found:
+            for k in (i for i, w in enumerate(words) if w == "colname"):
+                found[-1][1][words[k + 1]] = words[k + 2]
+    return found
+
+
+def declared(commands, kind):
+    """{ID: style} of the computes or fixes of an input"""
+    return {w[1]: w[3] for w in commands if w[0] == kind and len(w) > 3}
+
+
+@pytest.mark.parametrize("path", EXAMPLE_INPUTS, ids=lambda p: p.name)
+def test_every_example_names_its_spam_thermo_columns(path):
+    """Each c_ID[n] / f_ID[n] of SPAM's styles that an example's thermo_style prints is renamed
+    by a thermo_modify colname after it (a thermo_style resets them) to outputs.COLUMN's name."""
+    commands = input_commands(path)
+    styles = {**declared(commands, "compute"), **declared(commands, "fix")}
+    lines = thermo_names(commands)
+    assert lines, path
+    for printed, names in lines:
+        for word in printed:
+            kind, ident, n = SPAM_OUTPUT.fullmatch(word).groups()
+            style = styles.get(ident)
+            if style not in outputs.COLUMN:
+                continue
+            assert outputs.EXAMPLE_ID[style] == ident, (path.name, word)
+            assert names.get(word) == outputs.COLUMN[style][int(n) - 1], (path.name, word, names.get(word))
+        assert set(names) <= set(printed), (path.name, set(names) - set(printed))
+
+
+def test_the_check_sees_an_unnamed_column(tmp_path):
+    bad = tmp_path / "in.bad"
+    bad.write_text("fix int all spam/rk4\ncompute rad all spam/radial rmax 9 nbins 9\n"
+                   "thermo_style custom step f_int[1] c_rad[3]\nthermo_modify colname f_int[1] E_kin\n"
+                   "thermo_style custom step f_int[1] &\n  c_rad[3]  # again\n"
+                   "thermo_modify norm no colname f_int[1] E_kin colname c_rad[3] R_e\n")
+    lines = thermo_names(input_commands(bad))
+    assert lines == [(["f_int[1]", "c_rad[3]"], {"f_int[1]": "E_kin"}),
+                     (["f_int[1]", "c_rad[3]"], {"f_int[1]": "E_kin", "c_rad[3]": "R_e"})]
+    with pytest.raises(AssertionError):
+        test_every_example_names_its_spam_thermo_columns(bad)
 
 
 # --- no positional column left in the analyses ------------------------------------------------------

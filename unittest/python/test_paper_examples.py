@@ -16,11 +16,14 @@ import numpy as np
 import pytest
 
 from conftest import run_lmp, thermo_table
-from helpers import EXAMPLES, SHORT, column, example_reference as reference
+from spam_analysis import outputs
+from helpers import EXAMPLES, SHORT, column, column_index, example_reference as reference
 
 NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d", "wall")
 
-NOISE = ("f_int[4]", "c_shape[6]", "c_shape[8]")   # L_z, L_z/I: zero up to round-off at first
+# L_z (fix spam/rk4 and compute spam/shape), L_z/I: zero up to round-off at first; by their
+# names and, in a log written before the examples named them, their positions
+NOISE = {n for c in ("L_z", "L_z_shape", "omega_shape") for n in outputs.example_column(c)}
 
 
 def fresh(name, tmp_path, nprocs, **v):
@@ -78,7 +81,7 @@ def test_microcanonical_stages_conserve_energy(name, blocks):
     The runs without viscosity (oscillation, stage 3) still conserve it."""
     log = reference(name, 1)
     for b in blocks:
-        e = column(log[b], "f_int[3]")
+        e = column(log[b], "E_tot")
         assert np.abs(e - e[0]).max() < 1e-6 * np.abs(e[0]), (name, b)
 
 
@@ -88,17 +91,17 @@ def test_reference_drop_is_a_liquid_drop():
     import spam_analysis as sa
     log = reference("drops", 1)
     last = log[-1]
-    x, y = column(last, "c_shape[3]")[-1], column(last, "c_shape[4]")[-1]
+    x, y = column(last, "x_extent")[-1], column(last, "y_extent")[-1]
     assert abs(x / y - 1) < 0.05 and x < 80 - 5
-    T = column(last, "f_int[5]")[-1]
-    rho_l = column(last, "c_rad[1]")[-5:].mean()
+    T = column(last, "T_spam")[-1]
+    rho_l = column(last, "rho_l")[-5:].mean()
     assert rho_l == pytest.approx(sa.coexistence(T).rho_liquid, rel=0.03)
-    assert column(last, "c_rad[6]")[-5:].mean() > 0          # gamma > 0
+    assert column(last, "gamma_Laplace")[-5:].mean() > 0          # gamma > 0
 
 
 def test_reference_rotation_decays():
     """After the spin-up, L_z about the centre of mass decays slowly and monotonically."""
-    L = column(reference("rotation", 1)[-1], "c_shape[6]")
+    L = column(reference("rotation", 1)[-1], "L_z_shape")
     assert L[0] > 0 and np.all(np.diff(L) < 0)
     assert 0.7 < L[-1] / L[0] < 0.99
 
@@ -108,7 +111,7 @@ def test_reference_rotation_momentary_decay_time():
     the centre of mass) equals the one from the printed L_z(t) by central differences, to the
     differencing error (L is printed every 2.5 time units, tau_now varies on times of ~20)."""
     block = reference("rotation", 1)[-1]
-    t, L, tau_now = (column(block, c) for c in ("Time", "c_shape[6]", "v_tau_now"))
+    t, L, tau_now = (column(block, c) for c in ("Time", "L_z_shape", "v_tau_now"))
     dLdt = (L[2:] - L[:-2]) / (t[2:] - t[:-2])
     np.testing.assert_allclose(-L[1:-1] / dLdt, tau_now[1:-1], rtol=0.01)
 
@@ -120,7 +123,7 @@ def test_rotation_with_fluctuations_keeps_its_angular_momentum(tmp_path):
     blocks = fresh("rotation", tmp_path, 1, KB=0.25, nprep=100, nsettle=50, nspin=50, ndecay=200,
                    nevery=20)
     cols, data = blocks[-1]
-    L = data[:, cols.index("c_shape[6]")]
+    L = data[:, column_index(cols, "L_z_shape")]
     assert L[0] > 0 and np.abs(L - L[0]).max() < 1e-6 * L[0]
     assert "Fix spam/rk4 fluctuations: KB = 0.25, seed 4929" in (tmp_path / "log.lammps").read_text()
 

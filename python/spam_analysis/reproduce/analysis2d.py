@@ -65,7 +65,7 @@ def analyse_drop(res):
             d["roundness"] = float(rmax / (0.25 * (np.ptp(x) + np.ptp(y))))
     blk = _last_block(res)
     if blk is not None and len(blk["Step"]):
-        x, y = (outputs.value(blk, out.vector("spam/shape", k), "log.lammps")[-1] for k in ("x_extent", "y_extent"))
+        x, y = (outputs.value(blk, out.thermo("spam/shape", k), "log.lammps")[-1] for k in ("x_extent", "y_extent"))
         d["extent"] = float(max(x, y))
         d["aspect"] = float(max(x, y) / min(x, y))
     lap = res.dir / "drops.laplace"
@@ -99,7 +99,7 @@ def analyse_oscillation(res):
     d.update({k: lap[k] for k in LAPLACE + ("T",)})
     blk = _last_block(res)
     t, x, y = (outputs.value(blk, k, "log.lammps") for k in
-               ("Time", out.vector("spam/shape", "x_extent"), out.vector("spam/shape", "y_extent")))
+               ("Time", out.thermo("spam/shape", "x_extent"), out.thermo("spam/shape", "y_extent")))
     fit = fit_period_xy(t, x, y)
     d.update(t=t, x=x, y=y, fit=fit, tau=fit.tau, tau_err=fit.tau_err,
              t_d=0.5 * (fit.fit_x.t_d + fit.fit_y.t_d), antiphase=bool(fit.antiphase),
@@ -115,7 +115,7 @@ def analyse_squeeze(res):
         return d
     out = run_outputs(res)
     blocks = read_log(res.dir / "log.lammps")
-    shape = {k: out.vector("spam/shape", k) for k in ("x_extent", "y_extent", "aspect")}
+    shape = {k: out.thermo("spam/shape", k) for k in ("x_extent", "y_extent", "aspect")}
     sq, free = ({k: outputs.value(b, c, "log.lammps") for k, c in shape.items()} for b in blocks[-2:])
     d["aspect_release"] = float(sq["aspect"][-1])
     d["x_release"], d["y_release"] = float(sq["x_extent"][-1]), float(sq["y_extent"][-1])
@@ -149,7 +149,7 @@ def analyse_rotation(res):
     if not res.ok:
         return d
     blk = _last_block(res)
-    t, L = blk["Time"], outputs.value(blk, out.vector("spam/shape", "Lz"), "log.lammps")
+    t, L = blk["Time"], outputs.value(blk, out.thermo("spam/shape", "Lz"), "log.lammps")
     # the first fifth of the record is left out of the fit: the flow inside the drop adjusts
     # to the free rotation after the spin-up (a viscous time R^2 rho/eta ~ 100)
     keep = t >= T_SKIP * t[-1]

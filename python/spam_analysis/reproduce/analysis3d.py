@@ -305,7 +305,7 @@ def analyse_rotation(res):
     if not res.ok:
         return d
     blk = read_log(res.dir / "log.lammps")[-1]
-    t, L = blk["Time"], outputs.value(blk, out.vector("spam/shape", "Lz"), "log.lammps")
+    t, L = blk["Time"], outputs.value(blk, out.thermo("spam/shape", "Lz"), "log.lammps")
     keep = t >= T_SKIP * t[-1]
     fit = fit_exponential(t[keep], L[keep])
     d.update(tau=fit.tau, tau_err=fit.tau_err, exp_residual=fit.max_rel_residual,
