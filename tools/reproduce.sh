@@ -5,7 +5,8 @@
 #   bash tools/reproduce.sh full --only drops --np 2        # one group (drops: 31 min on 2 cores)
 #   bash tools/reproduce.sh full --estimate                 # time a few hundred steps per job
 #   bash tools/reproduce.sh full --only 3d --np 2           # the 3d group (quick mode: only when asked)
-#   bash tools/reproduce.sh full --np 8 --plan              # DIR/jobs.json for workflow/Snakefile
+#   bash tools/reproduce.sh full --np 8 --plan              # DIR/jobs.json for workflow/Snakefile, and
+#                                                           # how long each group takes (no run)
 # J runs at a time on N ranks each (default J = cores / N).  Interrupted, the same command goes
 # on: a finished run whose script, variables, rank count and binary are unchanged is reused,
 # an unfinished one resumes from its last checkpoint.

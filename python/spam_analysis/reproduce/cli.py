@@ -2,7 +2,8 @@
 
     python3 -m spam_analysis.reproduce quick|full [--out DIR] [--np N] [--jobs J] [--only GROUP,...]
     python3 -m spam_analysis.reproduce full --estimate      # time a few hundred steps per job
-    python3 -m spam_analysis.reproduce full --plan          # only write DIR/jobs.json (Snakemake)
+    python3 -m spam_analysis.reproduce full --plan          # write DIR/jobs.json (Snakemake), print
+                                                            # how long each group takes
     python3 -m spam_analysis.reproduce run-one TAG --out DIR   # one job of DIR/jobs.json
     python3 -m spam_analysis.reproduce report --out DIR        # analyse the jobs of DIR/jobs.json
 
@@ -42,7 +43,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import lammpsrun, scripts
+from . import lammpsrun, scripts, timings
 from .jobs import GROUPS, MODES, Job, Plan, jobs, script_defaults, selected  # noqa: F401 (API)
 from .running import (Result, default_jobs, fingerprint, fingerprint_id, result_of, run_job,  # noqa: F401
                       run_jobs, with_vars)
@@ -150,7 +151,8 @@ def parser():
     ap.add_argument("--analyse-only", action="store_true",
                     help="do not run LAMMPS; analyse the runs already in OUT/runs")
     ap.add_argument("--plan", action="store_true",
-                    help="only write OUT/jobs.json (for workflow/Snakefile)")
+                    help="only write OUT/jobs.json (for workflow/Snakefile) and print the estimated "
+                         "time of each group (spam_analysis.reproduce.timings)")
     ap.add_argument("--estimate", action="store_true",
                     help="time a few hundred steps of each job and write OUT/estimate.md")
     ap.add_argument("--estimate-steps", type=int, default=200)
@@ -183,6 +185,8 @@ def main(argv=None):
     plan = Plan.read(out)        # the job description that workflow/Snakefile reads too
 
     if args.plan:
+        cores = min(args.nprocs * (args.jobs or default_jobs(args.nprocs)), len(os.sched_getaffinity(0)))
+        print(timings.plan_table(plan, cores, out))
         print(f"wrote {out / 'jobs.json'}: {len(plan.jobs)} jobs; run them with\n"
               f"  snakemake -s SPAM/workflow/Snakefile -d {out} --cores N")
         return 0
