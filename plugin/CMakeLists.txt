@@ -4,6 +4,10 @@
 #   cmake --build build-plugin          # -> build-plugin/spamplugin.so
 #   lmp: plugin load /path/to/spamplugin.so
 # The host binary must be of the same LAMMPS version and use the same MPI library.
+# The examples need more packages of the host: EXTRA-FIX for examples/rotation and rotation3d
+# (fix addtorque), DPD-BASIC for -var kTnoise of examples/oscillation3d and slab and for
+# examples/diagnostics/in.shear_wave (pair_style dpd/tstat); see `lmp -h` ("Installed packages").
+# Without one of them, LAMMPS stops at the style with an ERROR that names the package.
 cmake_minimum_required(VERSION 3.16)
 project(spamplugin VERSION 1.0 LANGUAGES CXX)
 

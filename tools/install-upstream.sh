@@ -8,6 +8,12 @@
 # pkg_depends(SPAM SPH)), src/Makefile (PACKAGE) and src/Depend.sh (the /omp file follows SPAM;
 # SPAM follows SPH), and SPAM's tests into unittest/force-styles.  Running it again updates the
 # files and registers nothing twice.
+# The examples need, besides SPAM and SPH: EXTRA-FIX for the rotations (fix addtorque) and
+# DPD-BASIC for the thermal motion of -var kTnoise (in.oscillation3d, in.slab) and for
+# examples/diagnostics/in.shear_wave (pair_style dpd/tstat):
+#   cmake ... -D PKG_SPH=on -D PKG_SPAM=on -D PKG_EXTRA-FIX=on -D PKG_DPD-BASIC=on
+#   make yes-sph yes-spam yes-extra-fix yes-dpd-basic
+# Without one of them, LAMMPS stops at the style with an ERROR that names the package.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 lammps=${1:?usage: install-upstream.sh /path/to/lammps}

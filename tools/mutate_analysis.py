@@ -174,6 +174,11 @@ MUTATIONS = [
      "        if not ids:", OUTPUTS),
     ("outputs: the rk4 mean T read by its position again", DRIVER + "analysis2d.py",
      'outputs.value(a, out.vector("spam/rk4", "T"), path.name)', 'outputs.value(a, "f_int[5]", path.name)', OUTPUTS),
+    # the LAMMPS packages the examples declare (test_dependencies.py)
+    ("dependencies: the rotation's EXTRA-FIX not declared", "examples/rotation/in.rotation",
+     "(atom_style sph) and EXTRA-FIX\n# (fix addtorque).", "(atom_style sph).", "unittest/python/test_dependencies.py"),
+    ("dependencies: DPD-BASIC left out of the plugin's notes", "plugin/CMakeLists.txt",
+     "DPD-BASIC for -var kTnoise", "and for -var kTnoise", "unittest/python/test_dependencies.py"),
     # --plan's time per group (test_reproduce_plan.py)
     ("plan: a finished run timed from the table", DRIVER + "timings.py", "            if done is not None:",
      "            if False:", "unittest/python/test_reproduce_plan.py"),

@@ -11,6 +11,9 @@ from the centre of mass, to a PNG, and prints a JSON summary.
     PYTHONPATH=build/python python3 examples/python/drop.py [--N 625] [--T 0.6] [--steps 1500]
                                                              [--out drop.png]
 
+Needs LAMMPS's Python module (`lammps`) of a LAMMPS with the packages SPAM and SPH
+(atom_style sph), and matplotlib for the picture.
+
 Runs on any number of MPI ranks (mpirun -np 2 python3 examples/python/drop.py): every rank
 takes part in LAMMPS; gather() brings all atoms to every rank and rank 0 plots.
 """

@@ -1,10 +1,12 @@
 """SPAM as a plugin: `plugin load spamplugin.so` in a LAMMPS binary without SPAM compiled in
-(build/plain/lmp, LAMMPS 4Feb2025 with PLUGIN, SPH, OPENMP and EXTRA-FIX) makes every SPAM style
+(build/plain/lmp, LAMMPS 4Feb2025 with PLUGIN, SPH and OPENMP) makes every SPAM style
 available, and examples/drop (shortened) then prints the built-in build's thermo output.  Both
-binaries are built by tools/build-plugin.sh, which tools/setup.sh runs."""
+binaries are built by tools/build-plugin.sh, which tools/setup.sh runs.  The plain binary lacks
+EXTRA-FIX and DPD-BASIC: an example that needs one of them stops with an ERROR that names it."""
 import subprocess
 
 import numpy as np
+import pytest
 
 from conftest import BUILD, LMP, REPO, thermo_table
 from spam_analysis.reproduce import lammpsrun
@@ -68,3 +70,34 @@ def test_plugin_load_prints_one_line(tmp_path):
     twice = run(PLAIN, f"plugin load {PLUGIN}\nplugin load {PLUGIN}\n", tmp_path).stdout
     assert twice.count("Loading plugin:") == 1
     assert twice.count("Ignoring load of ") == 8, twice[-2000:]
+
+
+# --- an example whose LAMMPS package is missing: build/plain/lmp lacks EXTRA-FIX and DPD-BASIC ---
+
+MISSING = [("rotation/in.rotation", ["-var", "nprep", "20", "-var", "nsettle", "0"], "fix style 'addtorque'", "EXTRA-FIX"),
+           ("rotation3d/in.rotation3d", ["-var", "nprep", "10", "-var", "nsettle", "0"], "fix style 'addtorque'",
+            "EXTRA-FIX"),
+           ("oscillation3d/in.oscillation3d", ["-var", "kTnoise", "0.5"], "pair style 'dpd/tstat'", "DPD-BASIC"),
+           ("slab/in.slab", ["-var", "kTnoise", "0.5", "-var", "dim", "3", "-var", "m", "12"], "pair style 'dpd/tstat'",
+            "DPD-BASIC"),
+           ("diagnostics/in.shear_wave", [], "pair style 'dpd/tstat'", "DPD-BASIC")]
+
+
+def test_the_plain_binary_lacks_the_packages_of_the_missing_tests(tmp_path):
+    help_text = run(PLAIN, "", tmp_path, args=["-h"]).stdout
+    packages = help_text.split("Installed packages:")[1].split("List of individual style options")[0].split()
+    assert "EXTRA-FIX" not in packages and "DPD-BASIC" not in packages, packages
+
+
+@pytest.mark.parametrize("example,args,style,package", MISSING, ids=[m[0] for m in MISSING])
+def test_an_example_without_its_package_stops_with_an_error_that_names_it(tmp_path, example, args, style, package):
+    """What the example's header declares (test_dependencies.py) is what LAMMPS asks for: the
+    run stops at the style with an ERROR naming the package, before any result is written."""
+    script = f"plugin load {PLUGIN}\n" + (REPO / "examples" / example).read_text()
+    proc = run(PLAIN, script, tmp_path, args=args, check=False)
+    assert proc.returncode != 0
+    assert f"ERROR: Unrecognized {style} is part of the {package} package which is not enabled" in proc.stdout, \
+        proc.stdout[-2000:]
+    lines = (REPO / "examples" / example).read_text().splitlines()
+    header = lines[:next(i for i, ln in enumerate(lines) if not ln.startswith("#"))]
+    assert any(package in ln for ln in header)
