@@ -17,12 +17,12 @@ from dataclasses import dataclass
 from . import lammpsrun
 
 # group -> (CPU seconds, time steps of the measured jobs, where measured).  quick: the LAMMPS
-# loop times of `reproduce.sh quick` and `--only 3d` (24 Dec 2026, shared 2-core machine, as
-# their report.md lists them); full: the wall times doc/reproduce.md and doc/slab.md give
-# (12-24 Dec 2026) x ranks
+# loop times of `reproduce.sh quick` and `--only 3d` on one rank (24 Dec 2026, the shared 2-core
+# machine, as their report.md lists them); full: the wall times of the groups' table of
+# doc/reproduce.md (measured 12-24 Dec 2026) x the ranks they ran on
 QUICK = "reproduce.sh quick on 1 rank, a shared 2-core machine: the runs' LAMMPS loop times"
 FULL2D = "reproduce.sh full --np 2 on 2 idle cores: drops 31 min, oscillation 4, squeeze 3, rotation 9 " \
-         "(doc/reproduce.md, Full-mode CPU time)"
+         "(doc/reproduce.md, the groups' table)"
 MEASURED = {
     "quick": {
         "drops": (93, 38000, QUICK),
@@ -37,11 +37,10 @@ MEASURED = {
         "oscillation": (480, 20000, FULL2D),
         "squeeze": (360, 12745, FULL2D),
         "rotation": (1080, 142760, FULL2D),
-        "slab": (945, 63000, "the slab temperature scan on 1 rank: 1.5-3 min each (doc/slab.md)"),
-        "3d": (64800, 153760, "the 3d runs on 1 rank each: about 18 CPU hours (doc/reproduce.md, "
-                              "Full-mode CPU time)"),
+        "slab": (945, 63000, "the slabs on 1 rank each: 1.5-3 min each (doc/reproduce.md, the groups' table)"),
+        "3d": (72000, 153760, "about 20 CPU hours (doc/reproduce.md, the groups' table)"),
         "fig6": (11400, 253000, "reproduce.sh full --only fig6 --np 1 --jobs 2: 95 min of wall time on "
-                                "2 cores (doc/reproduce.md, Fig. 6 redone)"),
+                                "2 cores (doc/reproduce.md, the groups' table)"),
     },
 }
 # the tiny mode (tests): its runs take seconds
