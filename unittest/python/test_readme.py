@@ -5,6 +5,7 @@ import math
 import re
 
 from conftest import REPO, run_lmp, thermo_table
+from spam_analysis import outputs
 
 
 def readme_input():
@@ -26,5 +27,9 @@ def test_readme_input_runs_and_averages_gamma(tmp_path):
     assert all(math.isfinite(x) for x in (rho_l, R, gamma))
     # the averaged values are the mean of the samples fix ave/time took: every 10th step
     columns, data = thermo_table((tmp_path / "log.lammps").read_text())[-1]
-    assert {"E_kin", "E_int", "E_tot", "rho_l", "R", "gamma"} <= set(columns)
+    # named as the examples name them (spam_analysis.outputs.COLUMN)
+    named = {outputs.COLUMN[style][k] for style, k in (("spam/rk4", 0), ("spam/rk4", 1),
+             ("spam/rk4", 2), ("spam/rk4", 4), ("spam/radial", 0), ("spam/radial", 2),
+             ("spam/radial", 5))}
+    assert named <= set(columns), columns
     assert 0.5 < rho_l < 2.0 and 10 < R < 20
