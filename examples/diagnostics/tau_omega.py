@@ -50,7 +50,7 @@ def decay_record(outdir, omega):
     """t, L_z about the centre of mass, moment of inertia and -L/torque of the free decay"""
     log = log_path(outdir, omega)
     block, out = read_log(log)[-1], outputs.of_run(log)
-    L, inertia = (outputs.value(block, out.vector("spam/shape", k), log.name) for k in ("Lz", "I"))
+    L, inertia = (outputs.value(block, out.thermo("spam/shape", k), log.name) for k in ("Lz", "I"))
     return block["Time"], L, inertia, block["v_tau_now"]
 
 
