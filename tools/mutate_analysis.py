@@ -223,6 +223,9 @@ MUTATIONS = [
     ("install: the example scripts not packaged", "python/pyproject.toml",
      '"spam_analysis.reproduce" = ["examples/*/in.*"]', '"spam_analysis.reproduce" = []',
      "unittest/python/test_install.py"),
+    ("theory: equimolar Laplace gamma with Tolman's surface-of-tension correction", TH,
+     "return gamma_inf * (1.0 - (dim - 2) * delta / np.asarray(R, float))",
+     "return gamma_inf * (1.0 - (dim - 1) * delta / np.asarray(R, float))", TEST_TH),
     # the manual and the README (not the library, but Python-checked text)
     ("manual: any :doc: target sent to LAMMPS's manual", "doc/_ext/lammps_manual.py",
      "if pages is not None and target not in pages:", "if False:",

@@ -58,8 +58,8 @@ it raises gamma by <= 7.3e-4 (T = 0.6) and 1.4e-5 (T = 0.8) above the unfiltered
 gamma moves by <= 1.9e-3 (T = 0.6) between kh_c = 6 and 8 (doc/theory.md, "Other kernels").
 
 Public: KERNELS, smoothing_kernel, lucy_kernel, planar_kernel, kernel_transform, second_moment,
-planar_interface, surface_tension, tolman_length, gamma_of_radius, square_gradient_tension,
-square_gradient_coefficient, spherical_drop, bulk_chemical_potential (the pressure of the
+planar_interface, surface_tension, tolman_length, gamma_of_radius, laplace_gamma_of_radius,
+square_gradient_tension, square_gradient_coefficient, spherical_drop, bulk_chemical_potential (the pressure of the
 uniform limit is vdw.pressure).  Those that
 depend on the kernel take kernel= (a name of KERNELS; "lucy" by default; unknown names raise
 ValueError); tolman_length uses the interface's.
@@ -609,6 +609,18 @@ def gamma_of_radius(gamma_inf, delta, R, dim=2):
     """Tolman's first-order curvature correction, gamma(R) = gamma_inf (1 - (d - 1) delta/R)
     for a drop of radius R (2d: a disc, 1 - delta/R; 3d: a sphere, 1 - 2 delta/R)."""
     return gamma_inf * (1.0 - (dim - 1) * delta / np.asarray(R, float))
+
+
+def laplace_gamma_of_radius(gamma_inf, delta, R, dim=2):
+    """What the Laplace route of compute spam/radial measures, (p_l - p_g) R_e/(d - 1) with the
+    equimolar radius R_e = R, to first order in delta/R: gamma_inf (1 - (d - 2) delta/R).
+
+    Laplace's Delta p = (d - 1) gamma_s/R_s holds at the surface of tension, with Tolman's
+    gamma_s = gamma_inf (1 - (d - 1) delta/R_s); the equimolar radius is R_e = R_s + delta, so
+    Delta p R_e/(d - 1) = gamma_s (1 + delta/R) = gamma_inf (1 - (d - 2) delta/R + O(delta^2/R^2)).
+    In 2d the two corrections cancel (the Laplace gamma estimates the planar one), in 3d half of
+    gamma_of_radius's remains.  Checked against the critical drops of spherical_drop."""
+    return gamma_inf * (1.0 - (dim - 2) * delta / np.asarray(R, float))
 
 
 # --- a spherical drop in 3d (check of the Tolman length) ---------------------------------------

@@ -238,6 +238,24 @@ def test_tolman_length_against_spherical_drops():
     assert abs(tl.delta) < 0.05 * HH and abs(tl.delta_mechanical - tl.delta) > 0.3 * HH
 
 
+def test_laplace_gamma_of_radius_against_spherical_drops():
+    """The Laplace gamma of a drop with its equimolar radius, (p_l - p_g) R_e/2 in 3d, of the
+    functional's own critical drops (T = 1.0, R = 120 and 240) is gamma (1 - delta/R_e) to
+    second order in delta/R, not Tolman's surface-of-tension gamma (1 - 2 delta/R)."""
+    T = 1.0
+    p = theory.planar_interface(T, dim=3, kh_c=math.inf)  # unfiltered, as spherical_drop
+    delta = theory.tolman_length(p).delta
+    for R in (120.0, 240.0):
+        d = theory.spherical_drop(T, R, planar=p)
+        measured = d.dp * d.R_e / 2
+        first_order = theory.laplace_gamma_of_radius(p.gamma, delta, d.R_e, dim=3)
+        assert measured == pytest.approx(first_order, rel=0.05 * abs(delta) / R)
+        assert abs(measured - theory.gamma_of_radius(p.gamma, delta, d.R_e, dim=3)) > \
+            0.5 * abs(delta) / R * p.gamma
+    # in 2d the surface-of-tension correction and R_e/R_s cancel to first order
+    assert theory.laplace_gamma_of_radius(2.0, 0.5, 10.0, 2) == 2.0
+
+
 def test_gamma_of_radius():
     assert theory.gamma_of_radius(2.0, 0.5, 10.0, 2) == pytest.approx(2.0 * (1 - 0.05))
     assert theory.gamma_of_radius(2.0, 0.5, 10.0, 3) == pytest.approx(2.0 * (1 - 0.10))
