@@ -27,6 +27,7 @@ CENTER = "src/SPAM/spam_center.cpp"
 TEMP = "src/SPAM/compute_spam_temp.cpp"
 SPAMTEMP = "src/SPAM/spam_temp.cpp"
 RANDOM = "src/SPAM/spam_random.h"
+SIMD = "src/SPAM/spam_simd.h"
 PLUGIN = "plugin/spamplugin.cpp"    # built in build/plugin (tools/build-plugin.sh), not in build/
 PY = "unittest/python/"
 
@@ -345,6 +346,16 @@ MUTATIONS = [
     ("plugin: LAMMPS's messages on a second load hidden", PLUGIN,
      "const bool quiet = count++ > 0 && !known(lmp, kind, name);", "const bool quiet = count++ > 0;",
      [PY + "test_plugin.py::test_plugin_load_prints_one_line"]),
+    # the vector paths of the long-range pass (caught only on a CPU that has AVX-512)
+    ("avx512: multiply-adds fused", SIMD,
+     '#define SPAM_TARGET_AVX512 __attribute__((target("avx512f"), optimize("fp-contract=off")))',
+     '#define SPAM_TARGET_AVX512 __attribute__((target("avx512f")))', [PY + "test_simd.py"]),
+    ("avx512: the neighbours between h and H in list order", PAIR,
+     "  const __m512i reverse_pd = _mm512_set_epi64(0, 1, 2, 3, 4, 5, 6, 7);\n"
+     "  const __m512i reverse_epi32 = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 0, 1, 2, 3, 4, 5, 6, 7);",
+     "  const __m512i reverse_pd = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);\n"
+     "  const __m512i reverse_epi32 = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);",
+     [PY + "test_simd.py"]),
     # LAMMPS's force-style harness (ctest AtomicPairStyle:spam_*, YAML in unittest/force-styles)
     ("harness: 3d shear stress with 2/d = 1", PAIR,
      "const double diagonal = p - eta_v_sph * div + eta_sph * (2.0 / DIM) * div;",

@@ -31,6 +31,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "spam_center.h"
+#include "spam_simd.h"
 #include "update.h"
 
 #include <cmath>
@@ -136,6 +137,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   comm_reverse = MAXGRADIENT;
   comm_stage = COMM_DENSITY;
   nmax = 0;
+  simd = SPAM::SIMD_NONE;
   short_pairs.resize(1);
   near_scratch.resize(1);
 
@@ -274,6 +276,21 @@ void PairSPAMVdw::clear_sums(Sums &sums, int which, int first, int last)
 }
 
 /* ----------------------------------------------------------------------
+   the vector instruction set of the long-range pass: the best the CPU has,
+   capped by the environment variable SPAM_SIMD (see spam_simd.h)
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::choose_simd()
+{
+  const int requested = SPAM::simd_requested();
+  if (requested == SPAM::NSIMD)
+    error->all(FLERR, "Pair style spam/vdw: environment variable SPAM_SIMD is {}, not one of {}",
+               getenv("SPAM_SIMD"), SPAM::simd_names());
+  const int supported = SPAM::simd_supported();
+  simd = (requested < 0) ? supported : MIN(requested, supported);
+}
+
+/* ----------------------------------------------------------------------
    pass 1 over the pairs closer than H, each once, for ilist[iifrom .. iito-1]:
    the density (Eq. 3), the cohesive energies and, with forces, the central
    H-range forces with their work (see h_range_terms() and add_central());
@@ -324,10 +341,10 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, bool with_forces, Sums &
    neighbour is in is unpredictable; r_ij and del = x_i - x_j for each
 ------------------------------------------------------------------------- */
 
-template <int DIM>
-PairSPAMVdw::NearSplit PairSPAMVdw::split_neighbours(const double *x, const double *xi,
-                                                     const int *jlist, int jnum,
-                                                     NearNeighbours &near) const
+template <int DIM, int LEVEL>
+SPAM_ALWAYS_INLINE PairSPAMVdw::NearSplit
+PairSPAMVdw::split_neighbours(const double *x, const double *xi, const int *jlist, int jnum,
+                              NearNeighbours &near) const
 {
   const double cut_hsq = cut_h * cut_h;
   const double cut_Hsq = cut_H * cut_H;
@@ -337,8 +354,11 @@ PairSPAMVdw::NearSplit PairSPAMVdw::split_neighbours(const double *x, const doub
   double *near_del[DIM];
   for (int c = 0; c < DIM; c++) near_del[c] = near.del[c].data();
 
-  int ninner = 0, nouter = 0;
-  for (int jj = 0; jj < jnum; jj++) {
+  int ninner = 0, nouter = 0, jj = 0;
+#ifdef SPAM_SIMD_X86
+  if (LEVEL == SPAM::SIMD_AVX512) jj = split_blocks_avx512<DIM>(x, xi, jlist, jnum, near, ninner, nouter);
+#endif
+  for (; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     double del[DIM];
     for (int c = 0; c < DIM; c++) del[c] = xi[c] - x[3 * j + c];
@@ -352,13 +372,85 @@ PairSPAMVdw::NearSplit PairSPAMVdw::split_neighbours(const double *x, const doub
     nouter += !(rsq >= cut_Hsq) & !inner;    // NaN counts, so that it reaches check_state()
   }
   const NearSplit split{ninner, jnum + 1 - nouter, jnum + 1};
-  auto distances = [&](int kfrom, int kto) {
-    for (int k = kfrom; k < kto; k++) near_r[k] = sqrt(near_r[k]);
-  };
-  distances(0, split.ninner);
-  distances(split.outer_first, split.outer_last);
+  SPAM::Roots<LEVEL>::apply(near_r, split.ninner);
+  SPAM::Roots<LEVEL>::apply(near_r + split.outer_first, nouter);
   return split;
 }
+
+#ifdef SPAM_SIMD_X86
+/* ----------------------------------------------------------------------
+   split_neighbours() for the first 8 (jnum / 8) neighbours, 8 at a time
+   with AVX-512: the x_j gathered, each range's lanes compressed in a
+   register and stored with a mask (a compressing store to memory is slow
+   on some CPUs).  The slots and values are those of the scalar loop: the
+   inner lanes in list order from the front, the outer ones reversed before
+   they are compressed, so that they fill the back downwards as there.
+   Returns the first neighbour left to the scalar loop.
+------------------------------------------------------------------------- */
+
+template <int DIM>
+SPAM_TARGET_AVX512 int PairSPAMVdw::split_blocks_avx512(const double *x, const double *xi,
+                                                          const int *jlist, int jnum,
+                                                          NearNeighbours &near, int &ninner,
+                                                          int &nouter) const
+{
+  int *near_j = near.j.data();
+  double *near_r = near.r.data();
+  double *near_del[DIM];
+  for (int c = 0; c < DIM; c++) near_del[c] = near.del[c].data();
+  const __m512d cut_hsq = _mm512_set1_pd(cut_h * cut_h);
+  const __m512d cut_Hsq = _mm512_set1_pd(cut_H * cut_H);
+  __m512d xi_c[DIM];
+  for (int c = 0; c < DIM; c++) xi_c[c] = _mm512_set1_pd(xi[c]);
+  const __m512i reverse_pd = _mm512_set_epi64(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m512i reverse_epi32 = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i neighmask = _mm256_set1_epi32(NEIGHMASK);
+
+  int jj = 0;
+  for (; jj + 8 <= jnum; jj += 8) {
+    const __m256i j8 = _mm256_and_si256(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i *>(jlist + jj)), neighmask);
+    const __m256i row = _mm256_add_epi32(j8, _mm256_add_epi32(j8, j8));    // 3 j
+    __m512d del[DIM];
+    __m512d rsq = _mm512_setzero_pd();
+    for (int c = 0; c < DIM; c++) {
+      del[c] = _mm512_sub_pd(xi_c[c], _mm512_i32gather_pd(row, x + c, 8));
+      const __m512d sq = _mm512_mul_pd(del[c], del[c]);
+      rsq = c ? _mm512_add_pd(rsq, sq) : sq;
+    }
+    const __mmask8 inner = _mm512_cmp_pd_mask(rsq, cut_hsq, _CMP_LT_OQ);
+    // not >= H^2, unordered included: a NaN counts, so that it reaches check_state()
+    const __mmask8 outer = _mm512_cmp_pd_mask(rsq, cut_Hsq, _CMP_NGE_UQ) & (__mmask8) ~inner;
+    const int nin = __builtin_popcount(inner), nout = __builtin_popcount(outer);
+    const __m512i jwide = _mm512_castsi256_si512(j8);
+
+    const __mmask8 first_in = (__mmask8) ((1u << nin) - 1u);
+    _mm512_mask_storeu_epi32(near_j + ninner, first_in, _mm512_maskz_compress_epi32(inner, jwide));
+    for (int c = 0; c < DIM; c++)
+      _mm512_mask_storeu_pd(near_del[c] + ninner, first_in, _mm512_maskz_compress_pd(inner, del[c]));
+    _mm512_mask_storeu_pd(near_r + ninner, first_in, _mm512_maskz_compress_pd(inner, rsq));
+
+    // the outer lanes, last first, end at slot jnum - nouter
+    const __m512d rsq_reversed = _mm512_permutexvar_pd(reverse_pd, rsq);
+    const __mmask8 outer_reversed = _mm512_cmp_pd_mask(rsq_reversed, cut_Hsq, _CMP_NGE_UQ) &
+        (__mmask8) ~_mm512_cmp_pd_mask(rsq_reversed, cut_hsq, _CMP_LT_OQ);
+    const int base = jnum - nouter - nout + 1;
+    const __mmask8 first_out = (__mmask8) ((1u << nout) - 1u);
+    _mm512_mask_storeu_epi32(
+        near_j + base, first_out,
+        _mm512_maskz_compress_epi32(outer_reversed, _mm512_permutexvar_epi32(reverse_epi32, jwide)));
+    for (int c = 0; c < DIM; c++)
+      _mm512_mask_storeu_pd(
+          near_del[c] + base, first_out,
+          _mm512_maskz_compress_pd(outer_reversed, _mm512_permutexvar_pd(reverse_pd, del[c])));
+    _mm512_mask_storeu_pd(near_r + base, first_out,
+                          _mm512_maskz_compress_pd(outer_reversed, rsq_reversed));
+    ninner += nin;
+    nouter += nout;
+  }
+  return jj;
+}
+#endif
 
 /* ----------------------------------------------------------------------
    the H-range terms of scratch slots kfrom .. kto-1, in a loop the compiler
@@ -370,7 +462,7 @@ PairSPAMVdw::NearSplit PairSPAMVdw::split_neighbours(const double *x, const doub
 ------------------------------------------------------------------------- */
 
 template <int KERNEL>
-void PairSPAMVdw::h_range_terms(NearNeighbours &near, int kfrom, int kto) const
+SPAM_ALWAYS_INLINE void PairSPAMVdw::h_range_terms(NearNeighbours &near, int kfrom, int kto) const
 {
   const SPAM::Kernel kH = kernel_H;
   const double a = avdw;
@@ -389,6 +481,36 @@ void PairSPAMVdw::h_range_terms(NearNeighbours &near, int kfrom, int kto) const
 
 template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
 void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
+{
+  switch (simd) {
+    case SPAM::SIMD_AVX512:
+      long_range_pass_avx512<DIM, KERNEL, WITH_FORCES, EVFLAG, NEWTON_PAIR>(iifrom, iito, sums);
+      break;
+    case SPAM::SIMD_AVX2:
+      long_range_pass_avx2<DIM, KERNEL, WITH_FORCES, EVFLAG, NEWTON_PAIR>(iifrom, iito, sums);
+      break;
+    default:
+      long_range_atoms<DIM, KERNEL, WITH_FORCES, EVFLAG, NEWTON_PAIR, SPAM::SIMD_NONE>(iifrom, iito,
+                                                                                       sums);
+  }
+}
+
+template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+SPAM_TARGET_AVX2 void PairSPAMVdw::long_range_pass_avx2(int iifrom, int iito, Sums &sums)
+{
+  long_range_atoms<DIM, KERNEL, WITH_FORCES, EVFLAG, NEWTON_PAIR, SPAM::SIMD_AVX2>(iifrom, iito,
+                                                                                   sums);
+}
+
+template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+SPAM_TARGET_AVX512 void PairSPAMVdw::long_range_pass_avx512(int iifrom, int iito, Sums &sums)
+{
+  long_range_atoms<DIM, KERNEL, WITH_FORCES, EVFLAG, NEWTON_PAIR, SPAM::SIMD_AVX512>(iifrom, iito,
+                                                                                     sums);
+}
+
+template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR, int LEVEL>
+SPAM_ALWAYS_INLINE void PairSPAMVdw::long_range_atoms(int iifrom, int iito, Sums &sums)
 {
   // flat views (rows of 3: one load less per access) of arrays that do not overlap
   const double *_noalias const x = atom->x[0];
@@ -418,7 +540,7 @@ void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
     const double mi = at.mass[at.type[i]];
     const int jnum = list->numneigh[i];
     if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
-    const NearSplit split = split_neighbours<DIM>(x, xi, list->firstneigh[i], jnum, near);
+    const NearSplit split = split_neighbours<DIM, LEVEL>(x, xi, list->firstneigh[i], jnum, near);
     h_range_terms<KERNEL>(near, 0, split.ninner);
     h_range_terms<KERNEL>(near, split.outer_first, split.outer_last);
     const int *near_j = near.j.data();
@@ -1210,6 +1332,7 @@ void PairSPAMVdw::init_style()
   dim = domain->dimension;
   kernel_h.set(cut_h, dim, kernel);
   kernel_H.set(cut_H, dim, kernel);
+  choose_simd();
   if (!atom->rho_flag || !atom->esph_flag)
     error->all(FLERR, "Pair style spam/vdw requires atom attributes rho and esph (atom_style sph)");
   if (atom->rmass_flag) error->all(FLERR, "Pair style spam/vdw requires per-type masses");
@@ -1284,6 +1407,11 @@ void PairSPAMVdw::print_fluid() const
                  transport("eta_v", eta_v, "bulk viscosity"),
                  transport("kappa", kappa, "heat conduction"),
                  zero ? "; a keyword left out of pair_coeff is 0" : "");
+  const int supported = SPAM::simd_supported();
+  utils::logmesg(lmp, "Pair spam/vdw: vector instructions {} ({})\n", SPAM::simd_name(simd),
+                 simd == supported ? "the best this CPU has"
+                                   : fmt::format("SPAM_SIMD={}; this CPU has {}", getenv("SPAM_SIMD"),
+                                                 SPAM::simd_name(supported)));
 }
 
 /* ---------------------------------------------------------------------- */

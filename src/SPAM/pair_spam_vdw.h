@@ -156,10 +156,15 @@ class PairSPAMVdw : public Pair {
   struct NearSplit {
     int ninner, outer_first, outer_last;
   };
-  template <int DIM>
+  template <int DIM, int LEVEL>
   NearSplit split_neighbours(const double *x, const double *xi, const int *jlist, int jnum,
                              NearNeighbours &near) const;
+  template <int DIM>
+  int split_blocks_avx512(const double *x, const double *xi, const int *jlist, int jnum,
+                          NearNeighbours &near, int &ninner, int &nouter) const;
   template <int KERNEL> void h_range_terms(NearNeighbours &near, int kfrom, int kto) const;
+  int simd;    // SPAM::SimdLevel the long-range pass runs at, chosen in init_style()
+  void choose_simd();
 
   // what every pass reads of the atoms besides x and v
   struct PassAtoms {
@@ -180,6 +185,13 @@ class PairSPAMVdw : public Pair {
   void long_range_pass(int iifrom, int iito, bool with_forces, Sums &sums);
   template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
   void long_range_pass(int iifrom, int iito, Sums &sums);
+  // the pass compiled for each SPAM::SimdLevel (spam_simd.h), with the same arithmetic
+  template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR, int LEVEL>
+  void long_range_atoms(int iifrom, int iito, Sums &sums);
+  template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+  void long_range_pass_avx2(int iifrom, int iito, Sums &sums);
+  template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
+  void long_range_pass_avx512(int iifrom, int iito, Sums &sums);
   void sum_ghost_contributions(int stage, int nvalues);
   void finish_densities();
   void check_state();

@@ -17,8 +17,8 @@ def test_every_coefficient_once_per_run(tmp_path):
     log = log_of(tmp_path, VDW)
     transport = "Pair spam/vdw: eta = 1, eta_v = 0.1, kappa = 5\n"
     # two runs, two blocks; spam_temp, which sets the state up as a run would, prints none
-    assert log.count(KERNEL_LINE + FLUID_LINE + transport) == 2, log[:3000]
-    assert log.count("Pair spam/vdw: ") == 6
+    assert log.count(KERNEL_LINE + FLUID_LINE + transport + "Pair spam/vdw: vector instructions ") == 2, log[:3000]
+    assert log.count("Pair spam/vdw: ") == 8
     assert "(no " not in log
 
 
