@@ -24,6 +24,9 @@ interleaved repetitions:
   kernels  one spam/vdw force evaluation with each kernel (lucy, wendland/c2, wendland/c4) on the
            same particles and neighbour list (2d liquid at rho = 1.69, the 3d lattice), against
            Lucy's and the SPH peer's step, and its instructions (callgrind) against Lucy's
+  simd     the vector paths of the long-range pass (SPAM_SIMD = none, avx2, avx512, as far as the
+           CPU goes) on the same particles in one process: one force evaluation and the
+           long-range pass's pairs per second (pass shares from perf), 2d liquid and 3d lattice
   fluctuations  an RK4 step with fix spam/rk4 fluctuations (KB = 0.05 T-units per particle of
            mass 1) against one without and the SPH peer's step, on the same particles (2d liquid
            at rho = 1.69, the 3d lattice), with the friction's iterations per step
@@ -160,6 +163,8 @@ def bench_peer(quick):
 
 
 PASSES = ("long_range_pass", "gradient_pass", "short_range_force_pass")
+PASS_OF_FUNCTION = {"long_range_pass_avx2": "long_range_pass", "long_range_pass_avx512": "long_range_pass",
+                    "split_blocks_avx512": "long_range_pass"}
 
 
 def pass_shares(script_path, workdir):
@@ -180,10 +185,12 @@ def pass_shares(script_path, workdir):
     shares = dict.fromkeys(PASSES, 0.0)
     for line in report.splitlines():
         m = re.match(r"\s*([\d.,]+)\s*(?:\(\s*([\d.]+)%\))?.*PairSPAMVdw::(\w+)", line)
-        if not m or m.group(3) not in shares:
+        # pass 1 runs as long_range_pass_avx2/avx512 and splits with split_blocks_avx512
+        name = m and PASS_OF_FUNCTION.get(m.group(3), m.group(3))
+        if not m or name not in shares:
             continue
         value = float(m.group(2) if m.group(2) else m.group(1).rstrip("%").replace(",", ""))
-        shares[m.group(3)] += value
+        shares[name] += value
     total = sum(shares.values())
     return {k: v / total for k, v in shares.items()}, tool
 
@@ -498,10 +505,76 @@ def bench_fluctuations(quick):
         "(neighbour-list builds included), the same particles for each case")
 
 
+SIMD_LEVELS = ("none", "avx2", "avx512")
+
+
+def simd_levels(lmp):
+    """The vector paths this CPU runs, from what the pair style printed at the last run."""
+    best = re.findall(r"Pair spam/vdw: vector instructions (\w+) \(the best", lmp.logfile.read_text())[-1]
+    return SIMD_LEVELS[:SIMD_LEVELS.index(best) + 1]
+
+
+def pairs_within(lmp, cut):
+    """Pairs i < j closer than cut in the current state (any dimension, periodic box)."""
+    import numpy as np
+    dim = lmp.extract_setting("dimension")
+    x = lmp.numpy.extract_atom("x")[: lmp.extract_setting("nlocal"), :dim].copy()
+    box = lmp.extract_box()
+    length = np.array(box[1][:dim]) - np.array(box[0][:dim])
+    count = 0
+    for i in range(len(x)):
+        d = x[i + 1:] - x[i]
+        d -= length * np.round(d / length)
+        count += int(((d ** 2).sum(axis=1) < cut ** 2).sum())
+    return count
+
+
+def simd_rows(label, base, reps, steps):
+    lmp = lammps_instance(base + SPAM_FORCE)
+    levels = simd_levels(lmp)
+    pairs = pairs_within(lmp, H_LONG)
+    times = {level: [] for level in levels}
+    try:
+        for _ in range(reps):
+            for level in levels:
+                os.environ["SPAM_SIMD"] = level    # read when a run starts (pre yes)
+                lmp.command(f"run {steps} pre yes post yes")
+                times[level].append(pair_seconds(lmp.logfile) / steps)
+        rows = []
+        with tempfile.TemporaryDirectory() as tmp:
+            tmp = Path(tmp)
+            script = tmp / "in.profile"
+            script.write_text(base + SPAM_FORCE + f"run {10 * steps}\n")
+            for level in levels:
+                os.environ["SPAM_SIMD"] = level
+                shares, _ = pass_shares(script, tmp)
+                t_eval = statistics.median(times[level])
+                t_long = shares["long_range_pass"] * t_eval
+                rows.append([f"{label} (N = {lmp.get_natoms()})", level, f"{1e3 * t_eval:.2f}",
+                             f"**{statistics.median(times['none']) / t_eval:.2f}**",
+                             f"{pairs / t_long / 1e6:.0f}", f"{shares['long_range_pass']:.2f}"])
+    finally:
+        os.environ.pop("SPAM_SIMD", None)
+        lmp.close()
+    return rows
+
+
+def bench_simd(quick):
+    reps, steps = (3, 10) if quick else (9, 20)
+    rows = simd_rows("2d liquid, rho = 1.69", SYSTEM.format(rho=1.69, L=50), reps, steps)
+    rows += simd_rows("3d, rho = 1.5", system3d(14 if quick else 20), reps, max(1, steps // 5))
+    header = ["system", "SPAM_SIMD", "force (ms)", "speed-up", "long-range Mpairs/s/core", "long-range share"]
+    return table(header, rows) + (
+        f"\n\nserial, median of {reps} interleaved repetitions of the time in pair spam/vdw of a step "
+        "without integrator (one force evaluation), the same particles and neighbour list for each path, "
+        "in one process; speed-up over none (the build's own SSE2 code); pairs: i < j closer than H; "
+        "the long-range pass's share of the evaluation from a perf profile of each path")
+
+
 SECTIONS = {"peer": bench_peer, "rate": bench_rate, "scaling": bench_scaling, "ranks": bench_ranks,
             "threads": bench_threads, "timestep": bench_timestep, "peer3d": bench_peer3d,
             "ranks3d": bench_ranks3d, "scaling3d": bench_scaling3d, "kernels": bench_kernels,
-            "fluctuations": bench_fluctuations}
+            "fluctuations": bench_fluctuations, "simd": bench_simd}
 
 
 def main():

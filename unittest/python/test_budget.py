@@ -2,15 +2,17 @@
 evaluation executes (valgrind's callgrind counts them, repeatably on a busy machine) must stay
 within a wide margin of the budget measured when the passes were last optimised.
 
-The budget is for the standard 400-particle square (h = 3, H = 6) on the Debian 12 toolchain:
-3.16 million instructions per evaluation on 12 Dec 2026 (at N = 2500, h = 5, the first,
+The budget is for the standard 400-particle square (h = 3, H = 6) on the Debian 12 toolchain.
+History: 3.16 million instructions per evaluation on 12 Dec 2026 (at N = 2500, h = 5, the first,
 full-neighbour-list version needed 2.4 times as many); 3.40 million on 15 Dec 2026, after the
-passes were written for 2d and 3d (the same arithmetic in 2d; the peer ratio of bench/ did not
-move beyond its noise).  The last optimisation (branch-free
-sorting of the neighbours by range) raised the count by 10 % and cut the time by 20 %: the
-budget guards against large regressions, it does not measure speed.  Margin 1.5: a change that makes
-an evaluation half as slow again fails (tools/mutate.py checks it with a wasted extra pass);
-compiler or library noise does not."""
+passes were written for 2d and 3d; 2.91 million on 24 Dec 2026, when the long-range pass got its
+AVX2 and AVX-512 paths.  Valgrind's virtual CPU has AVX2 but not AVX-512, so the count is that of
+the AVX2 path on any CPU that has it (SPAM_SIMD caps it lower elsewhere; the count of the SSE2
+fallback is 3.4 million).  The last optimisations before (branch-free sorting of the neighbours
+by range) raised the count by 10 % and cut the time by 20 %: the budget guards against large
+regressions, it does not measure speed.  Margin 1.5: a change that makes an evaluation half as
+slow again fails (tools/mutate.py checks it with a wasted extra pass); compiler or library noise
+does not."""
 import re
 import shutil
 import subprocess
@@ -19,7 +21,7 @@ import pytest
 
 from conftest import LMP, clean_env, system
 
-BUDGET = 3.40e6    # instructions per force evaluation
+BUDGET = 2.91e6    # instructions per force evaluation (the AVX2 path under valgrind)
 MARGIN = 1.5
 STEPS = 4          # RK4 steps: 4 evaluations each, plus the one of the setup
 
