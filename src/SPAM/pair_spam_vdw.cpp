@@ -480,7 +480,7 @@ SPAM_ALWAYS_INLINE void PairSPAMVdw::h_range_terms(NearNeighbours &near, int kfr
 }
 
 template <int DIM, int KERNEL, int WITH_FORCES, int EVFLAG, int NEWTON_PAIR>
-void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
+SPAM_NO_CONTRACT void PairSPAMVdw::long_range_pass(int iifrom, int iito, Sums &sums)
 {
   switch (simd) {
     case SPAM::SIMD_AVX512:

@@ -25,7 +25,10 @@
 #include <cstring>
 #include <string>
 
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+// GCC only: Clang ignores the optimize attribute that keeps multiply-adds unfused (and Intel's
+// compilers define __GNUC__ too), so there the build's own code runs
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__INTEL_COMPILER) && \
+    !defined(__INTEL_LLVM_COMPILER) && defined(__x86_64__)
 #define SPAM_SIMD_X86 1
 #include <immintrin.h>
 #endif
@@ -34,7 +37,7 @@ namespace LAMMPS_NS {
 namespace SPAM {
 
   /* The same source of a pass is compiled three times: for the build's own target (SSE2 on
-     x86-64 with LAMMPS's default flags), and with the GCC/Clang target attribute for AVX2 and
+     x86-64 with LAMMPS's default flags), and with GCC's target attribute for AVX2 and
      for AVX-512F; the pair style picks one when a run starts (no -march needed).  The three do
      the same arithmetic in the same order: the vectorised loops are element-wise (no sum is
      reassociated without -ffast-math), fused multiply-adds are switched off, and sqrt is
@@ -83,11 +86,14 @@ namespace SPAM {
 }    // namespace LAMMPS_NS
 
 #ifdef SPAM_SIMD_X86
-// no contraction into fused multiply-adds: each version rounds as the build's own does
+// no contraction into fused multiply-adds in any version, also where the build's own flags
+// have them (-march=native): every version rounds as a plain SSE2 build does
+#define SPAM_NO_CONTRACT __attribute__((optimize("fp-contract=off")))
 #define SPAM_TARGET_AVX2 __attribute__((target("avx2"), optimize("fp-contract=off")))
 #define SPAM_TARGET_AVX512 __attribute__((target("avx512f"), optimize("fp-contract=off")))
 #define SPAM_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
+#define SPAM_NO_CONTRACT
 #define SPAM_TARGET_AVX2
 #define SPAM_TARGET_AVX512
 #define SPAM_ALWAYS_INLINE inline
