@@ -352,9 +352,10 @@ MUTATIONS = [
      '#define SPAM_TARGET_AVX512 __attribute__((target("avx512f")))', [PY + "test_simd.py"]),
     ("avx512: the neighbours between h and H in list order", PAIR,
      "  const __m512i reverse_pd = _mm512_set_epi64(0, 1, 2, 3, 4, 5, 6, 7);\n"
-     "  const __m512i reverse_epi32 = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 0, 1, 2, 3, 4, 5, 6, 7);",
+     "  // the low 8 of the 16 32-bit lanes reversed (the j of the 8 neighbours are there)\n"
+     "  const __m512i reverse_epi32 =\n      _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 0, 1, 2, 3, 4, 5, 6, 7);",
      "  const __m512i reverse_pd = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);\n"
-     "  const __m512i reverse_epi32 = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);",
+     "  const __m512i reverse_epi32 =\n      _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);",
      [PY + "test_simd.py"]),
     # LAMMPS's force-style harness (ctest AtomicPairStyle:spam_*, YAML in unittest/force-styles)
     ("harness: 3d shear stress with 2/d = 1", PAIR,

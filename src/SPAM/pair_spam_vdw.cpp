@@ -356,7 +356,8 @@ PairSPAMVdw::split_neighbours(const double *x, const double *xi, const int *jlis
 
   int ninner = 0, nouter = 0, jj = 0;
 #ifdef SPAM_SIMD_X86
-  if (LEVEL == SPAM::SIMD_AVX512) jj = split_blocks_avx512<DIM>(x, xi, jlist, jnum, near, ninner, nouter);
+  if (LEVEL == SPAM::SIMD_AVX512)
+    jj = split_blocks_avx512<DIM>(x, xi, jlist, jnum, near, ninner, nouter);
 #endif
   for (; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
@@ -379,13 +380,13 @@ PairSPAMVdw::split_neighbours(const double *x, const double *xi, const int *jlis
 
 #ifdef SPAM_SIMD_X86
 /* ----------------------------------------------------------------------
-   split_neighbours() for the first 8 (jnum / 8) neighbours, 8 at a time
+   split_neighbours() for the neighbours in whole blocks of 8, 8 at a time
    with AVX-512: the x_j gathered, each range's lanes compressed in a
-   register and stored with a mask (a compressing store to memory is slow
-   on some CPUs).  The slots and values are those of the scalar loop: the
-   inner lanes in list order from the front, the outer ones reversed before
-   they are compressed, so that they fill the back downwards as there.
-   Returns the first neighbour left to the scalar loop.
+   register and stored with a mask (rather than by a compressing store to
+   memory, which some CPUs run slowly).  The slots and values are those of
+   the scalar loop: the inner lanes in list order from the front, the outer
+   ones reversed before they are compressed, so that they fill the back
+   downwards as there.  Returns the first neighbour left to the scalar loop.
 ------------------------------------------------------------------------- */
 
 template <int DIM>
@@ -403,7 +404,9 @@ SPAM_TARGET_AVX512 int PairSPAMVdw::split_blocks_avx512(const double *x, const d
   __m512d xi_c[DIM];
   for (int c = 0; c < DIM; c++) xi_c[c] = _mm512_set1_pd(xi[c]);
   const __m512i reverse_pd = _mm512_set_epi64(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m512i reverse_epi32 = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 0, 1, 2, 3, 4, 5, 6, 7);
+  // the low 8 of the 16 32-bit lanes reversed (the j of the 8 neighbours are there)
+  const __m512i reverse_epi32 =
+      _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i neighmask = _mm256_set1_epi32(NEIGHMASK);
 
   int jj = 0;
@@ -425,9 +428,11 @@ SPAM_TARGET_AVX512 int PairSPAMVdw::split_blocks_avx512(const double *x, const d
     const __m512i jwide = _mm512_castsi256_si512(j8);
 
     const __mmask8 first_in = (__mmask8) ((1u << nin) - 1u);
-    _mm512_mask_storeu_epi32(near_j + ninner, first_in, _mm512_maskz_compress_epi32(inner, jwide));
+    _mm512_mask_storeu_epi32(near_j + ninner, first_in,
+                             _mm512_maskz_compress_epi32(inner, jwide));
     for (int c = 0; c < DIM; c++)
-      _mm512_mask_storeu_pd(near_del[c] + ninner, first_in, _mm512_maskz_compress_pd(inner, del[c]));
+      _mm512_mask_storeu_pd(near_del[c] + ninner, first_in,
+                            _mm512_maskz_compress_pd(inner, del[c]));
     _mm512_mask_storeu_pd(near_r + ninner, first_in, _mm512_maskz_compress_pd(inner, rsq));
 
     // the outer lanes, last first, end at slot jnum - nouter
@@ -436,9 +441,9 @@ SPAM_TARGET_AVX512 int PairSPAMVdw::split_blocks_avx512(const double *x, const d
         (__mmask8) ~_mm512_cmp_pd_mask(rsq_reversed, cut_hsq, _CMP_LT_OQ);
     const int base = jnum - nouter - nout + 1;
     const __mmask8 first_out = (__mmask8) ((1u << nout) - 1u);
-    _mm512_mask_storeu_epi32(
-        near_j + base, first_out,
-        _mm512_maskz_compress_epi32(outer_reversed, _mm512_permutexvar_epi32(reverse_epi32, jwide)));
+    const __m512i j_reversed = _mm512_permutexvar_epi32(reverse_epi32, jwide);
+    _mm512_mask_storeu_epi32(near_j + base, first_out,
+                             _mm512_maskz_compress_epi32(outer_reversed, j_reversed));
     for (int c = 0; c < DIM; c++)
       _mm512_mask_storeu_pd(
           near_del[c] + base, first_out,
@@ -1409,9 +1414,9 @@ void PairSPAMVdw::print_fluid() const
                  zero ? "; a keyword left out of pair_coeff is 0" : "");
   const int supported = SPAM::simd_supported();
   utils::logmesg(lmp, "Pair spam/vdw: vector instructions {} ({})\n", SPAM::simd_name(simd),
-                 simd == supported ? "the best this CPU has"
-                                   : fmt::format("SPAM_SIMD={}; this CPU has {}", getenv("SPAM_SIMD"),
-                                                 SPAM::simd_name(supported)));
+                 simd == supported ? std::string("the best this CPU has")
+                                   : fmt::format("SPAM_SIMD={}; this CPU has {}",
+                                                 getenv("SPAM_SIMD"), SPAM::simd_name(supported)));
 }
 
 /* ---------------------------------------------------------------------- */

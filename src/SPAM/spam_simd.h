@@ -53,7 +53,7 @@ namespace SPAM {
     return (level >= 0 && level < NSIMD) ? names[level] : "unknown";
   }
 
-  // the best level this CPU runs (valgrind's virtual CPU has no AVX-512, and reports none)
+  // the best level this CPU runs (valgrind's virtual CPU reports AVX2 but not AVX-512)
   inline int simd_supported()
   {
 #ifdef SPAM_SIMD_X86
@@ -68,7 +68,8 @@ namespace SPAM {
   inline std::string simd_names()
   {
     std::string all;
-    for (int level = 0; level < NSIMD; level++) all += std::string(level ? ", " : "") + simd_name(level);
+    for (int level = 0; level < NSIMD; level++)
+      all += std::string(level ? ", " : "") + simd_name(level);
     return all;
   }
 
