@@ -7,8 +7,8 @@ History: 3.16 million instructions per evaluation on 12 Dec 2026 (at N = 2500, h
 full-neighbour-list version needed 2.4 times as many); 3.40 million on 15 Dec 2026, after the
 passes were written for 2d and 3d; 2.91 million on 24 Dec 2026, when the long-range pass got its
 AVX2 and AVX-512 paths.  Valgrind's virtual CPU has AVX2 but not AVX-512, so the count is that of
-the AVX2 path on any CPU that has it (SPAM_SIMD caps it lower elsewhere; the count of the SSE2
-fallback is 3.4 million).  The last optimisations before (branch-free sorting of the neighbours
+the AVX2 path wherever the CPU has AVX2; the SSE2 fallback (SPAM_SIMD=none, or a CPU without AVX2)
+counts 3.36 million, within the margin.  The last optimisations before (branch-free sorting of the neighbours
 by range) raised the count by 10 % and cut the time by 20 %: the budget guards against large
 regressions, it does not measure speed.  Margin 1.5: a change that makes an evaluation half as
 slow again fails (tools/mutate.py checks it with a wasted extra pass); compiler or library noise
