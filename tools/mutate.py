@@ -364,6 +364,50 @@ MUTATIONS = [
     ("harness: heat flux with the wrong sign (seen only after the run)", PAIR,
      "for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa_sph * gt[c] * rhosqinv;",
      "for (int c = 0; c < DIM; c++) qflux[i][c] = kappa_sph * gt[c] * rhosqinv;", ["harness"]),
+    ("wall: the cohesion's work not taken from the fluid", PAIR,
+     "      work += fij[c] * (v[fa][c] - v[w][c]);\n    }\n    for (int c = 0; c < dim; c++) {\n"
+     "      if (f_sums) f[fa][c] += fij[c];\n      if (w_sums) f[w][c] -= fij[c];\n    }\n"
+     "    if (f_sums) desph[fa] -= work;",
+     "      work += fij[c] * (v[fa][c] - v[w][c]);\n    }\n    for (int c = 0; c < dim; c++) {\n"
+     "      if (f_sums) f[fa][c] += fij[c];\n      if (w_sums) f[w][c] -= fij[c];\n    }\n"
+     "    if (f_sums) desph[fa] -= 0.5 * work;",
+     [PY + "test_walls.py::test_energy_conserved_against_a_fixed_wall"]),
+    ("wall: the pressure force's work taken half", PAIR,
+     "      del[c] = x[fa][c] - x[w][c];\n    }\n    for (int c = 0; c < dim; c++) {\n"
+     "      if (f_sums) f[fa][c] += fij[c];\n      if (w_sums) f[w][c] -= fij[c];\n    }\n"
+     "    if (f_sums) desph[fa] -= work;",
+     "      del[c] = x[fa][c] - x[w][c];\n    }\n    for (int c = 0; c < dim; c++) {\n"
+     "      if (f_sums) f[fa][c] += fij[c];\n      if (w_sums) f[w][c] -= fij[c];\n    }\n"
+     "    if (f_sums) desph[fa] -= 0.5 * work;",
+     [PY + "test_walls.py::test_energy_conserved_against_a_fixed_wall"]),
+    ("wall: no reaction on the wall from the pressure force", PAIR,
+     "      del[c] = x[fa][c] - x[w][c];\n    }\n    for (int c = 0; c < dim; c++) {\n"
+     "      if (f_sums) f[fa][c] += fij[c];\n      if (w_sums) f[w][c] -= fij[c];",
+     "      del[c] = x[fa][c] - x[w][c];\n    }\n    for (int c = 0; c < dim; c++) {\n"
+     "      if (f_sums) f[fa][c] += fij[c];",
+     [PY + "test_walls.py::test_wall_takes_up_the_fluid_momentum_change"]),
+    ("wall: pressure not mirrored (the fluid atom's P/rho^2 once)", PAIR,
+     "const double scale = -2.0 * mass[type[fa]] * mass[type[w]];",
+     "const double scale = -1.0 * mass[type[fa]] * mass[type[w]];",
+     [PY + "test_walls.py::test_a_wall_that_continues_the_fluid_leaves_it_at_rest"]),
+    ("wall: the mirror at rest in the velocity gradient", PAIR,
+     "const double dv = scale * (v[w][a] - v[fa][a]);", "const double dv = scale * (-v[fa][a]);",
+     [PY + "test_walls.py::test_a_wall_that_continues_the_fluid_leaves_it_at_rest"]),
+    ("wall: no wall mass in the fluid's density", PAIR,
+     "if (f_sums) rho[fa] += mw * kernel_h.w(r);", "",
+     [PY + "test_walls.py::test_a_wall_that_continues_the_fluid_leaves_it_at_rest"]),
+    ("wall: half the fluid-wall cohesion", PAIR,
+     "const double fcentral = 2.0 * a * mf * mw * kernel_H.dw_over_r(r);",
+     "const double fcentral = a * mf * mw * kernel_H.dw_over_r(r);",
+     [PY + "test_walls.py::test_a_wall_that_continues_the_fluid_leaves_it_at_rest"]),
+    ("wall: fluid-wall cohesive energy not in the internal energy", PAIR,
+     "if (f_sums) ecoh[fa] -= 2.0 * a * mw * kernel_H.w(r);", "",
+     [PY + "test_walls.py::test_the_fluid_wall_cohesive_energy_is_all_the_fluid_atoms"]),
+    ("wall: wall pairs not in the fluid view (partition ignored)", PAIR,
+     "    const int jnum = pass.numneigh[i];", "    const int jnum = list->numneigh[i];",
+     [PY + "test_walls.py::test_a_wall_that_continues_the_fluid_leaves_it_at_rest"]),
+    ("wall: a_wall not restored from a restart", PAIR, "      a_wall[i][j] = a;\n    }\n}", "    }\n}",
+     [PY + "test_walls.py::test_restart_with_walls_equals_uninterrupted_run"]),
     ("harness: cohesive force a instead of 2a", PAIR,
      "near_fcentral[k] = two_a * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;",
      "near_fcentral[k] = avdw * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;", ["harness"]),

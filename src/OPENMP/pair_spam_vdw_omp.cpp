@@ -64,10 +64,11 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
   if (setup_check) check_run_setup();
   ev_init(eflag, vflag);
   grow_arrays();
+  prepare_pass_list();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
-  const int inum = list->inum;
+  const int inum = pass.inum;
   const int nsum = nsummed();
   thread_error.clear();
   if ((int) short_pairs.size() < nthreads) short_pairs.resize(nthreads);
@@ -98,6 +99,8 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
     thr->timer(Timer::PAIR);
   }
   if (!thread_error.empty()) error->one(FLERR, "Pair spam/vdw/omp: {}", thread_error);
+  // the wall pairs on the master thread, into the arrays of thread 0 (those of the atoms)
+  wall_long_range(true);
   share_densities();
 
   // pass 2: gradients
@@ -115,7 +118,10 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
     reduce_thread_copies(gradient[0], gradient_thr[0], ngradient() * nsum, ngradient() * nall, tid);
     thr->timer(Timer::PAIR);
   }
+  wall_gradients();
   share_fluxes();
+  // before pass 3, so that the threads' reduction (and f dot r) includes the wall forces
+  wall_short_range_forces();
 
   // pass 3: short-range forces and heat; then forces, energies, virial of all threads
 #if defined(_OPENMP)

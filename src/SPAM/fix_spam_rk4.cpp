@@ -60,6 +60,10 @@ enum {
   VEC_LX,
   VEC_LY,
   VEC_FRICTION_ITERATIONS,
+  VEC_WALL_IMPULSE_X,
+  VEC_WALL_IMPULSE_Y,
+  VEC_WALL_IMPULSE_Z,
+  VEC_WALL_WORK,
   NVECTOR
 };
 
@@ -103,7 +107,7 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pair(nullptr), x0(nullptr), v0(nullptr), e0(nullptr), xsum(nullptr),
     vsum(nullptr), esum(nullptr), nmax_ghost(0), vstart(nullptr), vtrial(nullptr),
     impulse(nullptr), heat(nullptr), tsums(nullptr), ttrial(nullptr), tdiag(nullptr),
-    trhs(nullptr), comm_mode(COMM_VTRIAL), iterations_last(0)
+    trhs(nullptr), comm_mode(COMM_VTRIAL), iterations_last(0), moving_group(-1), movingbit(0)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -123,6 +127,7 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
   thermostat = 0;
   temp_damp = start_value = stop_value = 0.0;
   nmax = 0;
+  for (double &value : wall_totals) value = 0.0;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -141,6 +146,15 @@ FixSPAMRK4::FixSPAMRK4(LAMMPS *lmp, int narg, char **arg) :
       fluct.friction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (fluct.friction <= 0.0)
         error->all(FLERR, iarg + 1, "Fix spam/rk4 friction must be > 0, got {}", fluct.friction);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "walls") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix spam/rk4 walls", error);
+      if (moving_group >= 0)
+        error->all(FLERR, iarg, "Fix spam/rk4 keyword walls is given twice (give one group)");
+      moving_group = group->find(arg[iarg + 1]);
+      if (moving_group < 0)
+        error->all(FLERR, iarg + 1, "Fix spam/rk4 walls: group {} does not exist", arg[iarg + 1]);
+      movingbit = group->bitmask[moving_group];
       iarg += 2;
     } else
       error->all(FLERR, iarg, "Unknown fix spam/rk4 keyword: {}", arg[iarg]);
@@ -268,6 +282,7 @@ void FixSPAMRK4::init()
   if (force->kspace) error->all(FLERR, "Fix spam/rk4 does not support kspace styles");
   if (neighbor->every != 1 || neighbor->delay != 0 || !neighbor->dist_check)
     error->all(FLERR, "Fix spam/rk4 requires neigh_modify every 1 delay 0 check yes");
+  check_groups();
 
   // other fixes: no second integrator; force-adding fixes must be ones that can act in
   // every stage; fixes acting once per step (end_of_step, post_integrate, ...) keep their meaning
@@ -375,6 +390,33 @@ void FixSPAMRK4::check_timestep(bool report)
 }
 
 /* ----------------------------------------------------------------------
+   the group must hold no wall atoms (the pair style's wall types), the
+   walls group nothing else
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::check_groups()
+{
+  bigint counts_local[2] = {0, 0}, counts[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    const bool wall = pair->wall_type(atom->type[i]);
+    if ((atom->mask[i] & groupbit) && wall) counts_local[0]++;
+    if ((atom->mask[i] & movingbit) && !wall) counts_local[1]++;
+  }
+  MPI_Allreduce(counts_local, counts, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (counts[0])
+    error->all(FLERR,
+               "Fix spam/rk4: group {} holds {} wall atoms (types of pair_coeff ... wall); "
+               "it integrates the fluid: give it a group of fluid atoms, and moving walls to "
+               "the keyword walls",
+               group->names[igroup], counts[0]);
+  if (counts[1])
+    error->all(FLERR,
+               "Fix spam/rk4 walls: group {} holds {} atoms that are not of a wall type "
+               "(pair_coeff W W wall)",
+               group->names[moving_group], counts[1]);
+}
+
+/* ----------------------------------------------------------------------
    one RK4 step of y = (x, v, m u): y' = (v, f/m, d(m u)/dt).
    k1 is the force evaluation LAMMPS made at the end of the previous step
    (or in setup); k2..k4 are evaluated here; LAMMPS's regular evaluation
@@ -401,6 +443,10 @@ void FixSPAMRK4::initial_integrate(int /*vflag*/)
     e0[i] = esph[i];
     esum[i] = 0.0;
   }
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & movingbit)
+      for (int k = 0; k < 3; k++) x0[i][k] = x[i][k];
+  for (double &value : wall_step) value = 0.0;
 
   // track how far atoms get from where the neighbor list was built
   double maxdispsq = 0.0;
@@ -427,6 +473,16 @@ void FixSPAMRK4::initial_integrate(int /*vflag*/)
     esph[i] = e0[i] + dt * esum[i];
     reach = MAX(reach, sqrt(displacement_sq(i, xhold)) + 2.0 * sqrt(stepsq));
   }
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & movingbit)) continue;
+    double stepsq = 0.0;
+    for (int k = 0; k < 3; k++) {
+      x[i][k] = x0[i][k] + dt * v[i][k];
+      stepsq += dt * dt * v[i][k] * v[i][k];
+    }
+    reach = MAX(reach, sqrt(displacement_sq(i, xhold)) + 2.0 * sqrt(stepsq));
+  }
+  sum_wall_exchange(dt);
 
   double local[2] = {maxdispsq, reach}, global[2];
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
@@ -476,6 +532,47 @@ void FixSPAMRK4::stage(double weight, double advance, double &maxdispsq)
       maxdispsq = MAX(maxdispsq, displacement_sq(i, xhold));
     }
   }
+  if (pair->has_walls()) wall_stage(weight, advance, maxdispsq);
+}
+
+/* ----------------------------------------------------------------------
+   the walls in a stage: add weight * (the stage's force on the wall atoms,
+   and their power on the fluid, -f.v) to this step's sums; move the atoms
+   of the walls group to x0 + advance v (constant velocities: exact)
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::wall_stage(double weight, double advance, double &maxdispsq)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  double **xhold = neighbor->get_xhold();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!pair->wall_type(type[i])) continue;
+    for (int k = 0; k < 3; k++) {
+      wall_step[k] += weight * f[i][k];
+      wall_step[3] -= weight * f[i][k] * v[i][k];
+    }
+    if (advance > 0.0 && (mask[i] & movingbit)) {
+      for (int k = 0; k < 3; k++) x[i][k] = x0[i][k] + advance * v[i][k];
+      maxdispsq = MAX(maxdispsq, displacement_sq(i, xhold));
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   after a step: the impulse the walls took up and the work they did on the
+   fluid in it, dt sum_s b_s (...) of the stage sums, added to the totals
+------------------------------------------------------------------------- */
+
+void FixSPAMRK4::sum_wall_exchange(double dt)
+{
+  if (!pair->has_walls()) return;
+  double step[4];
+  MPI_Allreduce(wall_step, step, 4, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 4; k++) wall_totals[k] += dt * step[k];
 }
 
 /* ----------------------------------------------------------------------
@@ -1048,7 +1145,9 @@ double FixSPAMRK4::displacement_sq(int i, double **xhold) const
    [1] kinetic energy, [2] internal energy, [3] their sum, [4] L_z about the
    group's centre of mass, [5] mass-weighted mean temperature, [6] L_x and
    [7] L_y about the centre of mass (appended for 3d; 0 in 2d), [8] the
-   iterations of the last friction step (0 without fluctuations)
+   iterations of the last friction step (0 without fluctuations), [9-11]
+   the impulse the pair style's walls took up and [12] the work they did
+   on the fluid, since the fix was defined
 ------------------------------------------------------------------------- */
 
 double FixSPAMRK4::compute_vector(int n)
@@ -1062,6 +1161,7 @@ double FixSPAMRK4::compute_vector(int n)
   }
 
   if (n == VEC_FRICTION_ITERATIONS) return iterations_last;
+  if (n >= VEC_WALL_IMPULSE_X && n <= VEC_WALL_WORK) return wall_totals[n - VEC_WALL_IMPULSE_X];
   if (n == VEC_TEMP) return (pair && pair->temperature_array()) ? pair->mean_temperature(groupbit) : 0.0;
 
   double **v = atom->v;

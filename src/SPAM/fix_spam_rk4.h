@@ -66,6 +66,10 @@ class FixSPAMRK4 : public Fix {
   int nmax;
   double **x0, **v0, *e0;            // state at the start of the step
   double **xsum, **vsum, *esum;      // weighted sum of the stage derivatives
+  int moving_group, movingbit;       // keyword walls: wall atoms moved at their velocities
+  double wall_step[4];               // this step's weighted stage sums of the force on the
+                                     // walls (x, y, z) and of their power on the fluid
+  double wall_totals[4];             // the impulse the walls took up, the work they did
 
   // thermal fluctuations (keyword fluctuations): a pairwise friction with its random impulse
   // and a pairwise conduction with its random heat
@@ -113,6 +117,9 @@ class FixSPAMRK4 : public Fix {
 
   void grow_arrays();
   void stage(double weight, double advance, double &maxdispsq);
+  void wall_stage(double weight, double advance, double &maxdispsq);
+  void sum_wall_exchange(double dt);
+  void check_groups();
   void evaluate_forces(double advance);
   int parse_thermostat(int narg, char **arg, int iarg, const char *command);
   void parse_target(const char *text, Target &target, const char *command);

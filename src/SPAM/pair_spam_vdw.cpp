@@ -58,7 +58,7 @@ const char *const COEFF_NAMES[] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "ka
 
 // the restart record (see write_restart)
 constexpr int RESTART_MAGIC = 0x4d415053;    // "SPAM"
-constexpr int RESTART_VERSION = 3;
+constexpr int RESTART_VERSION = 4;
 // version 2 ends at RI_KERNEL: its records read as Lucy's kernel, as those of version 1
 enum RestartInt { RI_EOS, RI_CALORIC, RI_WORK, RI_KERNEL, NRESTART_INT };
 enum RestartDouble { RD_CUT_H, RD_CUT_HLONG, RD_COEFF, NRESTART_DOUBLE = RD_COEFF + PairSPAMVdw::NCOEFF };
@@ -124,7 +124,9 @@ double PairSPAMVdw::*const PairSPAMVdw::COEFF_MEMBERS[PairSPAMVdw::NCOEFF] = {
 
 PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
     Pair(lmp), dim(2), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
-    ptensor(nullptr), qflux(nullptr), short_first(nullptr), short_num(nullptr)
+    ptensor(nullptr), qflux(nullptr), nwall_types(0), wallflag(nullptr), a_wall(nullptr),
+    fluid_numneigh(nullptr), pass_list_step(-1), short_first(nullptr), short_num(nullptr),
+    restart_version(0)
 {
   if (lmp->citeme) lmp->citeme->add(CITE_SPAM);
   single_enable = 0;
@@ -163,6 +165,7 @@ PairSPAMVdw::~PairSPAMVdw()
   memory->destroy(qflux);
   memory->destroy(short_first);
   memory->destroy(short_num);
+  memory->destroy(fluid_numneigh);
   for (auto &pairs : short_pairs) {
     memory->destroy(pairs.j);
     memory->destroy(pairs.grad);
@@ -170,6 +173,8 @@ PairSPAMVdw::~PairSPAMVdw()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
+    memory->destroy(wallflag);
+    memory->destroy(a_wall);
   }
 }
 
@@ -190,18 +195,22 @@ void PairSPAMVdw::compute(int eflag, int vflag)
   if (setup_check) check_run_setup();
   ev_init(eflag, vflag);
   grow_arrays();
+  prepare_pass_list();
   Sums sums = atom_sums();
-  const int inum = list->inum;
+  const int inum = pass.inum;
 
   clear_sums(sums, SUM_DENSITY, 0, nsummed());
   long_range_pass(0, inum, true, sums);
+  wall_long_range(true);
   share_densities();
 
   clear_sums(sums, SUM_GRADIENT, 0, nsummed());
   gradient_pass(0, inum, sums);
+  wall_gradients();
   share_fluxes();
 
   short_range_force_pass(0, inum, sums);
+  wall_short_range_forces();
   tally_internal_energy();
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -236,9 +245,11 @@ void PairSPAMVdw::share_fluxes()
 void PairSPAMVdw::compute_densities()
 {
   grow_arrays();
+  prepare_pass_list();
   Sums sums = atom_sums();
   clear_sums(sums, SUM_DENSITY, 0, nsummed());
-  long_range_pass(0, list->inum, false, sums);
+  long_range_pass(0, pass.inum, false, sums);
+  wall_long_range(false);
   finish_densities();
 }
 
@@ -256,7 +267,7 @@ PairSPAMVdw::Sums PairSPAMVdw::atom_sums()
 
 PairSPAMVdw::PassAtoms PairSPAMVdw::pass_atoms() const
 {
-  return PassAtoms{list->ilist, atom->type, atom->mass, atom->nlocal};
+  return PassAtoms{pass.ilist, atom->type, atom->mass, atom->nlocal};
 }
 
 int PairSPAMVdw::nsummed() const
@@ -543,7 +554,7 @@ SPAM_ALWAYS_INLINE void PairSPAMVdw::long_range_atoms(int iifrom, int iito, Sums
       vi[c] = v[3 * i + c];
     }
     const double mi = at.mass[at.type[i]];
-    const int jnum = list->numneigh[i];
+    const int jnum = pass.numneigh[i];
     if (npairs + jnum > pairs.max) grow_short_pairs(pairs, npairs + jnum);
     const NearSplit split = split_neighbours<DIM, LEVEL>(x, xi, list->firstneigh[i], jnum, near);
     h_range_terms<KERNEL>(near, 0, split.ninner);
@@ -641,7 +652,7 @@ void PairSPAMVdw::finish_densities()
   sum_ghost_contributions(COMM_DENSITY_SUM, NDENSITY);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    temperature[i] = thermal_energy(i) / kboltz;
+    temperature[i] = fluid_atom(i) ? thermal_energy(i) / kboltz : 0.0;
   }
 }
 
@@ -664,10 +675,198 @@ void PairSPAMVdw::tally_internal_energy()
 {
   if (!eflag_either) return;
   const double *esph = atom->esph;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  for (int ii = 0; ii < pass.inum; ii++) {
+    const int i = pass.ilist[ii];
     if (eflag_global) eng_vdwl += esph[i];
     if (eflag_atom) eatom[i] += esph[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   walls: atoms of types that are not fluid but take part in the fluid's
+   sums, as boundary particles do in SPH.  A wall atom w adds m_w w_h(r) to
+   the density of a fluid atom f closer than h, and the pair has the
+   cohesive energy -2 a_fw m_f m_w w_H(r), all of it in f's internal energy,
+   which pays the pair force's work f.(v_f - v_w).  Closer than h, the wall
+   atom mirrors f's state: its velocity is the wall's own, its T and rho are
+   f's, its pressure tensor is f's, so that
+     grad v_f += (m_w / rho_f) (v_w - v_f) (x) grad_f w_h,   no grad T,
+     F_f = -2 m_f m_w (P_f / rho_f^2) . grad_f w_h,          no heat,
+   and f's internal energy pays all the work F_f.(v_f - v_w).  Against a
+   fixed wall the fluid's kinetic + internal energy is then conserved, and
+   each pair force acts on both atoms, so the wall takes up the fluid's
+   momentum change.  The walls' own rho and T are 0 (doc, "Walls").
+------------------------------------------------------------------------- */
+
+bool PairSPAMVdw::fluid_atom(int i) const
+{
+  return !nwall_types || fluid[atom->type[i]];
+}
+
+/* ----------------------------------------------------------------------
+   the pass list (see PassList) for the current neighbor list: without
+   walls the list itself; with walls, after each build, the fluid atoms of
+   ilist in order, each atom's neighbour list partitioned in place (a
+   stable partition: fluid neighbours first, in list order, then its wall
+   neighbours), and the fluid-wall pairs in list order
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::prepare_pass_list()
+{
+  if (!nwall_types) {
+    pass = PassList{list->inum, list->ilist, list->numneigh};
+    return;
+  }
+  pass = PassList{(int) fluid_ilist.size(), fluid_ilist.data(), fluid_numneigh};
+  if (pass_list_step == neighbor->lastcall) return;
+  pass_list_step = neighbor->lastcall;
+
+  const int *type = atom->type;
+  fluid_ilist.clear();
+  wall_pairs.clear();
+  std::vector<int> walls_of_i;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    if (!fluid[type[i]]) {
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (fluid[type[j]]) wall_pairs.push_back(WallPair{j, i});
+      }
+      continue;
+    }
+    fluid_ilist.push_back(i);
+    walls_of_i.clear();
+    int nfluid = 0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (fluid[type[j]]) {
+        jlist[nfluid++] = j;
+      } else {
+        walls_of_i.push_back(j);
+        wall_pairs.push_back(WallPair{i, j});
+      }
+    }
+    for (int k = 0; k < (int) walls_of_i.size(); k++) jlist[nfluid + k] = walls_of_i[k];
+    fluid_numneigh[i] = nfluid;
+  }
+  pass = PassList{(int) fluid_ilist.size(), fluid_ilist.data(), fluid_numneigh};
+}
+
+/* ----------------------------------------------------------------------
+   after pass 1: the fluid-wall pairs' densities and cohesion and, with
+   forces, their central forces; collects those closer than h.  A sum goes
+   to an atom that is owned or (newton on) a ghost, as in the passes.
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::wall_long_range(bool with_forces)
+{
+  wall_short.clear();
+  if (!nwall_types) return;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double *rho = atom->rho, *desph = atom->desph;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double cut_hsq = cut_h * cut_h, cut_Hsq = cut_H * cut_H;
+
+  for (const WallPair &pair : wall_pairs) {
+    const int fa = pair.f, w = pair.w;
+    double del[3] = {0.0, 0.0, 0.0};
+    for (int c = 0; c < dim; c++) del[c] = x[fa][c] - x[w][c];
+    const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+    if (rsq >= cut_Hsq) continue;
+    const double r = sqrt(rsq);
+    const bool f_sums = newton_pair || fa < nlocal;
+    const bool w_sums = newton_pair || w < nlocal;
+    const double mf = mass[type[fa]], mw = mass[type[w]];
+    const double a = a_wall[type[fa]][type[w]];
+
+    if (rsq < cut_hsq) {
+      if (f_sums) rho[fa] += mw * kernel_h.w(r);
+      WallShortPair near{fa, w, {0.0, 0.0, 0.0}};
+      const double dw = kernel_h.dw_over_r(r);
+      for (int c = 0; c < dim; c++) near.grad[c] = dw * del[c];
+      wall_short.push_back(near);
+    }
+    if (f_sums) ecoh[fa] -= 2.0 * a * mw * kernel_H.w(r);
+    if (!with_forces) continue;
+
+    const double fcentral = 2.0 * a * mf * mw * kernel_H.dw_over_r(r);
+    double fij[3] = {0.0, 0.0, 0.0}, work = 0.0;
+    for (int c = 0; c < dim; c++) {
+      fij[c] = fcentral * del[c];
+      work += fij[c] * (v[fa][c] - v[w][c]);
+    }
+    for (int c = 0; c < dim; c++) {
+      if (f_sums) f[fa][c] += fij[c];
+      if (w_sums) f[w][c] -= fij[c];
+    }
+    if (f_sums) desph[fa] -= work;
+    if (evflag) PairSPAMVdw::tally_pair(fa, w, nlocal, newton_pair, fij, del, 0);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   after pass 2: the wall pairs' share of the fluid atoms' velocity
+   gradients; the mirror has f's temperature, so grad T gets nothing
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::wall_gradients()
+{
+  if (!nwall_types) return;
+  double **v = atom->v;
+  const double *rho = atom->rho, *mass = atom->mass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for (const WallShortPair &near : wall_short) {
+    const int fa = near.f, w = near.w;
+    if (!newton_pair && fa >= nlocal) continue;
+    const double scale = mass[type[w]] / rho[fa];
+    for (int a = 0; a < dim; a++) {
+      const double dv = scale * (v[w][a] - v[fa][a]);
+      for (int b = 0; b < dim; b++) gradient[fa][a * dim + b] += dv * near.grad[b];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   after pass 3: the pressure-tensor force of the wall pairs with the
+   mirrored P (P_w = P_f), its work from f's internal energy, no heat
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::wall_short_range_forces()
+{
+  if (!nwall_types) return;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double *desph = atom->desph;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for (const WallShortPair &near : wall_short) {
+    const int fa = near.f, w = near.w;
+    const bool f_sums = newton_pair || fa < nlocal;
+    const bool w_sums = newton_pair || w < nlocal;
+    double fij[3] = {0.0, 0.0, 0.0};
+    if (dim == 3) tensor_times<3>(ptensor[fa], near.grad, fij);
+    else tensor_times<2>(ptensor[fa], near.grad, fij);
+    const double scale = -2.0 * mass[type[fa]] * mass[type[w]];
+    double work = 0.0, del[3] = {0.0, 0.0, 0.0};
+    for (int c = 0; c < dim; c++) {
+      fij[c] *= scale;
+      work += fij[c] * (v[fa][c] - v[w][c]);
+      del[c] = x[fa][c] - x[w][c];
+    }
+    for (int c = 0; c < dim; c++) {
+      if (f_sums) f[fa][c] += fij[c];
+      if (w_sums) f[w][c] -= fij[c];
+    }
+    if (f_sums) desph[fa] -= work;
+    if (evflag) PairSPAMVdw::tally_pair(fa, w, nlocal, newton_pair, fij, del, 0);
   }
 }
 
@@ -688,8 +887,8 @@ void PairSPAMVdw::check_state()
 
   tagint badtag = MAXTAGINT;
   double state[2] = {0.0, 0.0};
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  for (int ii = 0; ii < pass.inum; ii++) {
+    const int i = pass.ilist[ii];
     const bool ok = (temperature[i] >= 0.0) && (rho[i] * bmax < 1.0) && std::isfinite(rho[i]);
     if (!ok && tag[i] < badtag) {
       badtag = tag[i];
@@ -736,7 +935,10 @@ void PairSPAMVdw::check_run_setup()
   for (auto &ifix : modify->get_fix_list()) {
     if (!ifix->time_integrate || utils::strmatch(ifix->style, "^spam/rk4")) continue;
     int mine = 0;
-    for (int ii = 0; ii < list->inum && !mine; ii++) mine = mask[list->ilist[ii]] & ifix->groupbit;
+    for (int ii = 0; ii < list->inum && !mine; ii++) {
+      const int i = list->ilist[ii];
+      mine = fluid_atom(i) && (mask[i] & ifix->groupbit);
+    }
     int any = 0;
     MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
     if (any)
@@ -750,7 +952,7 @@ void PairSPAMVdw::check_run_setup()
   tagint unset = MAXTAGINT;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (atom->esph[i] == 0.0) unset = MIN(unset, atom->tag[i]);
+    if (fluid_atom(i) && atom->esph[i] == 0.0) unset = MIN(unset, atom->tag[i]);
   }
   tagint unset_all;
   MPI_Allreduce(&unset, &unset_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
@@ -776,7 +978,7 @@ int PairSPAMVdw::set_temperature(int groupbit, double temp)
   int nset = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (mask[i] & groupbit) {
+    if ((mask[i] & groupbit) && fluid_atom(i)) {
       esph[i] = atom->mass[type[i]] * internal_energy(i, temp);
       temperature[i] = temp;
       nset++;
@@ -796,7 +998,7 @@ double PairSPAMVdw::mean_temperature(int groupbit) const
   double local[2] = {0.0, 0.0}, global[2];
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit) || !fluid_atom(i)) continue;
     const double m = atom->mass[type[i]];
     local[0] += m * temperature[i];
     local[1] += m;
@@ -817,6 +1019,7 @@ PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits() const
   double local[3] = {0.0, 0.0, -BIG};    // max c, max |a|, -min rho
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
+    if (!fluid_atom(i)) continue;
     const double *fi = atom->f[i];
     const double acc = sqrt(fi[0] * fi[0] + fi[1] * fi[1] + fi[2] * fi[2]) * force->ftm2v /
         atom->mass[atom->type[i]];
@@ -930,8 +1133,8 @@ void PairSPAMVdw::flux_from_gradients()
 template <int DIM> void PairSPAMVdw::flux_from_gradients()
 {
   const double *rho = atom->rho;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  for (int ii = 0; ii < pass.inum; ii++) {
+    const int i = pass.ilist[ii];
     const double *gv = gradient[i];
     const double *gt = gradient[i] + DIM * DIM;
     const double p = short_range_pressure(rho[i], temperature[i]);
@@ -1142,6 +1345,7 @@ void PairSPAMVdw::grow_arrays()
   memory->grow(qflux, nmax, dim, "pair:qflux");
   memory->grow(short_first, nmax, "pair:short_first");
   memory->grow(short_num, nmax, "pair:short_num");
+  if (nwall_types) memory->grow(fluid_numneigh, nmax, "pair:fluid_numneigh");
 }
 
 /* ----------------------------------------------------------------------
@@ -1168,8 +1372,13 @@ void PairSPAMVdw::allocate()
   const int np1 = atom->ntypes + 1;
   memory->create(setflag, np1, np1, "pair:setflag");
   memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(wallflag, np1, np1, "pair:wallflag");
+  memory->create(a_wall, np1, np1, "pair:a_wall");
   for (int i = 1; i < np1; i++)
-    for (int j = i; j < np1; j++) setflag[i][j] = 0;
+    for (int j = i; j < np1; j++) {
+      setflag[i][j] = wallflag[i][j] = 0;
+      a_wall[i][j] = 0.0;
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -1223,11 +1432,16 @@ void PairSPAMVdw::settings(int narg, char **arg)
 
 void PairSPAMVdw::coeff(int narg, char **arg)
 {
-  if (narg < 4) utils::missing_cmd_args(FLERR, "pair_coeff spam/vdw", error);
+  const bool wall_pair = (narg >= 3 && strcmp(arg[2], "wall") == 0);
+  if (narg < 4 && !wall_pair) utils::missing_cmd_args(FLERR, "pair_coeff spam/vdw", error);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  if (wall_pair) {
+    coeff_wall(narg, arg, ilo, ihi, jlo, jhi);
+    return;
+  }
 
   int neos = -1;
   int ncaloric = CALORIC_PAIR;
@@ -1293,7 +1507,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
     for (int j = i; j <= atom->ntypes; j++) {
       const bool covered = (i >= ilo && i <= ihi && j >= jlo && j <= jhi) ||
           (j >= ilo && j <= ihi && i >= jlo && i <= jhi);
-      if (setflag[i][j] && !covered) others = true;
+      if (setflag[i][j] && !covered && !wallflag[i][j]) others = true;
     }
   if (others && !same_fluid(neos, ncaloric, nwork, values))
     error->all(FLERR,
@@ -1310,9 +1524,79 @@ void PairSPAMVdw::coeff(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       setflag[i][j] = 1;
+      wallflag[i][j] = 0;
       count++;
     }
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff {} {}", arg[0], arg[1]);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff W W wall: the types W are walls (needed by pair_style
+   spam/vdw alone; beside hybrid/overlay, pair_coeff W W none does too);
+   pair_coeff F W wall a <a>: the fluid-wall cohesion of fluid types F and
+   wall types W (which type of the pair is the wall: see check_walls())
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::coeff_wall(int narg, char **arg, int ilo, int ihi, int jlo, int jhi)
+{
+  const std::string command = fmt::format("pair_coeff {} {} spam/vdw wall", arg[0], arg[1]);
+  double a = -1.0;
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "a") != 0)
+      error->all(FLERR, iarg, "Unknown {} keyword: {} (a wall pair takes only a)", command,
+                 arg[iarg]);
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, command + " a", error);
+    if (a >= 0.0) error->all(FLERR, iarg, "{}: keyword a is given twice", command);
+    a = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (a < 0.0) error->all(FLERR, iarg + 1, "{} a must be >= 0, got {}", command, a);
+  }
+  const bool self = (ilo == jlo && ihi == jhi);
+  if (self && a >= 0.0)
+    error->all(FLERR, "{} makes types {} walls and takes no keyword; the fluid-wall cohesion "
+               "a belongs to pair_coeff F W wall a <a> with a fluid type F", command, arg[0]);
+  if (!self && a < 0.0)
+    error->all(FLERR, "{} needs the keyword a (the fluid-wall cohesion; 0 for none)", command);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      if (i == j && !self)
+        error->all(FLERR, "{} covers type pair {} {}: a fluid-wall pair needs two types",
+                   command, i, i);
+      setflag[i][j] = wallflag[i][j] = 1;
+      a_wall[i][j] = self ? 0.0 : a;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: {}", command);
+}
+
+/* ----------------------------------------------------------------------
+   init_style(): the wall types from the wall pairs, each a fluid type and
+   a type that is not fluid; a_wall filled in both orders
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::check_walls()
+{
+  const int ntypes = atom->ntypes;
+  wall.assign(ntypes + 1, 0);
+  for (int i = 1; i <= ntypes; i++) wall[i] = wallflag[i][i];
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i + 1; j <= ntypes; j++) {
+      if (!wallflag[i][j]) continue;
+      if (fluid[i] == fluid[j])
+        error->all(FLERR,
+                   "Pair_coeff {} {} spam/vdw wall needs one fluid type (with pair_coeff I I "
+                   "eos ...) and one that is not fluid; types {} and {} are {}",
+                   i, j, i, j, fluid[i] ? "both fluid" : "neither fluid");
+      wall[fluid[i] ? j : i] = 1;
+      a_wall[j][i] = a_wall[i][j];
+    }
+  nwall_types = 0;
+  for (int i = 1; i <= ntypes; i++) nwall_types += wall[i];
+  if (nwall_types && caloric != CALORIC_PAIR)
+    error->all(FLERR, "Pair style spam/vdw walls need caloric pair: with caloric local the "
+                      "fluid-wall cohesion has no place in the internal energy");
+  pass_list_step = -1;
+  if (nwall_types && nmax > 0) memory->grow(fluid_numneigh, nmax, "pair:fluid_numneigh");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1362,7 +1646,8 @@ void PairSPAMVdw::init_style()
   // the fluid's types: SPAM sums over all of them, so each pair of them must be spam/vdw
   const int ntypes = atom->ntypes;
   fluid.assign(ntypes + 1, 0);
-  for (int i = 1; i <= ntypes; i++) fluid[i] = setflag[i][i];
+  for (int i = 1; i <= ntypes; i++) fluid[i] = setflag[i][i] && !wallflag[i][i];
+  check_walls();
   for (int i = 1; i <= ntypes; i++)
     for (int j = i + 1; j <= ntypes; j++)
       if (fluid[i] && fluid[j] && !setflag[i][j])
@@ -1412,6 +1697,17 @@ void PairSPAMVdw::print_fluid() const
                  transport("eta_v", eta_v, "bulk viscosity"),
                  transport("kappa", kappa, "heat conduction"),
                  zero ? "; a keyword left out of pair_coeff is 0" : "");
+  for (int w = 1; w < (int) wall.size(); w++) {
+    if (!wall[w]) continue;
+    std::string with;
+    for (int i = 1; i < (int) fluid.size(); i++)
+      if (fluid[i] && wallflag[MIN(i, w)][MAX(i, w)])
+        with += fmt::format("{}a = {} with type {}", with.empty() ? "" : ", ", a_wall[i][w], i);
+    utils::logmesg(lmp,
+                   "Pair spam/vdw: wall type {}: mass {} in the fluid's density, its "
+                   "pressure mirrored, no heat; fluid-wall cohesion {}\n",
+                   w, atom->mass[w], with);
+  }
   const int supported = SPAM::simd_supported();
   utils::logmesg(lmp, "Pair spam/vdw: vector instructions {} ({})\n", SPAM::simd_name(simd),
                  simd == supported ? std::string("the best this CPU has")
@@ -1432,6 +1728,7 @@ void PairSPAMVdw::delegate_transport(double shear, double bulk, double conductio
 
 double PairSPAMVdw::init_one(int i, int j)
 {
+  if (wall_type(i) && wall_type(j)) return 0.0;    // walls do not see each other
   if (setflag[i][j] == 0)
     error->all(FLERR,
                "Pair style spam/vdw needs pair_coeff for types {} {} (pair_coeff * * eos ..., or "
@@ -1441,27 +1738,49 @@ double PairSPAMVdw::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   restart record, version 3: RESTART_MAGIC, the version, the counts of the
+   restart record, version 4: RESTART_MAGIC, the version, the counts of the
    integer and the floating-point fields, then the fields in the order of
-   RestartInt and RestartDouble.  Version 2 (the same without the kernel)
-   and version 1 (13 doubles, no header: h, H, eos, a, b, A, s, kB, eta,
-   eta_v, kappa, caloric, work) are still read, with Lucy's kernel.
-   The record holds settings and coefficients alike: the one fluid has no
-   per-type coefficients.  Alone (pair_style spam/vdw) it makes all types
-   fluid; as a sub-style of hybrid the pair_coeff commands are re-issued.
+   RestartInt and RestartDouble (the settings record, as in version 3).
+   Version 2 (the same without the kernel) and version 1 (13 doubles, no
+   header: h, H, eos, a, b, A, s, kB, eta, eta_v, kappa, caloric, work)
+   are still read, with Lucy's kernel.  The settings record holds the one
+   fluid's coefficients too.  Alone (pair_style spam/vdw), version 4 adds
+   for each type pair I <= J setflag, wallflag (2 ints) and a_wall; an older
+   record makes all types fluid.  As a sub-style of hybrid only the settings
+   are written, and the pair_coeff commands are re-issued.
 ------------------------------------------------------------------------- */
 
 void PairSPAMVdw::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      const int flags[2] = {setflag[i][j], wallflag[i][j]};
+      fwrite(flags, sizeof(int), 2, fp);
+      fwrite(&a_wall[i][j], sizeof(double), 1, fp);
+    }
 }
 
 void PairSPAMVdw::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      int flags[2] = {1, 0};
+      double a = 0.0;
+      if (restart_version >= 4 && comm->me == 0) {
+        utils::sfread(FLERR, flags, sizeof(int), 2, fp, nullptr, error);
+        utils::sfread(FLERR, &a, sizeof(double), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(flags, 2, MPI_INT, 0, world);
+      MPI_Bcast(&a, 1, MPI_DOUBLE, 0, world);
+      setflag[i][j] = flags[0];
+      wallflag[i][j] = flags[1];
+      a_wall[i][j] = a;
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1492,6 +1811,7 @@ void PairSPAMVdw::read_restart_settings(FILE *fp)
   int version = 0;
   if (comm->me == 0) version = read_restart_record(fp, ints, doubles);
   MPI_Bcast(&version, 1, MPI_INT, 0, world);
+  restart_version = version;
   if (version < 0)
     error->all(FLERR, "Pair style spam/vdw cannot read this restart file: its pair record {}",
                version == -1 ? "is of an unknown format (written before version 1?)"

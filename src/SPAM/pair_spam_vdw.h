@@ -59,6 +59,9 @@ class PairSPAMVdw : public Pair {
   void compute_densities();
   int set_temperature(int groupbit, double temp);
   bool fluid_type(int itype) const { return itype < (int) fluid.size() && fluid[itype]; }
+  // wall types: not fluid, but in the fluid's sums (pair_coeff F W wall a <a>; see the doc)
+  bool wall_type(int itype) const { return itype < (int) wall.size() && wall[itype]; }
+  bool has_walls() const { return nwall_types > 0; }
   struct TimestepLimits {
     double acoustic, viscous, thermal, force;
   };
@@ -116,6 +119,10 @@ class PairSPAMVdw : public Pair {
   double **qflux;             // Q_i / rho_i^2, Eq. (9)
   int comm_stage;             // which fields the pack/unpack functions move
   std::vector<char> fluid;    // per type: 1 if the type is SPAM fluid (pair_coeff I I given)
+  std::vector<char> wall;     // per type: 1 if a wall type (in a pair_coeff F W wall)
+  int nwall_types;
+  int **wallflag;             // per type pair: 1 if pair_coeff I J wall
+  double **a_wall;            // per type pair: the fluid-wall cohesion a of pair_coeff I J wall
   int setup_check;            // 1 until the first force evaluation of a run has been checked
   int setup_state;            // 1 until check_state() has checked that evaluation
 
@@ -174,6 +181,36 @@ class PairSPAMVdw : public Pair {
   };
   PassAtoms pass_atoms() const;
 
+  // the neighbor list as the fluid passes see it: the neighbor list itself without walls; with
+  // walls, its fluid atoms only, each with its fluid neighbours first (numneigh counts those)
+  // and the fluid-wall pairs apart, in wall_pairs (see prepare_pass_list())
+  struct PassList {
+    int inum;
+    const int *ilist, *numneigh;
+  };
+  PassList pass;
+  std::vector<int> fluid_ilist;
+  int *fluid_numneigh;
+  bigint pass_list_step;    // neighbor->lastcall when the list was last partitioned
+  void prepare_pass_list();
+  bool fluid_atom(int i) const;    // not a wall atom
+
+  // the fluid-wall pairs closer than H; those closer than h with grad_f w_h(r_fw), for the
+  // mirrored state of passes 2 and 3
+  struct WallPair {
+    int f, w;
+  };
+  struct WallShortPair {
+    int f, w;
+    double grad[3];
+  };
+  std::vector<WallPair> wall_pairs;
+  std::vector<WallShortPair> wall_short;
+  void wall_long_range(bool with_forces);
+  void wall_gradients();
+  void wall_short_range_forces();
+  void check_walls();
+
   virtual void grow_arrays();
   void grow_short_pairs(ShortPairs &pairs, bigint npairs);
   Sums atom_sums();
@@ -214,6 +251,8 @@ class PairSPAMVdw : public Pair {
   void tally_internal_energy();
   void allocate();
   int read_restart_record(FILE *fp, int *ints, double *doubles);
+  int restart_version;    // of the record read_restart_settings() read last
+  void coeff_wall(int narg, char **arg, int ilo, int ihi, int jlo, int jhi);
   bool same_fluid(int neos, int ncaloric, int nwork, const double *values) const;
   double thermal_energy(int i) const;
   double potential_energy(int i) const;

@@ -52,6 +52,13 @@ def test_shear_wave2d_runs(tmp_path):
     assert "Fix spam/rk4 fluctuations: KB = 0.05" in proc.stdout
 
 
+def test_wall_layer_prints_the_densities(tmp_path):
+    proc = run_lmp((DIAG / "in.wall_layer").read_text(), tmp_path, args=["-var", "nrun", "20"])
+    assert re.search(r"^wall layer: m_w = 1.68 a_fw = 2.0 T = 0.54: lowest fluid atom at y = \S+; "
+                     r"rho within h of the wall \S+ \.\. \S+, mean \S+; bulk 1\.\d+$", proc.stdout, re.M), \
+        proc.stdout[-2000:]
+
+
 def test_tau_omega_runs_and_tabulates(tmp_path):
     short = ["--var", "N", "400", "--var", "h", "15", "--var", "nprep", "200", "--var", "nsettle", "100",
              "--var", "nspin", "50", "--var", "ndecay", "300", "--var", "nevery", "10"]

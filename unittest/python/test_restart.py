@@ -1,9 +1,11 @@
-"""The restart record of pair_style spam/vdw: version 3 (a header with magic number, version and
-field counts, integers stored as integers, the kernel among them) is written and read back; a
-version 2 record (the same without the kernel) and a version 1 record (13 doubles, written
-before the record was versioned; data/pair_spam_vdw_v1.restart, made by
-data/in.pair_spam_vdw_v1) are still read, with Lucy's kernel; a newer or unknown record is
-refused with a message that names the version."""
+"""The restart record of pair_style spam/vdw: version 4 (a header with magic number, version and
+field counts, integers stored as integers, the kernel among them, then per type pair I <= J
+setflag, wallflag and the fluid-wall a) is written and read back; a version 3 record (the same
+without the type pairs: all types fluid), a version 2 record (version 3 without the kernel) and
+a version 1 record (13 doubles, written before the record was versioned;
+data/pair_spam_vdw_v1.restart, made by data/in.pair_spam_vdw_v1) are still read, with Lucy's
+kernel; a newer or unknown record is refused with a message that names the version.  Walls
+through a restart: test_walls.py."""
 import re
 import shutil
 import struct
@@ -13,7 +15,8 @@ import numpy as np
 from conftest import REPO, run_lmp
 
 DATA = REPO / "unittest" / "python" / "data"
-MAGIC = struct.pack("<ii", 0x4D415053, 3)
+MAGIC = struct.pack("<ii", 0x4D415053, 4)
+PAIR_TABLE = 16    # one type pair (the legacy set-up has one type): 2 ints and a double
 LEGACY_SETUP = (DATA / "in.pair_spam_vdw_v1").read_text().replace("write_restart   legacy_v1.restart\n", "")
 CONTINUE = """
 comm_modify     vel yes
@@ -47,11 +50,25 @@ def test_version_1_record_is_read(tmp_path):
     assert MAGIC not in (DATA / "pair_spam_vdw_v1.restart").read_bytes()
 
 
-def write_v3(tmp_path):
-    run_lmp(LEGACY_SETUP + "write_restart v3.restart\n", tmp_path)
-    data = (tmp_path / "v3.restart").read_bytes()
+def write_v4(tmp_path):
+    run_lmp(LEGACY_SETUP + "write_restart v4.restart\n", tmp_path)
+    data = (tmp_path / "v4.restart").read_bytes()
     assert data.count(MAGIC) == 1
     return data
+
+
+def fields_end(data):
+    """Where the settings fields of the record in data end."""
+    head = data.index(MAGIC) + 8
+    nint, ndouble = struct.unpack("<ii", data[head:head + 8])
+    return head + 8 + 4 * nint + 8 * ndouble
+
+
+def write_v3(tmp_path):
+    """A version 3 record: version 4 without its type pairs."""
+    data = write_v4(tmp_path)
+    end = fields_end(data)
+    return (data[:end] + data[end + PAIR_TABLE:]).replace(MAGIC, struct.pack("<ii", 0x4D415053, 3))
 
 
 def fresh_run(tmp_path):
@@ -61,8 +78,8 @@ def fresh_run(tmp_path):
     return final_state(tmp_path / "fresh/final.dump")
 
 
-def test_version_3_record_round_trip(tmp_path):
-    data = write_v3(tmp_path)
+def test_version_4_record_round_trip(tmp_path):
+    data = write_v4(tmp_path)
     head = data.index(MAGIC) + 8
     nint, ndouble = struct.unpack("<ii", data[head:head + 8])
     ints = struct.unpack(f"<{nint}i", data[head + 8:head + 8 + 4 * nint])
@@ -70,6 +87,15 @@ def test_version_3_record_round_trip(tmp_path):
     assert (nint, ndouble) == (4, 10)
     assert ints == (0, 1, 1, 0)                  # eos vdw, caloric local, work own, kernel lucy
     assert doubles == (3.0, 6.0, 2.0, 0.5, 0.0, 0.0, 1.0, 1.0, 0.1, 5.0)
+    end = fields_end(data)
+    assert struct.unpack("<iid", data[end:end + PAIR_TABLE]) == (1, 0, 0.0)   # 1 1: fluid
+    run_lmp("read_restart v4.restart\n" + CONTINUE, tmp_path)
+    np.testing.assert_allclose(final_state(tmp_path / "final.dump"), fresh_run(tmp_path),
+                               rtol=1e-10, atol=1e-11)
+
+
+def test_version_3_record_reads_with_all_types_fluid(tmp_path):
+    (tmp_path / "v3.restart").write_bytes(write_v3(tmp_path))
     run_lmp("read_restart v3.restart\n" + CONTINUE, tmp_path)
     np.testing.assert_allclose(final_state(tmp_path / "final.dump"), fresh_run(tmp_path),
                                rtol=1e-10, atol=1e-11)
@@ -78,7 +104,8 @@ def test_version_3_record_round_trip(tmp_path):
 def test_version_2_record_reads_as_lucy(tmp_path):
     """A version 2 record is a version 3 one without its last integer, the kernel."""
     data = write_v3(tmp_path)
-    head = data.index(MAGIC)
+    magic3 = struct.pack("<ii", 0x4D415053, 3)
+    head = data.index(magic3)
     fields = head + 16
     v2 = (data[:head] + struct.pack("<iiii", 0x4D415053, 2, 3, 10) + data[fields:fields + 12]
           + data[fields + 16:])
@@ -90,15 +117,15 @@ def test_version_2_record_reads_as_lucy(tmp_path):
 
 
 def test_newer_version_is_refused(tmp_path):
-    data = write_v3(tmp_path)
-    (tmp_path / "v4.restart").write_bytes(data.replace(MAGIC, struct.pack("<ii", 0x4D415053, 4)))
-    proc = run_lmp("read_restart v4.restart\nrun 0\n", tmp_path, check=False)
+    data = write_v4(tmp_path)
+    (tmp_path / "v5.restart").write_bytes(data.replace(MAGIC, struct.pack("<ii", 0x4D415053, 5)))
+    proc = run_lmp("read_restart v5.restart\nrun 0\n", tmp_path, check=False)
     assert re.search(r"ERROR: Pair style spam/vdw cannot read this restart file: its pair record is "
-                     r"of version 4, newer than this code's 3", error_line(proc)), proc.stdout[-2000:]
+                     r"of version 5, newer than this code's 4", error_line(proc)), proc.stdout[-2000:]
 
 
 def test_unknown_record_is_refused(tmp_path):
-    data = write_v3(tmp_path)
+    data = write_v4(tmp_path)
     head = data.index(MAGIC)
     wrong_count = data[:head + 8] + struct.pack("<ii", 5, 10) + data[head + 16:]
     wrong_kernel = data[:head + 16 + 12] + struct.pack("<i", 7) + data[head + 16 + 16:]
