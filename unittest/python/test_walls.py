@@ -267,11 +267,10 @@ def test_liquid_against_a_wall_that_continues_it_keeps_its_bulk_density():
     assert np.abs(near / bulk - 1.0).max() < 0.005
 
 
-def run_moving_walls(dt, t_end=10.0, nout=20):
+def moving_lid(dt):
     """The film between its wall and a second wall above it that moves along x at 0.2 (fix
-    spam/rk4 walls), no thermostat: per output, the fluid's energy (entry 3), its momentum, the
-    walls' impulse (x, y) and work (entries 9, 10, 12), the lid's centre x (unwrapped)."""
-    script = (wall_system(dt=dt)
+    spam/rk4 walls), no thermostat."""
+    return (wall_system(dt=dt)
               .replace("create_atoms    1 region film",
                        "create_atoms    1 region film\nregion          lid block 0 19.9 17.5 23.4 -0.5 0.5 "
                        "units box\ncreate_atoms    2 region lid")
@@ -279,8 +278,13 @@ def run_moving_walls(dt, t_end=10.0, nout=20):
               "compute         lid lid com\n"
               "velocity        fluid create 0.3 4928 dist gaussian loop geom\n"
               "fix             int fluid spam/rk4 temp 0.54 walls lid\n")
+
+
+def run_moving_walls(dt, t_end=10.0, nout=20):
+    """Per output: the fluid's energy (entry 3), its momentum, the walls' impulse (x, y) and
+    work (entries 9, 10, 12), the lid's centre x (unwrapped)."""
     lmp = new_lammps()
-    commands(lmp, script)
+    commands(lmp, moving_lid(dt))
     steps = int(round(t_end / dt))
     out = []
     for k in range(nout + 1):
@@ -314,6 +318,32 @@ def test_the_walls_take_up_the_fluid_momentum_change_over_a_run(moving_runs):
     momentum, impulse = data[:, 1:3], data[:, 3:5]
     assert np.abs(impulse[:, 0]).max() > 1.0
     np.testing.assert_allclose(momentum - momentum[0], -impulse, rtol=0, atol=1e-11)
+
+
+def fluid_after(dt, t_end=2.0):
+    lmp = new_lammps()
+    commands(lmp, moving_lid(dt) + f"run {int(round(t_end / dt))}")
+    n = lmp.extract_global("nlocal")
+    order = np.argsort(lmp.numpy.extract_atom("id")[:n])
+    x = lmp.numpy.extract_atom("x")[:n, :2][order].copy()
+    lmp.close()
+    return x
+
+
+def test_the_fluid_beside_a_moving_wall_keeps_its_order():
+    # the wall atoms are where their motion puts them in every stage, so the fluid's positions
+    # converge as beside a wall at rest: measured order 3.35 from dt = 0.1 to 0.05 (3.32 with
+    # the lid at rest, 3.21 without it: positions converge at about 3 here, the energy at 3.8)
+    reference = fluid_after(0.0125)
+    box = np.array([20.0, 40.0])
+
+    def error(dt):
+        d = fluid_after(dt) - reference
+        return np.abs(d - box * np.round(d / box)).max()      # an atom may wrap in one run only
+
+    errors = [error(dt) for dt in (0.1, 0.05)]
+    assert errors[1] > 1e-12
+    assert np.log2(errors[0] / errors[1]) > 2.5
 
 
 def test_moving_walls_move_at_their_velocity(moving_runs):
