@@ -9,6 +9,7 @@
     paper     the paper's numbers (PAPER) and the "paper vs this run" Markdown table
     theory, slab   the mean-field theory of the model, the planar slab's analysis (import them
               explicitly)
+    wetting   contact angles of sessile drops from the SPH density (import it explicitly)
 
 The reproduction of the paper (job list, runner, per-group analyses, report) is the package
 spam_analysis.reproduce on top of these; no module here imports it.

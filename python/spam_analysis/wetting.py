@@ -1,0 +1,134 @@
+"""Contact angles of sessile drops on a planar wall, from the particles' SPH density field.
+
+A drop of fluid particles rests on a wall whose surface is the plane y = wall (2d) or z = wall
+(3d; the last coordinate is the wall's normal in both).  The density the SPAM sums give at a
+point p, rho(p) = sum_i m_i w_h(|p - x_i|) over the fluid particles (the pair style's kernel),
+crosses the mid density (rho_l + rho_g)/2 at the drop's interface.  contact_angle():
+
+1. the drop's centre: the centre of mass of its particles (the coordinates along the wall
+   unwrapped about it in a periodic box, by the circular mean);
+2. the interface: along rays from the centre, the outermost crossing of the mid density,
+   interpolated linearly between samples a tenth of h apart; rays that meet the interface
+   closer than `exclude` (default h) to the wall are left out, so that the fit sees the free
+   interface, not the layer the wall structures;
+3. a circle (2d) or sphere (3d) fitted to the crossings by least squares (the algebraic fit of
+   Kasa, refined by Gauss-Newton on the geometric distances);
+4. the angle inside the liquid between the wall and the cap's tangent where it meets the wall:
+   cos(theta) = (wall - centre_y)/R.
+
+The wall's surface for a lattice wall is half a lattice spacing above its top row of atoms: the
+plane where its own smoothed density falls to half (a choice: theta moves by about
+d(wall)/(R sin theta) with it).  contact_angle_blocks() averages independent snapshots and gives
+the standard error of their mean.
+"""
+import math
+from collections import namedtuple
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .theory import smoothing_kernel
+
+ContactAngle = namedtuple("ContactAngle", "theta R centre points rho_mid")
+BlockAngle = namedtuple("BlockAngle", "theta theta_err n angles")
+
+
+def unwrap_about_centre(x, length):
+    """Coordinates x along a periodic axis of the given length, shifted by whole periods so
+    that they gather about their circular mean (the drop's centre along the wall)."""
+    phase = 2.0 * math.pi * np.asarray(x, float) / length
+    centre = math.atan2(np.mean(np.sin(phase)), np.mean(np.cos(phase))) * length / (2.0 * math.pi)
+    return centre + (np.asarray(x, float) - centre + 0.5 * length) % length - 0.5 * length
+
+
+def sph_density(points, positions, masses, h, dim=2, kernel="lucy"):
+    """rho(p) = sum_i m_i w_h(|p - x_i|) at each of the points (n x dim)."""
+    points = np.atleast_2d(points)
+    tree = cKDTree(positions)
+    rho = np.zeros(len(points))
+    for k, near in enumerate(tree.query_ball_point(points, h)):
+        if near:
+            r = np.linalg.norm(positions[near] - points[k], axis=1)
+            rho[k] = np.sum(masses[near] * smoothing_kernel(r, h, dim, kernel))
+    return rho
+
+
+def _directions(dim, count):
+    """Unit vectors of the rays: count angles over the upper half circle (2d), or a spiral of
+    about count points over the upper hemisphere (3d)."""
+    if dim == 2:
+        phi = np.linspace(0.0, math.pi, count)
+        return np.c_[np.cos(phi), np.sin(phi)]
+    n = count
+    k = np.arange(n) + 0.5
+    z = k / n                                    # uniform in cos(polar angle) over (0, 1)
+    azimuth = math.pi * (1.0 + 5.0 ** 0.5) * k
+    s = np.sqrt(1.0 - z * z)
+    return np.c_[s * np.cos(azimuth), s * np.sin(azimuth), z]
+
+
+def _fit_sphere(points):
+    """Centre and radius of the circle or sphere through points (n x d), least squares."""
+    A = np.c_[2.0 * points, np.ones(len(points))]
+    b = np.sum(points * points, axis=1)
+    sol = np.linalg.lstsq(A, b, rcond=None)[0]
+    centre = sol[:-1]
+    R = math.sqrt(sol[-1] + centre @ centre)
+    for _ in range(20):                          # Gauss-Newton on |p - c| - R
+        d = points - centre
+        dist = np.linalg.norm(d, axis=1)
+        J = np.c_[-d / dist[:, None], -np.ones(len(points))]
+        step = np.linalg.lstsq(J, -(dist - R), rcond=None)[0]
+        centre, R = centre + step[:-1], R + step[-1]
+        if np.abs(step).max() < 1e-12 * max(R, 1.0):
+            break
+    return centre, R
+
+
+def contact_angle(positions, masses, h, wall, rho_l, rho_g=0.0, dim=2, kernel="lucy",
+                  periodic=None, exclude=None, rays=181):
+    """The contact angle (degrees) of the drop of particles at `positions` (n x dim) with the
+    given masses on the wall surface y = wall (z = wall in 3d), from the rho = (rho_l + rho_g)/2
+    contour (see the module's docstring).  periodic: the box lengths of the axes along the wall
+    that are periodic (None for an axis that is not); exclude: the distance from the wall within
+    which interface points are not fitted (default h).  Returns ContactAngle(theta, R, centre,
+    points, rho_mid); theta is nan if the fitted cap does not reach the wall."""
+    pos = np.array(positions, float)[:, :dim]
+    masses = np.broadcast_to(np.asarray(masses, float), (len(pos),))
+    for axis, length in enumerate(periodic or ()):
+        if length:
+            pos[:, axis] = unwrap_about_centre(pos[:, axis], length)
+    exclude = h if exclude is None else exclude
+    rho_mid = 0.5 * (rho_l + rho_g)
+    centre = np.average(pos, axis=0, weights=masses)
+    reach = np.max(np.linalg.norm(pos - centre, axis=1)) + 2.0 * h
+    radii = np.arange(0.0, reach, 0.1 * h)
+    crossings = []
+    for u in _directions(dim, rays):
+        samples = centre + radii[:, None] * u
+        rho = sph_density(samples, pos, masses, h, dim, kernel)
+        above = np.flatnonzero(rho >= rho_mid)
+        if len(above) == 0 or above[-1] + 1 >= len(radii):
+            continue
+        k = above[-1]                            # the outermost crossing
+        r = radii[k] + (rho[k] - rho_mid) / (rho[k] - rho[k + 1]) * (radii[k + 1] - radii[k])
+        point = centre + r * u
+        if point[-1] - wall > exclude:
+            crossings.append(point)
+    points = np.array(crossings)
+    if len(points) < dim + 2:
+        raise ValueError(f"contact_angle: {len(points)} interface points farther than {exclude} "
+                         f"from the wall; too few for a fit")
+    c, R = _fit_sphere(points)
+    cos_theta = (wall - c[-1]) / R
+    theta = math.degrees(math.acos(cos_theta)) if abs(cos_theta) <= 1.0 else float("nan")
+    return ContactAngle(theta, R, c, points, rho_mid)
+
+
+def contact_angle_blocks(snapshots, **kw):
+    """The mean contact angle of independent snapshots [(positions, masses)] and the standard
+    error of the mean (nan for one snapshot); kw as contact_angle()."""
+    angles = np.array([contact_angle(p, m, **kw).theta for p, m in snapshots])
+    n = len(angles)
+    err = float(np.std(angles, ddof=1) / math.sqrt(n)) if n > 1 else float("nan")
+    return BlockAngle(float(np.mean(angles)), err, n, angles)
