@@ -117,10 +117,12 @@ def fig5_phase_diagram(path, T_sim, rho_liquid, rho_vapour, a=vdw.A, b=vdw.B, k=
     return _save(fig, path)
 
 
-def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None):
+def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None,
+                         title="Fig. 6: surface tension"):
     """Fig. 6: gamma(T).  series: (label, T, gamma, err) tuples, err the measured uncertainty
     of each point (None: no error bar, e.g. one history each); theory = (T, gamma) drawn as a
-    line; paper = (T, gamma) points to overlay; T is plotted as T/T_c if Tc is given."""
+    line; paper = (T, gamma) points to overlay; T is plotted as T/T_c if Tc is given; title
+    says what the points are when the labels alone would not."""
     scale = 1.0 if Tc is None else 1.0 / Tc
     fig, ax = plt.subplots(figsize=(5.5, 4))
     if theory is not None:
@@ -135,7 +137,7 @@ def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None):
     ax.set_xlabel("T" if Tc is None else r"$T/T_c$")
     ax.set_ylabel(r"$\gamma$")
     ax.legend(fontsize=8)
-    ax.set_title("Fig. 6: surface tension")
+    ax.set_title(title)
     return _save(fig, path)
 
 

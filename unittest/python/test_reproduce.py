@@ -56,6 +56,9 @@ def test_report_and_figures(quick):
         assert (out / f"fig{i}.png").stat().st_size > 10000, i
     for key in ("Sec. IV: γ (Laplace)", "Fig. 7: period τ", "Fig. 11: c of τ = c/h²", "H = h"):
         assert key in report
+    # quick mode's Fig. 6 is the drops group's: its rows say what the points are
+    fig6 = [line for line in report.splitlines() if line.startswith("| Fig. 6: γ at T =")]
+    assert fig6 and all("(one drop, empty box, no error bar)" in line for line in fig6)
 
 
 def test_liquid_density_follows_coexistence(quick):

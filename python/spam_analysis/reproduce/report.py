@@ -90,6 +90,11 @@ def draw_figures(out, a, log=print):
     return figs
 
 
+# what the drops group's points in Fig. 6 are: one history per temperature, the drop in a box
+# with no vapour but its own evaporation (the fig6 group's drops, full mode, sit in theirs)
+DROPS_GROUP_FIG6 = "drops in an empty box (one history each, no error bar)"
+
+
 def surface_tension_figures(out, a, drop_points):
     """Fig. 6 and the planar profiles (fig2b).  With the fig6 group: its drops (mean and
     standard error over the histories), oscillations and the slabs; without it, the drops
@@ -113,7 +118,7 @@ def surface_tension_figures(out, a, drop_points):
         series.append(("drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in mech],
                        [d["gamma_mech_h5"] for d in mech], [no_bar(d["gamma_mech_err_h5"]) for d in mech]))
     if not drops and drop_points:
-        series.append(("drops (one history each)", [d["T"] for d in drop_points],
+        series.append((DROPS_GROUP_FIG6, [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
     # the oscillations: the fig6 group's and Sec. IV's (T = 0.54), at their drop-centre T
     osc = list(F6.get("oscillation", {}).values())
@@ -134,8 +139,10 @@ def surface_tension_figures(out, a, drop_points):
         Ts = sorted({round(t, 3) for _, T, _, _ in series for t in T if t < 1.18} | {1.1, 1.15})
         # the paper's 2d model (h = 5, H = 10: the units of Fig. 6, analysis_fig6.UNITS_H)
         theory = (Ts, [surface_tension(t, h=SETUP["drop"]["h"], H=PAPER_H, dim=2) for t in Ts])
+    title = "Fig. 6: surface tension" + ("" if drops else " (one drop per T, empty box)")
     figs["fig6"] = figures.fig6_surface_tension(out / "fig6.png", series, theory,
-                                                paper=([0.54], [PAPER["sec4_gamma"]["value"]]))
+                                                paper=([0.54], [PAPER["sec4_gamma"]["value"]]),
+                                                title=title)
     with_profile = [d for d in slab if "profile" in d]
     if with_profile:
         curves = []
@@ -184,7 +191,8 @@ def table_rows(a):
     for d in sorted(drops, key=lambda d: d["T_set"]):
         if d["H"] == PAPER_H and d["L"] != 50 and "gamma" in d and d["state"] == "circular drop":
             local = f" ({d['variant']})" if d["variant"] else ""
-            R.append((f"Fig. 6: γ at T = {d['T']:.3f}{local}", None, d["gamma"], "Fig. 6"))
+            R.append((f"Fig. 6: γ at T = {d['T']:.3f}{local} (one drop, empty box, no error bar)",
+                      None, d["gamma"], "Fig. 6"))
     if "rho_l" in osc:
         R += [row("sec4_T", osc["T"], "Sec. IV: drop-centre T"),
               row("sec4_rho_l", osc["rho_l"], "Sec. IV: ρ_l"),
