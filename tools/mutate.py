@@ -30,6 +30,7 @@ RANDOM = "src/SPAM/spam_random.h"
 SIMD = "src/SPAM/spam_simd.h"
 PLUGIN = "plugin/spamplugin.cpp"    # built in build/plugin (tools/build-plugin.sh), not in build/
 PY = "unittest/python/"
+WETTING = "python/spam_analysis/wetting.py"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
 COHESION_WORK = "      const double work = 0.5 * dot<DIM>(fij, dv);"
@@ -418,6 +419,11 @@ MUTATIONS = [
     ("walls keyword: the walls' impulse without the stage weights", FIX,
      "wall_step[k] += weight * f[i][k];", "wall_step[k] += f[i][k] / 6.0;",
      [PY + "test_walls.py::test_the_walls_take_up_the_fluid_momentum_change_over_a_run"]),
+    ("wetting: the outermost crossing of the mid density", WETTING,
+     "k = int(np.argmin(inside)) - 1", "k = int(np.flatnonzero(inside)[-1])",
+     [PY + "test_wetting.py::test_a_satellite_droplet_is_not_the_drop"]),
+    ("wetting: the contact angle outside the liquid", WETTING,
+     "cos_theta = (wall - c[-1]) / R", "cos_theta = (c[-1] - wall) / R", [PY + "test_wetting.py"]),
     ("harness: cohesive force a instead of 2a", PAIR,
      "near_fcentral[k] = two_a * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;",
      "near_fcentral[k] = avdw * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;", ["harness"]),

@@ -7,7 +7,8 @@ crosses the mid density (rho_l + rho_g)/2 at the drop's interface.  contact_angl
 
 1. the drop's centre: the centre of mass of its particles (the coordinates along the wall
    unwrapped about it in a periodic box, by the circular mean);
-2. the interface: along rays from the centre, the outermost crossing of the mid density,
+2. the interface: along rays from the centre, the first crossing of the mid density out of
+   the liquid (a satellite droplet or a cluster of vapour farther out is not the drop),
    interpolated linearly between samples a tenth of h apart; rays that meet the interface
    closer than `exclude` (default h) to the wall are left out, so that the fit sees the free
    interface, not the layer the wall structures;
@@ -106,12 +107,12 @@ def contact_angle(positions, masses, h, wall, rho_l, rho_g=0.0, dim=2, kernel="l
     crossings = []
     for u in _directions(dim, rays):
         samples = centre + radii[:, None] * u
-        rho = sph_density(samples, pos, masses, h, dim, kernel)
-        above = np.flatnonzero(rho >= rho_mid)
-        if len(above) == 0 or above[-1] + 1 >= len(radii):
-            continue
-        k = above[-1]                            # the outermost crossing
-        r = radii[k] + (rho[k] - rho_mid) / (rho[k] - rho[k + 1]) * (radii[k + 1] - radii[k])
+        inside = sph_density(samples, pos, masses, h, dim, kernel) >= rho_mid
+        if not inside[0] or inside.all():
+            continue                             # the centre is not in the liquid
+        k = int(np.argmin(inside)) - 1           # the last sample before the first one outside
+        rho = sph_density(samples[k:k + 2], pos, masses, h, dim, kernel)
+        r = radii[k] + (rho[0] - rho_mid) / (rho[0] - rho[1]) * (radii[k + 1] - radii[k])
         point = centre + r * u
         if point[-1] - wall > exclude:
             crossings.append(point)

@@ -56,6 +56,15 @@ def test_drop_across_the_periodic_boundary():
     assert wrapped.theta == pytest.approx(whole.theta, abs=1e-6)
 
 
+def test_a_satellite_droplet_is_not_the_drop():
+    sites = cap(60.0, 20.0, 0.5, 2)
+    alone = wetting.contact_angle(sites, 1.0, h=3.0, wall=0.0, rho_l=4.0)
+    g = np.arange(0.25, 4.0, 0.5)
+    blob = np.array([(x, y) for x in g + 10.0 for y in g + 20.0])   # beyond the cap's top
+    res = wetting.contact_angle(np.r_[sites, blob], 1.0, h=3.0, wall=0.0, rho_l=4.0)
+    assert res.theta == pytest.approx(alone.theta, abs=1.0)
+
+
 def test_wall_plane_moves_the_angle_as_the_geometry_says():
     sites = cap(90.0, 30.0, 0.5, 2)
     raised = wetting.contact_angle(sites, 1.0, h=3.0, wall=1.0, rho_l=4.0)
