@@ -31,7 +31,8 @@ VECTOR = {
     "spam/radial": ("rho_l", "rho_g", "R", "p_l", "p_g", "gamma"),
     "spam/shape": ("x_centre", "y_centre", "x_extent", "y_extent", "aspect", "Lz", "I", "omega", "count",
                    "z_centre", "z_extent", "Lx", "Ly"),
-    "spam/rk4": ("kinetic", "internal", "total", "Lz", "T", "Lx", "Ly", "friction_iterations"),
+    "spam/rk4": ("kinetic", "internal", "total", "Lz", "T", "Lx", "Ly", "friction_iterations",
+                 "wall_impulse_x", "wall_impulse_y", "wall_impulse_z", "wall_work"),
 }
 VECTOR_2D = {"spam/shape": 9}     # its length in 2d (spam/rk4's L_x and L_y are 0 in 2d)
 # the thermo column names of these entries: every example renames the entries it prints with
@@ -42,7 +43,8 @@ COLUMN = {
     "spam/radial": ("rho_l", "rho_g", "R_e", "p_l", "p_g", "gamma_Laplace"),
     "spam/shape": ("x_centre", "y_centre", "x_extent", "y_extent", "aspect", "L_z_shape", "I_shape",
                    "omega_shape", "n_counted", "z_centre", "z_extent", "L_x_shape", "L_y_shape"),
-    "spam/rk4": ("E_kin", "E_int", "E_tot", "L_z", "T_spam", "L_x", "L_y", "friction_iter"),
+    "spam/rk4": ("E_kin", "E_int", "E_tot", "L_z", "T_spam", "L_x", "L_y", "friction_iter",
+                 "J_wall_x", "J_wall_y", "J_wall_z", "W_wall"),
 }
 # the IDs the examples give the styles (c_rad, c_shape, f_int)
 EXAMPLE_ID = {"spam/radial": "rad", "spam/shape": "shape", "spam/rk4": "int"}

@@ -133,3 +133,78 @@ def contact_angle_blocks(snapshots, **kw):
     n = len(angles)
     err = float(np.std(angles, ddof=1) / math.sqrt(n)) if n > 1 else float("nan")
     return BlockAngle(float(np.mean(angles)), err, n, angles)
+
+
+def wall_surface(wall_positions, dim=2):
+    """The surface of a lattice wall below the fluid: its top layer of atoms plus half the
+    spacing between its layers (the normal the last coordinate)."""
+    layers = np.unique(np.round(np.asarray(wall_positions, float)[:, dim - 1], 6))
+    if len(layers) < 2:
+        raise ValueError("wall_surface: the wall has one layer of atoms; its spacing is unknown")
+    return layers[-1] + 0.5 * (layers[-1] - layers[-2])
+
+
+def sessile_drop(positions, types, masses, h, fluid_type=1, wall_type=2, dim=2, kernel="lucy",
+                 periodic=None, rho_g=0.0, **kw):
+    """contact_angle() of the fluid atoms of one snapshot (positions n x dim, their types, the
+    mass of each type {type: mass}) on the wall of the wall_type atoms below them: the wall's
+    surface from wall_surface(), rho_l the mean SPH density of the fluid atoms farther than h
+    from the wall and from the interface (the liquid the drop holds, its Laplace compression
+    included; closer to the wall the fluid's own sum misses the wall's side): first near the
+    drop's centre, then, for the final fit, inside the cap the first fit found."""
+    positions = np.asarray(positions, float)[:, :dim]
+    types = np.asarray(types)
+    fluid = positions[types == fluid_type].copy()
+    m = float(masses[fluid_type])
+    for axis, length in enumerate(periodic or ()):
+        if length:
+            fluid[:, axis] = unwrap_about_centre(fluid[:, axis], length)
+    wall = wall_surface(positions[types == wall_type], dim)
+    centre = fluid.mean(axis=0)
+    radius = np.sqrt(np.max(np.sum((fluid - centre) ** 2, axis=1)))
+    core = fluid[(np.linalg.norm(fluid - centre, axis=1) < radius / 3.0) & (fluid[:, -1] > wall + h)]
+    if len(core) == 0:
+        raise ValueError("sessile_drop: no fluid atom farther than h from the wall near the "
+                         "drop's centre; the drop is too flat for its liquid density")
+    masses_f = np.full(len(fluid), m)
+    rho_l = float(np.mean(sph_density(core, fluid, masses_f, h, dim, kernel)))
+    first = contact_angle(fluid, m, h, wall, rho_l, rho_g, dim, kernel, **kw)
+    depth = first.R - np.linalg.norm(fluid - first.centre, axis=1)
+    bulk = fluid[(depth > h) & (fluid[:, -1] > wall + h)]
+    if len(bulk):
+        rho_l = float(np.mean(sph_density(bulk, fluid, masses_f, h, dim, kernel)))
+    return contact_angle(fluid, m, h, wall, rho_l, rho_g, dim, kernel, **kw), wall, rho_l
+
+
+def _main(argv=None):
+    """python3 -m spam_analysis.wetting LOG DUMP: the contact angle of each snapshot of a dump
+    of the sessile drop examples (columns id type x y [z]), h, the kernel, the dimension and
+    the masses from the run's log; then the mean and its standard error."""
+    import argparse
+    from .lammpsio import read_dump, read_setup
+    p = argparse.ArgumentParser(prog="python3 -m spam_analysis.wetting", description=_main.__doc__)
+    p.add_argument("log")
+    p.add_argument("dump")
+    p.add_argument("--fluid-type", type=int, default=1)
+    p.add_argument("--wall-type", type=int, default=2)
+    p.add_argument("--skip", type=int, default=0, help="snapshots to leave out at the start")
+    args = p.parse_args(argv)
+    setup = read_setup(args.log)
+    dim, kernel = setup.dimension, setup.kernel or "lucy"
+    masses = {int(t): m for t, m in setup.masses.items() if t != "*"}
+    angles = []
+    for snap in read_dump(args.dump)[args.skip:]:
+        coords = np.column_stack([snap[c] for c in "xyz"[:dim]])
+        lengths = [hi - lo for lo, hi in snap.box[:dim - 1, :2]]
+        res, wall, rho_l = sessile_drop(coords, snap["type"], masses, setup.h, args.fluid_type,
+                                        args.wall_type, dim, kernel, periodic=lengths)
+        angles.append(res.theta)
+        print(f"step {snap.timestep}: theta = {res.theta:.2f} degrees, R = {res.R:.2f}, wall at "
+              f"{wall:.3f}, rho_l = {rho_l:.4f}, {len(res.points)} interface points")
+    n = len(angles)
+    err = np.std(angles, ddof=1) / math.sqrt(n) if n > 1 else float("nan")
+    print(f"contact angle: {np.mean(angles):.2f} +- {err:.2f} degrees ({n} snapshots)")
+
+
+if __name__ == "__main__":
+    _main()

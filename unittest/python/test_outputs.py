@@ -65,7 +65,9 @@ def test_fix_spam_rk4_vector_is_the_codes():
     enum = re.search(r"enum\s*\{\s*(VEC_\w+(?:,\s*VEC_\w+)*),\s*NVECTOR\s*\}",
                      (SRC / "fix_spam_rk4.cpp").read_text()).group(1)
     names = {"kinetic": "VEC_KINETIC", "internal": "VEC_INTERNAL", "total": "VEC_TOTAL", "Lz": "VEC_LZ",
-             "T": "VEC_TEMP", "Lx": "VEC_LX", "Ly": "VEC_LY", "friction_iterations": "VEC_FRICTION_ITERATIONS"}
+             "T": "VEC_TEMP", "Lx": "VEC_LX", "Ly": "VEC_LY", "friction_iterations": "VEC_FRICTION_ITERATIONS",
+             "wall_impulse_x": "VEC_WALL_IMPULSE_X", "wall_impulse_y": "VEC_WALL_IMPULSE_Y",
+             "wall_impulse_z": "VEC_WALL_IMPULSE_Z", "wall_work": "VEC_WALL_WORK"}
     assert [names[n] for n in outputs.VECTOR["spam/rk4"]] == re.split(r",\s*", enum)
 
 

@@ -351,6 +351,79 @@ def test_moving_walls_move_at_their_velocity(moving_runs):
     np.testing.assert_allclose(np.diff(data[:, 6]), 0.2 * 0.5, rtol=1e-10)    # 0.5 per output
 
 
+# 3d: a film of 5 layers of the unit cubic lattice on a wall of 6 (thicker than H = 5)
+WALL_SYSTEM3D = """
+units           lj
+dimension       3
+atom_style      sph
+atom_modify     map array
+boundary        p p p
+comm_modify     vel yes
+newton          {newton}
+lattice         sc 1.0
+region          box block 0 10 0 10 0 30 units box
+create_box      2 box
+region          wall block 0 9.9 0 9.9 0 5.9 units box
+create_atoms    2 region wall
+region          film block 0 9.9 0 9.9 6.8 10.7 units box
+create_atoms    1 region film
+mass            * 1.0
+reset_atoms     id sort yes
+group           fluid type 1
+group           wall type 2
+pair_style      spam/vdw h 2.5 H 5.0
+pair_coeff      1 1 {coeff}
+pair_coeff      2 2 wall
+pair_coeff      1 2 wall a 1.5
+neighbor        0.8 bin
+timestep        {dt}
+velocity        fluid create 0.3 4928 dist gaussian loop geom
+velocity        fluid set 0.05 NULL NULL sum yes
+fix             int fluid spam/rk4 temp 0.54
+compute         e all property/atom esph
+"""
+
+
+def run_film3d(dt, t_end=2.0, nout=10):
+    lmp = new_lammps()
+    commands(lmp, WALL_SYSTEM3D.format(newton="on", coeff=VDW, dt=dt))
+    steps = int(round(t_end / dt))
+    out = []
+    for k in range(nout + 1):
+        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
+        n = lmp.extract_global("nlocal")
+        fluid = lmp.numpy.extract_atom("type")[:n] == 1
+        f = lmp.numpy.extract_atom("f")[:n]
+        out.append([lmp.extract_fix("int", 0, 1, 2), *f[fluid].sum(axis=0), *f[~fluid].sum(axis=0),
+                    np.abs(f[~fluid]).sum()])
+    lmp.close()
+    return np.array(out)
+
+
+def test_3d_walls_conserve_energy_and_momentum():
+    runs = {dt: run_film3d(dt) for dt in (0.1, 0.05)}
+    drift = {dt: np.abs(d[:, 0] - d[0, 0]).max() for dt, d in runs.items()}
+    # measured: drift 3.4e-7 of |E| at 0.05 over t = 2; ratios 15.9, 16.0 per halving of dt
+    assert drift[0.05] < 1e-6 * abs(runs[0.05][0, 0])
+    assert np.log2(drift[0.1] / drift[0.05]) > 3.5
+    d = runs[0.05]
+    assert np.abs(d[:, 3]).max() > 1.0                  # the wall holds the film up along z
+    assert np.all(np.abs(d[:, 1:4] + d[:, 4:7]).max(axis=1) < 1e-12 * d[:, 7])
+
+
+def test_3d_walls_independent_of_ranks_and_newton(tmp_path):
+    states = []
+    for nprocs, newton in ((1, "on"), (4, "off")):
+        run = tmp_path / f"{nprocs}{newton}"
+        run.mkdir()
+        script = (WALL_SYSTEM3D.format(newton=newton, coeff=VDW, dt=0.05) + "run 20\n"
+                  + "write_dump all custom final.dump id x y z vx vy vz c_e modify sort id format float %.17g\n")
+        run_lmp(script, run, nprocs=nprocs)
+        states.append(final_state(run / "final.dump"))
+    np.testing.assert_allclose(states[1], states[0], **TOL)
+    assert np.abs(states[0][:, 4:7]).max() > 0.01
+
+
 BASE = wall_system()
 
 

@@ -5,10 +5,14 @@ known angle on the wall y = 0 (z = 0), so that the mid-density contour is the ca
 within the lattice's roughness; the analysis must return the cap's angle, also when the drop
 straddles a periodic boundary along the wall."""
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
+from conftest import REPO
 from spam_analysis import wetting
 
 NEEDS_LAMMPS = False
@@ -85,3 +89,48 @@ def test_blocks_give_the_mean_and_its_standard_error():
     assert res.theta == pytest.approx(np.mean(res.angles))
     assert res.theta_err == pytest.approx(np.std(res.angles, ddof=1) / math.sqrt(3))
     assert res.theta == pytest.approx(90.0, abs=0.5) and res.theta_err == pytest.approx(10 / math.sqrt(3), rel=0.05)
+
+
+def wall_rows(width, spacing, rows, top):
+    xs = np.arange(0.0, width, spacing)
+    return np.array([(x, top - k * spacing) for k in range(rows) for x in xs])
+
+
+def test_wall_surface_is_half_a_spacing_above_the_top_row():
+    assert wetting.wall_surface(wall_rows(10.0, 0.8, 4, 2.0)) == pytest.approx(2.4)
+    with pytest.raises(ValueError, match="one layer"):
+        wetting.wall_surface(wall_rows(10.0, 0.8, 1, 2.0))
+
+
+def test_sessile_drop_finds_the_wall_and_the_liquid_density():
+    # a 90 degree cap (spacing 0.5, so rho_l = 4) whose wall surface is 0: rows at -0.25, -0.75, ..
+    drop = cap(90.0, 25.0, 0.5, 2)
+    wall = wall_rows(80.0, 0.5, 6, -0.25) - [40.0, 0.0]
+    positions = np.r_[drop, wall]
+    types = np.r_[np.ones(len(drop), int), np.full(len(wall), 2)]
+    res, surface, rho_l = wetting.sessile_drop(positions, types, {1: 1.0, 2: 1.0}, h=3.0)
+    assert surface == pytest.approx(0.0)
+    assert rho_l == pytest.approx(4.0, rel=0.01)
+    assert res.theta == pytest.approx(90.0, abs=0.5)
+
+
+def test_command_line_reads_the_run(tmp_path):
+    drop = cap(120.0, 20.0, 0.5, 2) + [50.0, 0.0]
+    wall = wall_rows(100.0, 0.5, 6, -0.25)
+    atoms = np.r_[drop, wall]
+    types = np.r_[np.ones(len(drop), int), np.full(len(wall), 2)]
+    lines = []
+    for step in (0, 100):
+        lines += ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(atoms)),
+                  "ITEM: BOX BOUNDS pp pp pp", "0 100", "-5 60", "-0.5 0.5", "ITEM: ATOMS id type x y"]
+        lines += [f"{k + 1} {t} {x:.8g} {y:.8g}" for k, (t, (x, y)) in enumerate(zip(types, atoms))]
+    (tmp_path / "sessile.dump").write_text("\n".join(lines) + "\n")
+    (tmp_path / "log.lammps").write_text("dimension       2\nmass            1 1.0\nmass            2 1.0\n"
+                                         "pair_style      spam/vdw h 3.0 H 6.0\n")
+    env = dict(os.environ, PYTHONPATH=str(REPO / "python"))
+    proc = subprocess.run([sys.executable, "-m", "spam_analysis.wetting", "log.lammps", "sessile.dump"],
+                          cwd=tmp_path, capture_output=True, text=True, env=env)
+    assert proc.returncode == 0, proc.stderr
+    theta = float(proc.stdout.split("contact angle: ")[1].split()[0])
+    assert theta == pytest.approx(120.0, abs=0.5)
+    assert "(2 snapshots)" in proc.stdout
