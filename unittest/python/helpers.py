@@ -174,6 +174,7 @@ SHORT = {
     "oscillation3d": dict(nprep=200, nrelax=100, nave=100, nosc=10),
     "rotation3d": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
     "wall": dict(nprep=200, nrun=10),
+    "wetting": dict(nprep=400, nspread=0, nrun=0),
 }
 
 

@@ -19,7 +19,8 @@ from conftest import run_lmp, thermo_table
 from spam_analysis import outputs
 from helpers import EXAMPLES, SHORT, column, column_index, example_reference as reference
 
-NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d", "wall")
+NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d", "wall",
+         "wetting")
 
 # L_z (fix spam/rk4 and compute spam/shape), L_z/I: zero up to round-off at first; by their
 # names and, in a log written before the examples named them, their positions
