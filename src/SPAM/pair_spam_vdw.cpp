@@ -125,7 +125,7 @@ double PairSPAMVdw::*const PairSPAMVdw::COEFF_MEMBERS[PairSPAMVdw::NCOEFF] = {
 PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
     Pair(lmp), dim(2), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
     ptensor(nullptr), qflux(nullptr), nwall_types(0), wallflag(nullptr), a_wall(nullptr),
-    fluid_numneigh(nullptr), pass_list_step(-1), short_first(nullptr), short_num(nullptr),
+    fluid_numneigh(nullptr), pass_list_build(-1), short_first(nullptr), short_num(nullptr),
     restart_version(0)
 {
   if (lmp->citeme) lmp->citeme->add(CITE_SPAM);
@@ -718,8 +718,9 @@ void PairSPAMVdw::prepare_pass_list()
     return;
   }
   pass = PassList{(int) fluid_ilist.size(), fluid_ilist.data(), fluid_numneigh};
-  if (pass_list_step == neighbor->lastcall) return;
-  pass_list_step = neighbor->lastcall;
+  // ncalls counts the builds; the step of the last build (lastcall) may repeat (reset_timestep)
+  if (pass_list_build == neighbor->ncalls) return;
+  pass_list_build = neighbor->ncalls;
 
   const int *type = atom->type;
   fluid_ilist.clear();
@@ -1595,7 +1596,7 @@ void PairSPAMVdw::check_walls()
   if (nwall_types && caloric != CALORIC_PAIR)
     error->all(FLERR, "Pair style spam/vdw walls need caloric pair: with caloric local the "
                       "fluid-wall cohesion has no place in the internal energy");
-  pass_list_step = -1;
+  pass_list_build = -1;
   if (nwall_types && nmax > 0) memory->grow(fluid_numneigh, nmax, "pair:fluid_numneigh");
 }
 

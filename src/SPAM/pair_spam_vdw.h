@@ -191,12 +191,12 @@ class PairSPAMVdw : public Pair {
   PassList pass;
   std::vector<int> fluid_ilist;
   int *fluid_numneigh;
-  bigint pass_list_step;    // neighbor->lastcall when the list was last partitioned
+  bigint pass_list_build;    // neighbor->ncalls when the list was last partitioned
   void prepare_pass_list();
   bool fluid_atom(int i) const;    // not a wall atom
 
-  // the fluid-wall pairs closer than H; those closer than h with grad_f w_h(r_fw), for the
-  // mirrored state of passes 2 and 3
+  // the fluid-wall pairs of the neighbor list; those closer than h with grad_f w_h(r_fw), for
+  // the mirrored state of passes 2 and 3
   struct WallPair {
     int f, w;
   };

@@ -151,6 +151,19 @@ def test_walls_run_really_moves_the_fluid_and_not_the_wall(reference, tmp_path):
     assert np.array_equal(before[wall, 1:5], reference[wall, 1:5])
 
 
+def test_a_list_rebuilt_at_a_repeated_step_is_partitioned_again(tmp_path):
+    # run 5 builds the lists at step 0 only; after reset_timestep 0 the next run builds them at
+    # step 0 again, from atoms that have moved: the wall pairs must be found anew (each run's
+    # init forgets the partition as well, so a partition keyed by the step would pass too)
+    (tmp_path / "plain").mkdir()
+    (tmp_path / "reset").mkdir()
+    dump = DUMP.format(name="final.dump")
+    run_lmp(wall_system() + MOTION + "run 5\nrun 5\n" + dump, tmp_path / "plain")
+    run_lmp(wall_system() + MOTION + "run 5\nreset_timestep 0\nrun 5\n" + dump, tmp_path / "reset")
+    np.testing.assert_allclose(final_state(tmp_path / "reset/final.dump"),
+                               final_state(tmp_path / "plain/final.dump"), **TOL)
+
+
 def test_restart_with_walls_equals_uninterrupted_run(reference, tmp_path):
     run_lmp(wall_system() + MOTION + "run 20\nwrite_restart half.restart\n", tmp_path)
     # the restart holds which types are walls and the fluid-wall a (pair_style spam/vdw alone)
