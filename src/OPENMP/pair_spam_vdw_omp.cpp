@@ -101,6 +101,7 @@ void PairSPAMVdwOMP::compute(int eflag, int vflag)
   if (!thread_error.empty()) error->one(FLERR, "Pair spam/vdw/omp: {}", thread_error);
   // the wall pairs on the master thread, into the arrays of thread 0 (those of the atoms)
   wall_long_range(true);
+  wall_mirror_velocities();
   share_densities();
 
   // pass 2: gradients

@@ -64,7 +64,8 @@ enum RestartInt { RI_EOS, RI_CALORIC, RI_WORK, RI_KERNEL, NRESTART_INT };
 enum RestartDouble { RD_CUT_H, RD_CUT_HLONG, RD_COEFF, NRESTART_DOUBLE = RD_COEFF + PairSPAMVdw::NCOEFF };
 
 // communication stages: forward (owners to ghosts) and, with newton on, reverse (ghost sums)
-enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM };
+enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM, COMM_WALL_SUM, COMM_WALL_MIRROR };
+constexpr int NWALLSUM = 4;      // reverse: the Shepard sums of a wall atom; forward: 3 of them
 constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
 constexpr int MAXFLUX = 9;      // forward: P/rho^2 (6 in 3d), Q/rho^2 (3 in 3d)
 
@@ -125,8 +126,8 @@ double PairSPAMVdw::*const PairSPAMVdw::COEFF_MEMBERS[PairSPAMVdw::NCOEFF] = {
 PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
     Pair(lmp), dim(2), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
     ptensor(nullptr), qflux(nullptr), nwall_types(0), wallflag(nullptr), a_wall(nullptr),
-    fluid_numneigh(nullptr), pass_list_build(-1), short_first(nullptr), short_num(nullptr),
-    restart_version(0)
+    fluid_numneigh(nullptr), pass_list_build(-1), wall_mirror(nullptr), short_first(nullptr),
+    short_num(nullptr), restart_version(0)
 {
   if (lmp->citeme) lmp->citeme->add(CITE_SPAM);
   single_enable = 0;
@@ -166,6 +167,7 @@ PairSPAMVdw::~PairSPAMVdw()
   memory->destroy(short_first);
   memory->destroy(short_num);
   memory->destroy(fluid_numneigh);
+  memory->destroy(wall_mirror);
   for (auto &pairs : short_pairs) {
     memory->destroy(pairs.j);
     memory->destroy(pairs.grad);
@@ -202,6 +204,7 @@ void PairSPAMVdw::compute(int eflag, int vflag)
   clear_sums(sums, SUM_DENSITY, 0, nsummed());
   long_range_pass(0, inum, true, sums);
   wall_long_range(true);
+  wall_mirror_velocities();
   share_densities();
 
   clear_sums(sums, SUM_GRADIENT, 0, nsummed());
@@ -688,9 +691,10 @@ void PairSPAMVdw::tally_internal_energy()
    the density of a fluid atom f closer than h, and the pair has the
    cohesive energy -2 a_fw m_f m_w w_H(r), all of it in f's internal energy,
    which pays the pair force's work f.(v_f - v_w).  Closer than h, the wall
-   atom mirrors f's state: its velocity is the wall's own, its T and rho are
-   f's, its pressure tensor is f's, so that
-     grad v_f += (m_w / rho_f) (v_w - v_f) (x) grad_f w_h,   no grad T,
+   atom mirrors f's state: its T and rho are f's, its pressure tensor is
+   f's, and its velocity continues the fluid's shear into the wall (v'_w of
+   wall_mirror_velocities()), so that
+     grad v_f += (m_w / rho_f) (v'_w - v_f) (x) grad_f w_h,  no grad T,
      F_f = -2 m_f m_w (P_f / rho_f^2) . grad_f w_h,          no heat,
    and f's internal energy pays all the work F_f.(v_f - v_w).  Against a
    fixed wall the fluid's kinetic + internal energy is then conserved, and
@@ -787,7 +791,7 @@ void PairSPAMVdw::wall_long_range(bool with_forces)
 
     if (rsq < cut_hsq) {
       if (f_sums) rho[fa] += mw * kernel_h.w(r);
-      WallShortPair near{fa, w, {0.0, 0.0, 0.0}};
+      WallShortPair near{fa, w, r, {0.0, 0.0, 0.0}};
       const double dw = kernel_h.dw_over_r(r);
       for (int c = 0; c < dim; c++) near.grad[c] = dw * del[c];
       wall_short.push_back(near);
@@ -811,6 +815,43 @@ void PairSPAMVdw::wall_long_range(bool with_forces)
 }
 
 /* ----------------------------------------------------------------------
+   the velocity of each wall atom's mirror in the velocity gradients, after
+   Adami, Hu & Adams (2012): 2 v_w - (the fluid's velocity at the wall atom,
+   the Shepard average over the fluid atoms closer than h), so that the
+   shear continues into the wall and the fluid does not slip; v_w where no
+   fluid is near.  Sums onto ghost wall atoms go to their owners (newton
+   on), the mirror velocities of owned wall atoms to their ghosts.
+------------------------------------------------------------------------- */
+
+void PairSPAMVdw::wall_mirror_velocities()
+{
+  if (!nwall_types) return;
+  double **v = atom->v;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  for (int i = 0; i < nall; i++)
+    for (int c = 0; c < NWALLSUM; c++) wall_mirror[i][c] = 0.0;
+  for (const WallShortPair &near : wall_short) {
+    const int fa = near.f, w = near.w;
+    if (!newton_pair && w >= nlocal) continue;
+    const double weight = kernel_h.w(near.r);
+    for (int c = 0; c < 3; c++) wall_mirror[w][c] += weight * v[fa][c];
+    wall_mirror[w][3] += weight;
+  }
+  sum_ghost_contributions(COMM_WALL_SUM, NWALLSUM);
+  const int *type = atom->type;
+  for (int i = 0; i < nlocal; i++) {
+    if (!wall[type[i]]) continue;
+    double *mirror = wall_mirror[i];
+    const double total = mirror[3];
+    for (int c = 0; c < 3; c++)
+      mirror[c] = total > 0.0 ? 2.0 * v[i][c] - mirror[c] / total : v[i][c];
+  }
+  comm_stage = COMM_WALL_MIRROR;
+  comm->forward_comm(this, 3);
+}
+
+/* ----------------------------------------------------------------------
    after pass 2: the wall pairs' share of the fluid atoms' velocity
    gradients; the mirror has f's temperature, so grad T gets nothing
 ------------------------------------------------------------------------- */
@@ -826,9 +867,10 @@ void PairSPAMVdw::wall_gradients()
   for (const WallShortPair &near : wall_short) {
     const int fa = near.f, w = near.w;
     if (!newton_pair && fa >= nlocal) continue;
+    // the mirror's velocity: no slip at the wall (wall_mirror_velocities())
     const double scale = mass[type[w]] / rho[fa];
     for (int a = 0; a < dim; a++) {
-      const double dv = scale * (v[w][a] - v[fa][a]);
+      const double dv = scale * (wall_mirror[w][a] - v[fa][a]);
       for (int b = 0; b < dim; b++) gradient[fa][a * dim + b] += dv * near.grad[b];
     }
   }
@@ -1346,7 +1388,13 @@ void PairSPAMVdw::grow_arrays()
   memory->grow(qflux, nmax, dim, "pair:qflux");
   memory->grow(short_first, nmax, "pair:short_first");
   memory->grow(short_num, nmax, "pair:short_num");
-  if (nwall_types) memory->grow(fluid_numneigh, nmax, "pair:fluid_numneigh");
+  if (nwall_types) grow_wall_arrays();
+}
+
+void PairSPAMVdw::grow_wall_arrays()
+{
+  memory->grow(fluid_numneigh, nmax, "pair:fluid_numneigh");
+  memory->grow(wall_mirror, nmax, NWALLSUM, "pair:wall_mirror");
 }
 
 /* ----------------------------------------------------------------------
@@ -1597,7 +1645,7 @@ void PairSPAMVdw::check_walls()
     error->all(FLERR, "Pair style spam/vdw walls need caloric pair: with caloric local the "
                       "fluid-wall cohesion has no place in the internal energy");
   pass_list_build = -1;
-  if (nwall_types && nmax > 0) memory->grow(fluid_numneigh, nmax, "pair:fluid_numneigh");
+  if (nwall_types && nmax > 0) grow_wall_arrays();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1882,6 +1930,9 @@ int PairSPAMVdw::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag
       buf[m++] = atom->rho[j];
       buf[m++] = temperature[j];
     }
+  } else if (comm_stage == COMM_WALL_MIRROR) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 3; c++) buf[m++] = wall_mirror[list[k]][c];
   } else {
     const int nt = ntensor(dim);
     for (int k = 0; k < n; k++) {
@@ -1904,6 +1955,9 @@ void PairSPAMVdw::unpack_forward_comm(int n, int first, double *buf)
       atom->rho[i] = buf[m++];
       temperature[i] = buf[m++];
     }
+  } else if (comm_stage == COMM_WALL_MIRROR) {
+    for (int i = first; i < last; i++)
+      for (int c = 0; c < 3; c++) wall_mirror[i][c] = buf[m++];
   } else {
     const int nt = ntensor(dim);
     for (int i = first; i < last; i++) {
@@ -1923,6 +1977,8 @@ int PairSPAMVdw::pack_reverse_comm(int n, int first, double *buf)
     if (comm_stage == COMM_DENSITY_SUM) {
       buf[m++] = atom->rho[i];
       buf[m++] = ecoh[i];
+    } else if (comm_stage == COMM_WALL_SUM) {
+      for (int c = 0; c < NWALLSUM; c++) buf[m++] = wall_mirror[i][c];
     } else {
       for (int c = 0; c < ngradient(); c++) buf[m++] = gradient[i][c];
     }
@@ -1940,6 +1996,8 @@ void PairSPAMVdw::unpack_reverse_comm(int n, int *list, double *buf)
     if (comm_stage == COMM_DENSITY_SUM) {
       atom->rho[j] += buf[m++];
       ecoh[j] += buf[m++];
+    } else if (comm_stage == COMM_WALL_SUM) {
+      for (int c = 0; c < NWALLSUM; c++) wall_mirror[j][c] += buf[m++];
     } else {
       for (int c = 0; c < ngradient(); c++) gradient[j][c] += buf[m++];
     }
@@ -1971,6 +2029,7 @@ double PairSPAMVdw::memory_usage()
 {
   double bytes = (double) nmax * (2 + ngradient() + ntensor(dim) + dim) * sizeof(double);
   bytes += (double) nmax * 2 * sizeof(int);
+  if (nwall_types) bytes += (double) nmax * (sizeof(int) + NWALLSUM * sizeof(double));
   for (const auto &pairs : short_pairs)
     bytes += (double) pairs.max * (sizeof(int) + dim * sizeof(double));
   for (const auto &near : near_scratch)

@@ -202,16 +202,22 @@ class PairSPAMVdw : public Pair {
   };
   struct WallShortPair {
     int f, w;
+    double r;
     double grad[3];
   };
   std::vector<WallPair> wall_pairs;
   std::vector<WallShortPair> wall_short;
+  // per wall atom: the Shepard sums sum_f w_h(r_wf) v_f (0-2) and sum_f w_h(r_wf) (3) of the
+  // fluid atoms closer than h, then the velocity of its mirror in the gradients (0-2)
+  double **wall_mirror;
   void wall_long_range(bool with_forces);
+  void wall_mirror_velocities();
   void wall_gradients();
   void wall_short_range_forces();
   void check_walls();
 
   virtual void grow_arrays();
+  void grow_wall_arrays();
   void grow_short_pairs(ShortPairs &pairs, bigint npairs);
   Sums atom_sums();
   int nsummed() const;

@@ -59,6 +59,16 @@ def test_wall_layer_prints_the_densities(tmp_path):
         proc.stdout[-2000:]
 
 
+def test_couette_runs_and_its_profile_is_fitted(tmp_path):
+    run_lmp((DIAG / "in.couette").read_text(), tmp_path, args=["-var", "nrelax", "20", "-var", "navg", "20"])
+    proc = subprocess.run([sys.executable, str(DIAG / "couette_profile.py"), "log.lammps", "couette.profile"],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert re.search(r"^couette: U = 0.1, eta = 5: shear rate \S+ \(no slip at the surfaces: 0.0129615\), "
+                     r"wall stress \S+, viscosity \S+ \(\S+ %\); the profile reaches -U, \+U at \S+, \S+, "
+                     r"the walls' surfaces at 7.329, 22.760$", proc.stdout, re.M), proc.stdout
+
+
 def test_tau_omega_runs_and_tabulates(tmp_path):
     short = ["--var", "N", "400", "--var", "h", "15", "--var", "nprep", "200", "--var", "nsettle", "100",
              "--var", "nspin", "50", "--var", "ndecay", "300", "--var", "nevery", "10"]

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from conftest import VDW, commands, new_lammps, run_lmp
-from helpers import TOL, final_state, lucy_w
+from helpers import TOL, final_state, lucy_dw_over_r, lucy_w
 from spam_analysis import vdw
 
 WALL_SYSTEM = """
@@ -181,11 +181,11 @@ def test_the_fluid_wall_cohesion_acts(reference, tmp_path):
     assert np.abs(final_state(tmp_path / "final.dump")[:, 1:5] - reference[:, 1:5]).max() > 1e-3
 
 
-# a block of 20 x 20 atoms at rest in a uniform shear flow v_x = 0.01 (y - 10), uniform T: its
-# lower 6 rows fluid, or a wall of the same atoms with the fluid's a.  Such a wall continues the
-# fluid: the atoms closer than h to it have the wall's density, and the mirror gives the wall
-# atoms their own P, which in a uniform state is the P the fluid atoms in their place would
-# have; so the forces on the fluid are those of the all-fluid block, and vanish
+# a block of 20 x 20 atoms moving together at (0.1, 0.05), uniform T: its lower 6 rows fluid,
+# or a wall of the same atoms with the fluid's a.  Such a wall continues the fluid: the atoms
+# closer than h to it have the wall's density, the mirror gives the wall atoms their own P,
+# which in a uniform state is the P the fluid atoms in their place would have, and the mirror's
+# velocity is the common one; so the forces on the fluid are those of the all-fluid block
 CONTINUED = """
 units           lj
 dimension       2
@@ -208,7 +208,7 @@ pair_coeff      1 1 {coeff}
 pair_coeff      2 2 wall
 pair_coeff      1 2 wall a 2.0
 neighbor        1.0 bin
-velocity        all ramp vx -0.1 0.1 y 0 20 sum no units box
+velocity        all set 0.1 0.05 0.0
 fix             int fluid spam/rk4 temp 0.54
 run             0
 """
@@ -238,6 +238,50 @@ def test_a_wall_that_continues_the_fluid_leaves_it_at_rest():
     # the fluid rows within H of the wall, whose neighbours' state is uniform in both blocks
     near = (y > 5.5) & (y < 12.5)
     np.testing.assert_allclose(with_wall[near], all_fluid[near], rtol=0, atol=1e-12 * scale)
+
+
+def test_the_mirror_velocity_continues_the_shear_into_the_wall():
+    """The velocity gradient of the fluid atoms near a wall at rest, in a shear flow with random
+    velocities on it, against a direct sum: fluid partners as in the bulk, and each wall atom with
+    the mirror velocity 2 v_w - sum_f w_h v_f / sum_f w_h (Adami, Hu & Adams 2012)."""
+    lmp = new_lammps()
+    commands(lmp, CONTINUED.format(lower=2, coeff=VDW).replace(
+        "velocity        all set 0.1 0.05 0.0",
+        "velocity        fluid ramp vx 0.0 0.2 y 6 20 sum no units box\n"
+        "velocity        fluid create 0.01 77 sum yes dist gaussian") + "compute spam all spam/atom\nrun 0\n")
+    n = lmp.extract_global("nlocal")
+    order = np.argsort(lmp.numpy.extract_atom("id")[:n])
+    x = lmp.numpy.extract_atom("x")[:n, :2][order].copy()
+    v = lmp.numpy.extract_atom("v")[:n, :2][order].copy()
+    rho = lmp.numpy.extract_atom("rho")[:n][order].copy()
+    grad = lmp.numpy.extract_compute("spam", 1, 2)[:n, 4:8][order].copy()
+    lmp.close()
+    h, box = 3.0, np.array([20.0, 40.0])
+    wall = x[:, 1] < 5.5
+
+    def separation(points, p):
+        d = p - points
+        return d - box * np.round(d / box)
+
+    mirror = np.zeros_like(v)
+    for w in np.flatnonzero(wall):
+        d = separation(x[~wall], x[w])
+        weight = lucy_w(np.hypot(d[:, 0], d[:, 1]), h)
+        total = weight.sum()                                  # 0: no fluid within h
+        mirror[w] = 2.0 * v[w] - (weight[:, None] * v[~wall]).sum(axis=0) / total if total else v[w]
+    assert np.abs(mirror[wall][:, 0]).max() > 0.01          # the shear continues into the wall
+    checked = 0
+    for i in np.flatnonzero(~wall & (x[:, 1] < 9.0)):
+        d = separation(x, x[i])                              # x_i - x_j
+        r = np.hypot(d[:, 0], d[:, 1])
+        near = (r < h) & (r > 0)
+        gw = lucy_dw_over_r(r[near], h)[:, None] * d[near]   # grad_i w_ij
+        partner = np.where(wall[near], mirror[near].T, v[near].T).T
+        scale = np.where(wall[near], 1.0 / rho[i], 2.0 / (rho[i] + rho[near]))
+        g = ((scale[:, None] * (partner - v[i]))[:, :, None] * gw[:, None, :]).sum(axis=0)
+        np.testing.assert_allclose(grad[i], g.ravel(), rtol=1e-10, atol=1e-12)
+        checked += 1
+    assert checked == 60
 
 
 def test_the_fluid_wall_cohesive_energy_is_all_the_fluid_atoms():
