@@ -95,14 +95,14 @@ def max_drift(data, column):
 
 def test_energy_conserved_against_a_fixed_wall(film_runs):
     data = film_runs[0.05]
-    # measured 1.2e-7 over t = 20 (2.3e-5 of |E| = 200.6)
+    # measured 1.2e-7 over t = 20 (2.5e-5 of |E| = 200.6)
     assert max_drift(data, 0) / abs(data[0, 0]) < 2e-7
     # the energy that moves between kinetic and internal is far larger than the drift
     assert np.ptp(data[:, 1]) > 1e5 * max_drift(data, 0)
 
 
 def test_energy_drift_against_a_fixed_wall_scales_as_dt4(film_runs):
-    # measured ratios 13.2, 14.7 (and 15.4 for 0.025 -> 0.0125) per halving: order 3.8
+    # measured ratios 13.3, 14.8 (and 15.4 for 0.025 -> 0.0125) per halving: order 3.8
     order = np.polyfit(np.log(DTS), np.log([max_drift(film_runs[dt], 0) for dt in DTS]), 1)[0]
     assert 3.5 < order < 4.5
 
@@ -303,7 +303,7 @@ def test_the_fluid_wall_cohesive_energy_is_all_the_fluid_atoms():
 def test_liquid_against_a_wall_that_continues_it_keeps_its_bulk_density():
     """A film of 30 rows settles for t = 200 (thermostat at T = 0.54) on a wall of the
     liquid's mass density (Maxwell's rho_l of the vdW fluid) with a_fw = a: the fluid stays out
-    of the wall, and the density within h of it is the bulk's (measured: every atom within 0.3 %;
+    of the wall, and the density within h of it is the bulk's (measured: every atom within 0.2 %;
     examples/diagnostics/in.wall_layer gives the same for other walls)."""
     rho_l = vdw.coexistence(0.54).rho_liquid
     script = (wall_system().replace("mass            * 1.0", f"mass            1 1.0\nmass            2 {rho_l}")
@@ -389,8 +389,9 @@ def fluid_after(dt, t_end=2.0):
 
 def test_the_fluid_beside_a_moving_wall_keeps_its_order():
     # the wall atoms are where their motion puts them in every stage, so the fluid's positions
-    # converge as beside a wall at rest: measured order 3.35 from dt = 0.1 to 0.05 (3.32 with
-    # the lid at rest, 3.21 without it: positions converge at about 3 here, the energy at 3.8)
+    # converge as beside a wall at rest: measured order 3.75 from dt = 0.1 to 0.05 against
+    # dt = 0.0125 (3.17 with the lid at rest, 3.20 without it: positions converge at about 3
+    # here, the energy at 3.8)
     reference = fluid_after(0.0125)
     box = np.array([20.0, 40.0])
 
