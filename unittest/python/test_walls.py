@@ -20,6 +20,7 @@ import pytest
 from conftest import VDW, commands, new_lammps, run_lmp
 from helpers import TOL, final_state, lucy_dw_over_r, lucy_w
 from spam_analysis import vdw
+from spam_analysis.reproduce import lammpsrun
 
 WALL_SYSTEM = """
 units           lj
@@ -525,6 +526,6 @@ def test_bad_wall_input_gives_clear_error(tmp_path, name):
     script, message = ERRORS[name]
     proc = run_lmp(script + "\n", tmp_path, check=False)
     assert proc.returncode != 0
-    errors = [line for line in proc.stdout.splitlines() if line.startswith("ERROR")]
+    errors = lammpsrun.errors(proc.stdout)
     assert errors, proc.stdout[-2000:]
     assert re.search(message, errors[0]), errors[0]
