@@ -31,6 +31,7 @@ SIMD = "src/SPAM/spam_simd.h"
 PLUGIN = "plugin/spamplugin.cpp"    # built in build/plugin (tools/build-plugin.sh), not in build/
 PY = "unittest/python/"
 WETTING = "python/spam_analysis/wetting.py"
+WALL_THEORY = "python/spam_analysis/wall_theory.py"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
 COHESION_WORK = "      const double work = 0.5 * dot<DIM>(fij, dv);"
@@ -432,6 +433,20 @@ MUTATIONS = [
      [PY + "test_wetting.py::test_a_satellite_droplet_is_not_the_drop"]),
     ("wetting: the contact angle outside the liquid", WETTING,
      "cos_theta = (wall - c[-1]) / R", "cos_theta = (c[-1] - wall) / R", [PY + "test_wetting.py"]),
+    ("wall theory: the mirror's field left out", WALL_THEORY, "U = M @ d1", "U = 0.0 * (M @ d1)",
+     [PY + "test_wall_theory.py::test_a_wall_that_continues_the_liquid_leaves_it_uniform"]),
+    ("wall theory: the wall's cohesion a_fw instead of 2 a_fw", WALL_THEORY,
+     "- 2.0 * a_fw * rHw", "- a_fw * rHw",
+     [PY + "test_wall_theory.py::test_a_wall_that_continues_the_liquid_leaves_it_uniform"]),
+    ("wall theory: p_T with half the cohesion", WALL_THEORY,
+     "- a * rho * rho_H", "- 0.5 * a * rho * rho_H",
+     [PY + "test_wall_theory.py::test_the_mechanical_tension_of_the_free_interface_is_the_variational_one"]),
+    ("wall theory: the mirror's force on the fluid halved", WALL_THEORY,
+     "U = M @ d1", "U = 0.5 * (M @ d1)",
+     [PY + "test_wall_theory.py::test_the_wall_holds_up_the_fluid_with_its_pressure"]),
+    ("wall theory: a finite drop at coexistence", WALL_THEORY,
+     "    return brentq(excess, -0.1, hi, xtol=1e-15)", "    return 0.0",
+     [PY + "test_wall_theory.py::test_a_finite_drop_approaches_young_angle_as_gibbs_adsorption_says"]),
     ("harness: cohesive force a instead of 2a", PAIR,
      "near_fcentral[k] = two_a * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;",
      "near_fcentral[k] = avdw * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;", ["harness"]),
