@@ -10,6 +10,8 @@
     theory, slab   the mean-field theory of the model, the planar slab's analysis (import them
               explicitly)
     wetting   contact angles of sessile drops from the SPH density (import it explicitly)
+    wall_theory  the mean-field fluid against a SPAM wall and Young's contact angle (import it
+              explicitly)
 
 The reproduction of the paper (job list, runner, per-group analyses, report) is the package
 spam_analysis.reproduce on top of these; no module here imports it.

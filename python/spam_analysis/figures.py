@@ -1,4 +1,5 @@
-"""The paper's Figs. 1-11 drawn with matplotlib (Agg) from plain numpy arrays.
+"""The paper's Figs. 1-11 drawn with matplotlib (Agg) from plain numpy arrays (and Fig. 12, the
+contact angles of sessile drops on a SPAM wall, not in the paper).
 
 Every function takes the output path first, writes a PNG there and returns the path.
 Optional `paper=` arguments overlay the paper's reported values where it gives numbers.
@@ -138,6 +139,24 @@ def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None,
     ax.set_ylabel(r"$\gamma$")
     ax.legend(fontsize=8)
     ax.set_title(title)
+    return _save(fig, path)
+
+
+def fig12_contact_angles(path, a_fw, theta, err, theta_of_R, young):
+    """Contact angles of sessile drops on a SPAM wall against the fluid-wall a_fw (not in the
+    paper): measured (err the standard error of the snapshots), the mean-field theory's for a
+    drop of each run's radius, and Young's curve young = (a_fw, theta)."""
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.plot(young[0], young[1], "-", color="gray", lw=1.5, label="Young's angle (mean-field theory)")
+    ax.plot(a_fw, theta_of_R, "s", mfc="none", ms=7, color="C1",
+            label="theory for a drop of the measured radius")
+    ax.errorbar(a_fw, theta, yerr=np.asarray(err, float), fmt="o", ms=5, capsize=3, color="C0",
+                label="simulated sessile drops")
+    ax.set_xlabel(r"fluid-wall cohesion $a_{fw}$ (fluid: $a$ = 2)")
+    ax.set_ylabel(r"contact angle $\theta$ (degrees)")
+    ax.set_ylim(0.0, 180.0)
+    ax.legend(fontsize=8)
+    ax.set_title("Contact angle on a SPAM wall, T = 0.6 (not in the paper)")
     return _save(fig, path)
 
 

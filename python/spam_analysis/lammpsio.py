@@ -214,6 +214,8 @@ class RunSetup:
     computes: dict = field(default_factory=dict)        # ID -> style
     fixes: dict = field(default_factory=dict)
     compute_args: dict = field(default_factory=dict)    # ID -> the words after the style
+    fix_args: dict = field(default_factory=dict)        # ID -> the words after the style
+    pair_coeffs: dict = field(default_factory=dict)     # (I, J) -> the words after them
     kb: float = 0.0
 
     def theta(self, T):
@@ -270,10 +272,11 @@ def read_setup(source):
                 s.h, s.H, s.kernel = got
         elif cmd == "mass" and len(words) == 3:
             s.masses[words[1]] = float(words[2])
+        elif cmd == "pair_coeff" and len(words) >= 3:
+            s.pair_coeffs[(words[1], words[2])] = words[3:]
         elif cmd in ("compute", "fix") and len(words) >= 4:
             (s.computes if cmd == "compute" else s.fixes)[words[1]] = words[3]
-            if cmd == "compute":
-                s.compute_args[words[1]] = words[4:]
-            elif words[3] == "spam/rk4":
+            (s.compute_args if cmd == "compute" else s.fix_args)[words[1]] = words[4:]
+            if words[3] == "spam/rk4":
                 s.kb = _fluctuations_kb(words[4:])
     return s

@@ -176,12 +176,45 @@ def sessile_drop(positions, types, masses, h, fluid_type=1, wall_type=2, dim=2, 
     return contact_angle(fluid, m, h, wall, rho_l, rho_g, dim, kernel, **kw), wall, rho_l
 
 
+SnapshotAngle = namedtuple("SnapshotAngle", "step angle wall rho_l")
+SnapshotAngle.__doc__ = """One snapshot's contact angle: its timestep, the ContactAngle, the
+wall's surface and the drop's liquid density."""
+
+
+def snapshot_angles(log, dump, fluid_type=1, wall_type=2, skip=0):
+    """sessile_drop() of every snapshot of a dump of the sessile drop examples (columns id type
+    x y [z]) after the first `skip`, with h, the kernel, the dimension and the masses from the
+    run's log: a list of SnapshotAngle."""
+    from .lammpsio import read_dump, read_setup
+    setup = read_setup(log)
+    dim, kernel = setup.dimension, setup.kernel or "lucy"
+    masses = {int(t): m for t, m in setup.masses.items() if t != "*"}
+    out = []
+    for snap in read_dump(dump)[skip:]:
+        coords = np.column_stack([snap[c] for c in "xyz"[:dim]])
+        lengths = [hi - lo for lo, hi in snap.box[:dim - 1, :2]]
+        res, wall, rho_l = sessile_drop(coords, snap["type"], masses, setup.h, fluid_type,
+                                        wall_type, dim, kernel, periodic=lengths)
+        out.append(SnapshotAngle(snap.timestep, res, wall, rho_l))
+    return out
+
+
+def wall_mass_density(wall_positions, mass, lengths):
+    """The mass density of a lattice wall (atoms of one mass, positions n x dim, its normal
+    the last coordinate) spanning the periodic lengths along it: its mass over its volume, the
+    layers' count times their spacing (so that the wall's surface is half a spacing beyond its
+    top layer, as wall_surface says)."""
+    p = np.asarray(wall_positions, float)
+    layers = np.unique(np.round(p[:, -1], 6))
+    spacing = float(np.median(np.diff(layers))) if layers.size > 1 else float("nan")
+    return len(p) * mass / (float(np.prod(lengths)) * layers.size * spacing)
+
+
 def _main(argv=None):
     """python3 -m spam_analysis.wetting LOG DUMP: the contact angle of each snapshot of a dump
     of the sessile drop examples (columns id type x y [z]), h, the kernel, the dimension and
     the masses from the run's log; then the mean and its standard error."""
     import argparse
-    from .lammpsio import read_dump, read_setup
     p = argparse.ArgumentParser(prog="python3 -m spam_analysis.wetting", description=_main.__doc__)
     p.add_argument("log")
     p.add_argument("dump")
@@ -189,18 +222,11 @@ def _main(argv=None):
     p.add_argument("--wall-type", type=int, default=2)
     p.add_argument("--skip", type=int, default=0, help="snapshots to leave out at the start")
     args = p.parse_args(argv)
-    setup = read_setup(args.log)
-    dim, kernel = setup.dimension, setup.kernel or "lucy"
-    masses = {int(t): m for t, m in setup.masses.items() if t != "*"}
-    angles = []
-    for snap in read_dump(args.dump)[args.skip:]:
-        coords = np.column_stack([snap[c] for c in "xyz"[:dim]])
-        lengths = [hi - lo for lo, hi in snap.box[:dim - 1, :2]]
-        res, wall, rho_l = sessile_drop(coords, snap["type"], masses, setup.h, args.fluid_type,
-                                        args.wall_type, dim, kernel, periodic=lengths)
-        angles.append(res.theta)
-        print(f"step {snap.timestep}: theta = {res.theta:.2f} degrees, R = {res.R:.2f}, wall at "
-              f"{wall:.3f}, rho_l = {rho_l:.4f}, {len(res.points)} interface points")
+    snaps = snapshot_angles(args.log, args.dump, args.fluid_type, args.wall_type, args.skip)
+    for s in snaps:
+        print(f"step {s.step}: theta = {s.angle.theta:.2f} degrees, R = {s.angle.R:.2f}, wall at "
+              f"{s.wall:.3f}, rho_l = {s.rho_l:.4f}, {len(s.angle.points)} interface points")
+    angles = [s.angle.theta for s in snaps]
     n = len(angles)
     err = np.std(angles, ddof=1) / math.sqrt(n) if n > 1 else float("nan")
     print(f"contact angle: {np.mean(angles):.2f} +- {err:.2f} degrees ({n} snapshots)")

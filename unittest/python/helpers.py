@@ -1,6 +1,8 @@
 """Helpers shared by the test modules (a test module never imports another: test_layers.py):
 independent re-implementations of the kernels, the standard small runs, what runs compared across
 rank counts and builds share, and the examples' reference logs.  LAMMPS itself: conftest.py."""
+import math
+
 import numpy as np
 
 from spam_analysis import outputs
@@ -197,3 +199,18 @@ def column_index(cols, name):
 def column(block, name):
     cols, data = block
     return data[:, column_index(cols, name)]
+
+
+# ---- sessile drops (test_wetting.py, test_reproduce_wetting.py)
+
+def cap(theta, R, spacing, dim):
+    """Lattice sites (spacing apart, offset by half a spacing from the wall) inside the cap of
+    radius R and contact angle theta (degrees) on the wall at 0."""
+    yc = -R * math.cos(math.radians(theta))
+    g = np.arange(-R - spacing, R + spacing, spacing) + 0.5 * spacing
+    up = np.arange(0.5 * spacing, R + yc + spacing, spacing)
+    grids = np.meshgrid(*([g] * (dim - 1) + [up]), indexing="ij")
+    sites = np.column_stack([a.ravel() for a in grids])
+    centre = np.zeros(dim)
+    centre[-1] = yc
+    return sites[np.linalg.norm(sites - centre, axis=1) < R]

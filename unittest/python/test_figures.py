@@ -62,6 +62,13 @@ def test_all_figures(tmp_path):
         _check_png(p)
 
 
+def test_fig12_contact_angles(tmp_path):
+    from spam_analysis import figures
+    _check_png(figures.fig12_contact_angles(tmp_path / "f12.png", [0.5, 1.0, 1.5], [161, 117, 81],
+                                            [0.2, 0.1, 0.2], [161, 118, 82],
+                                            ([0.25, 0.5, 1.0, 1.5], [163, 146, 114, 80])))
+
+
 def test_fig2b_planar_profile(tmp_path):
     from spam_analysis import figures
     n = np.linspace(-30, 30, 31)

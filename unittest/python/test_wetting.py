@@ -13,22 +13,10 @@ import numpy as np
 import pytest
 
 from conftest import REPO
+from helpers import cap
 from spam_analysis import wetting
 
 NEEDS_LAMMPS = False
-
-
-def cap(theta, R, spacing, dim):
-    """Lattice sites (spacing apart, offset by half a spacing from the wall) inside the cap of
-    radius R and contact angle theta (degrees) on the wall at 0."""
-    yc = -R * math.cos(math.radians(theta))
-    g = np.arange(-R - spacing, R + spacing, spacing) + 0.5 * spacing
-    up = np.arange(0.5 * spacing, R + yc + spacing, spacing)
-    grids = np.meshgrid(*([g] * (dim - 1) + [up]), indexing="ij")
-    sites = np.column_stack([a.ravel() for a in grids])
-    centre = np.zeros(dim)
-    centre[-1] = yc
-    return sites[np.linalg.norm(sites - centre, axis=1) < R]
 
 
 @pytest.mark.parametrize("theta", [45.0, 90.0, 135.0])

@@ -1,9 +1,10 @@
 """All groups of a reproduction analysed together: the 2d runs (analysis2d), the 3d runs
-(analysis3d), the slabs (analysis_slab) and Fig. 6 redone (analysis_fig6), into one Analysis
+(analysis3d), the slabs (analysis_slab), Fig. 6 redone (analysis_fig6) and the sessile drops
+(analysis_wetting), into one Analysis
 with the summary of results.json and the groups' rows of the report (report)."""
 from dataclasses import dataclass
 
-from . import analysis3d, analysis_fig6, analysis_slab
+from . import analysis3d, analysis_fig6, analysis_slab, analysis_wetting
 from .analysis2d import analyse_drop, analyse_oscillation, analyse_rotation, analyse_squeeze, summarise
 
 
@@ -33,4 +34,6 @@ def analyse(results, mode):
     S["slab"], rows_slab = analysis_slab.analyse({t: r for t, r in by.items() if t.startswith("slab")})
     S["fig6"], rows_fig6 = analysis_fig6.analyse({t: r for t, r in by.items() if t.startswith("fig6_")},
                                                  S["slab"])
-    return Analysis(drops, osc, squeeze, rot, n_h, S, rows3d + rows_slab + rows_fig6)
+    S["wetting"], rows_wetting = analysis_wetting.analyse(
+        {t: r for t, r in by.items() if t.startswith("wetting")})
+    return Analysis(drops, osc, squeeze, rot, n_h, S, rows3d + rows_slab + rows_fig6 + rows_wetting)

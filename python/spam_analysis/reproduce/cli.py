@@ -9,10 +9,12 @@
 
 runs the input scripts examples/{drops,oscillation,squeeze,rotation}/in.*, the planar slab
 examples/slab/in.slab (module analysis_slab: its gamma_excess against the mean-field theory) and,
-in full mode or with --only 3d, examples/{drop3d,oscillation3d,rotation3d} (module analysis3d) with the LAMMPS
+in full mode or with --only 3d, examples/{drop3d,oscillation3d,rotation3d} (module analysis3d), and
+in full mode or with --only wetting, the sessile drops of examples/wetting/in.wetting against the
+theory's contact angles (module analysis_wetting, Fig. 12: not in the paper), with the LAMMPS
 of build/ (N ranks per job, J jobs at a time; default J = cores / N), each in DIR/runs/<tag>/;
 reads their logs, dumps and fix ave/time files with spam_analysis.lammpsio; fits; draws
-DIR/fig1.png ... DIR/fig11.png; and writes DIR/report.md (the table "paper vs this run", the
+DIR/fig1.png ... DIR/fig12.png; and writes DIR/report.md (the table "paper vs this run", the
 runs and their timings) and DIR/results.json (every number of the table, for tests).
 
 Interrupted (Ctrl-C, a killed job, a power cut), the same command goes on: finished runs whose
@@ -30,7 +32,7 @@ its 2d groups take 47 min with --np 2 on 2 cores, the 3d group about 20 CPU hour
 
 Modules of spam_analysis.reproduce: scripts (where the example scripts are, a Job), jobs (the
 job list, jobs.json), running (reuse, resume, parallel jobs, progress), lmprun (one LAMMPS run
-with checkpoints), analysis2d, analysis3d, analysis_slab, analysis_fig6 and analysis (the
+with checkpoints), analysis2d, analysis3d, analysis_slab, analysis_fig6, analysis_wetting and analysis (the
 numbers), report (figures, report.md, results.json).
 Environment: SPAM_LMP, SPAM_BUILD, SPAM_MPIRUN (spam_analysis.reproduce.lammpsrun), SPAM_EXAMPLES
 (the examples folder, as --examples; default: the package's copy).

@@ -6,7 +6,8 @@ Modes: quick (the paper's set-ups with a quarter of the particles, short runs), 
 paper's parameters), tiny (a few hundred steps of 100 particles per job, for the tests of
 resuming and of the workflow; its numbers mean nothing).
 
-The 3d, slab and fig6 groups add their own jobs (analysis3d, analysis_slab, analysis_fig6);
+The 3d, slab, fig6 and wetting groups add their own jobs (analysis3d, analysis_slab,
+analysis_fig6, analysis_wetting);
 the scripts and a Job: spam_analysis.reproduce.scripts.
 """
 import json
@@ -14,12 +15,13 @@ import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from . import analysis3d, analysis_fig6, analysis_slab, scripts
+from . import analysis3d, analysis_fig6, analysis_slab, analysis_wetting, scripts
 from .scripts import FULL_DT, Job, full_vars, script_defaults, total_steps  # noqa: F401 (API)
 
 MODES = ("quick", "full", "tiny")
-GROUPS = ("drops", "oscillation", "squeeze", "rotation", "3d", "slab", "fig6")
-QUICK_GROUPS = GROUPS[:4] + ("slab",)    # quick mode runs the 3d group only when asked (--only 3d)
+GROUPS = ("drops", "oscillation", "squeeze", "rotation", "3d", "slab", "fig6", "wetting")
+# quick mode runs the 3d, fig6 and wetting groups only when asked (--only 3d,wetting)
+QUICK_GROUPS = GROUPS[:4] + ("slab",)
 JOBS_FILE = "jobs.json"
 
 # the drops group's temperatures (the slab's and fig6's: analysis_slab.SLAB_T_*)
@@ -107,6 +109,7 @@ def jobs(mode):
     analysis3d.jobs(mode, add)
     analysis_slab.jobs(mode, add)
     analysis_fig6.jobs(mode, add)
+    analysis_wetting.jobs(mode, add)
     return J
 
 

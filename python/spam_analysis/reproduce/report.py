@@ -61,6 +61,13 @@ def draw_figures(out, a, log=print):
         figs["fig5"] = figures.fig5_phase_diagram(out / "fig5.png", [d["T"] for d in pts],
                                                   [d["rho_l"] for d in pts], [d["rho_g"] for d in pts])
     figs.update(surface_tension_figures(out, a, pts))
+    wet = a.summary.get("wetting", {})
+    done = [d for d in wet.get("drops", {}).values() if "theta" in d]
+    if done:
+        figs["fig12"] = figures.fig12_contact_angles(
+            out / "fig12.png", [d["a_fw"] for d in done], [d["theta"] for d in done],
+            [d["theta_err"] for d in done], [d["theta_of_R"] for d in done],
+            (wet["young"]["a_fw"], wet["young"]["theta"]))
     if "fit" in osc:
         figs["fig7"] = figures.fig7_oscillation(out / "fig7.png", osc["t"], osc["x"], osc["y"],
                                                 osc["fit"].fit_x, osc["fit"].fit_y)

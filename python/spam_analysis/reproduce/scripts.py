@@ -42,7 +42,8 @@ STAGES = {"drops": ("nprep", "nrun"), "oscillation": ("nprep", "nrelax", "nosc")
           "squeeze": ("nprep", "nrelax", "nfree", "nhold"),
           "rotation": ("nprep", "nsettle", "nspin", "ndecay"), "drop3d": ("nprep", "nrun"),
           "oscillation3d": ("nprep", "nrelax", "nosc"),
-          "rotation3d": ("nprep", "nsettle", "nspin", "ndecay"), "slab": ("nprep", "nrun")}
+          "rotation3d": ("nprep", "nsettle", "nspin", "ndecay"), "slab": ("nprep", "nrun"),
+          "wetting": ("nprep", "nspread", "nrun")}
 
 
 @dataclass
