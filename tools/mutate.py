@@ -445,7 +445,7 @@ MUTATIONS = [
      "U = M @ d1", "U = 0.5 * (M @ d1)",
      [PY + "test_wall_theory.py::test_the_wall_holds_up_the_fluid_with_its_pressure"]),
     ("wall theory: a finite drop at coexistence", WALL_THEORY,
-     "    return brentq(excess, -0.1, hi, xtol=1e-15)", "    return 0.0",
+     "    return brentq(excess, lo, 2.0 * first, xtol=1e-15)", "    return 0.0",
      [PY + "test_wall_theory.py::test_a_finite_drop_approaches_young_angle_as_gibbs_adsorption_says"]),
     ("harness: cohesive force a instead of 2a", PAIR,
      "near_fcentral[k] = two_a * kH.dw_over_r<KERNEL>(r) - s_h2 * wH;",

@@ -42,7 +42,7 @@ tangential_pressure.
 import functools
 import math
 from collections import namedtuple
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq
@@ -93,7 +93,6 @@ class WallInterface:
     iterations: int
     residual: float
     filter_energy: float
-    extra: dict = field(repr=False, default_factory=dict)
 
 
 YoungAngle = namedtuple("YoungAngle", "theta cos_theta gamma_sv gamma_sl gamma_lv vapour liquid")
@@ -271,15 +270,17 @@ def _solve(T, phase, rho_w, a_fw, D, h, H, dim, a, b, k, kernel, dy, L, kh_c, kh
     it = 0
     while res > tol and it < max_iter:
         d = -np.linalg.solve(jacobian(x), g)
-        lam = 1.0
-        while lam > 1e-10:
+        step, lam = None, 1.0
+        while step is None and lam > 1e-10:      # halve until admissible and |g| falls
             xn = x + lam * d
             if admissible(xn):
                 gn = galerkin(xn)
                 if np.linalg.norm(gn) < (1.0 - 1e-4 * lam) * np.linalg.norm(g) or lam < 1e-6:
-                    break
+                    step = xn, gn
             lam *= 0.5
-        x, g = xn, gn
+        if step is None:
+            break
+        x, g = step
         res = float(np.max(np.abs(g))) / scale
         it += 1
     rho, rb = fields(x)
@@ -292,7 +293,7 @@ def _solve(T, phase, rho_w, a_fw, D, h, H, dim, a, b, k, kernel, dy, L, kh_c, kh
         adsorption=_integral_from_wall(rho - rho_bulk, dy), rho_bulk=rho_bulk,
         rhobar_far=float(rb[-1]), p_bulk=p_bulk, mu=mu, mu_coex=mu_coex, iterations=it,
         residual=res,
-        filter_energy=0.5 * float(np.sum(stiff * x * x)), extra=dict(x=x, km=km))
+        filter_energy=0.5 * float(np.sum(stiff * x * x)))
 
 
 def wall_interface(T, rho_w, a_fw, phase="liquid", D=None, h=5.0, H=None, dim=2, a=theory.A,
@@ -354,8 +355,11 @@ def laplace_dmu(T, R, gamma_lv, vapour="coexistence", a=theory.A, b=theory.B, k=
         pv = 0.0 if vapour == "empty" else \
             vdw.pressure(theory._density_at_mu(mu_coex + dmu, T, 0, a, b, k), T, a, b, k)
         return float(pl - pv) - gamma_lv / R
-    hi = 2.0 * gamma_lv / (R * (co.rho_liquid - co.rho_gas)) + 0.1
-    return brentq(excess, -0.1, hi, xtol=1e-15)
+    # to first order dmu = (gamma_lv/R - p_v)/(rho_l - rho_v); bracket it generously (near T_c
+    # the bracket may leave the spinodals, and _density_at_mu raises)
+    first = gamma_lv / (R * (co.rho_liquid - co.rho_gas))
+    lo = 0.0 if vapour == "coexistence" else -2.0 * co.p_sat / co.rho_liquid
+    return brentq(excess, lo, 2.0 * first, xtol=1e-15)
 
 
 def young_angle(T, rho_w, a_fw, vapour="coexistence", R=None, **kw):
@@ -374,7 +378,8 @@ def young_angle(T, rho_w, a_fw, vapour="coexistence", R=None, **kw):
     tension, which this theory does not give."""
     if vapour not in ("coexistence", "empty"):
         raise ValueError(f"vapour must be 'coexistence' or 'empty', got {vapour!r}")
-    planar = {key: kw[key] for key in ("h", "H", "dim", "a", "b", "k", "kernel") if key in kw}
+    planar = {key: kw[key] for key in ("h", "H", "dim", "a", "b", "k", "kernel", "kh_c", "kh_band")
+              if key in kw}
     g_lv = theory.planar_interface(T, **planar).gamma
     dmu = 0.0
     if R is not None:
