@@ -25,7 +25,7 @@ def figure_order(key):
 
 
 def draw_figures(out, a, log=print):
-    """Figs. 1-11 of the Analysis a as PNG files in out; returns {"fig1": path, ...}."""
+    """Figs. 1-12 of the Analysis a as PNG files in out; returns {"fig1": path, ...}."""
     drops, osc, squeeze, rot, n_h = a.drops, a.osc, a.squeeze, a.rot, a.n_h
     from .. import figures
     figs = {}
