@@ -21,6 +21,22 @@ def lucy_w(r, h):
     return np.where(q < 1.0, 5.0 / (np.pi * h * h) * (1.0 + 3.0 * q) * (1.0 - q) ** 3, 0.0)
 
 
+# ---- runs sampled at equal intervals
+
+def sampled_run(lmp, dt, t_end, nout, sample):
+    """Runs lmp for t_end in nout equal parts (after a run 0) and returns the rows sample(lmp,
+    n, type) after each part, n the local atom count and type their types, as an array; closes
+    lmp."""
+    steps = int(round(t_end / dt))
+    out = []
+    for k in range(nout + 1):
+        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
+        n = lmp.extract_global("nlocal")
+        out.append(sample(lmp, n, lmp.numpy.extract_atom("type")[:n]))
+    lmp.close()
+    return np.array(out)
+
+
 # ---- 3d: Lucy's kernel, the 512-particle cube (from test_3d.py)
 
 def lucy3_w(r, h):
@@ -42,15 +58,8 @@ def run_cube(dt, coeff=VDW, boundary="p p p", spin=(0.0, 0.0, 0.0), kick=0.0, t_
     rng = np.random.default_rng(11)
     v[:n] = np.cross(np.asarray(spin), x - x.mean(axis=0)) + kick * rng.standard_normal((n, 3))
     v[:n, 0] += 0.05                      # net drift, so momentum conservation is not trivial
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        vec = [lmp.extract_fix("int", 0, 1, i) for i in range(7)]
-        vel = lmp.numpy.extract_atom("v")[: lmp.extract_global("nlocal")]
-        out.append(vec + list(vel.sum(axis=0)))
-    lmp.close()
-    return np.array(out)
+    return sampled_run(lmp, dt, t_end, nout, lambda lmp, n, _: [
+        lmp.extract_fix("int", 0, 1, i) for i in range(7)] + list(lmp.numpy.extract_atom("v")[:n].sum(axis=0)))
 
 
 SPIN = (0.004, -0.006, 0.01)    # an oblique axis: all three components of L are large
@@ -76,15 +85,8 @@ def run_drop(dt, coeff=VDW, boundary="p p p", spin=0.0, kick=0.0, t_end=T_END, n
     v[:n, 0] = -spin * (x[:n, 1] - centre[1]) + kick * rng.standard_normal(n)
     v[:n, 1] = spin * (x[:n, 0] - centre[0]) + kick * rng.standard_normal(n)
     v[:n, 0] += 0.05                      # net drift, so momentum conservation is not trivial
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        vec = [lmp.extract_fix("int", 0, 1, i) for i in range(5)]
-        vel = lmp.numpy.extract_atom("v")[: lmp.extract_global("nlocal"), :2]
-        out.append(vec + list(vel.sum(axis=0)))
-    lmp.close()
-    return np.array(out)
+    return sampled_run(lmp, dt, t_end, nout, lambda lmp, n, _: [
+        lmp.extract_fix("int", 0, 1, i) for i in range(5)] + list(lmp.numpy.extract_atom("v")[:n, :2].sum(axis=0)))
 
 
 # ---- runs compared across ranks and builds (2d) (from test_parallel.py)

@@ -22,6 +22,7 @@ import numpy as np
 import pytest
 
 from conftest import VDW, commands, new_lammps, run_lmp, system, system3d
+from helpers import sampled_run
 
 SEED = 4711
 
@@ -89,15 +90,8 @@ def drop_run(dt, t_end=10.0, kb=0.05, nout=10, dim=2):
     lmp = new_lammps()
     commands(lmp, system(dt=dt) if dim == 2 else system3d(dt=dt, side=6))
     commands(lmp, f"fix int all spam/rk4 temp 0.54 fluctuations {kb} {SEED}")
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        vec = [lmp.extract_fix("int", 0, 1, i) for i in range(7)]
-        v = lmp.numpy.extract_atom("v")[: lmp.extract_global("nlocal")]
-        out.append(vec + list(v.sum(axis=0)))
-    lmp.close()
-    return np.array(out)
+    return sampled_run(lmp, dt, t_end, nout, lambda lmp, n, _: [
+        lmp.extract_fix("int", 0, 1, i) for i in range(7)] + list(lmp.numpy.extract_atom("v")[:n].sum(axis=0)))
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from conftest import VDW, commands, new_lammps, run_lmp
-from helpers import TOL, final_state, lucy_dw_over_r, lucy_w
+from helpers import TOL, final_state, lucy_dw_over_r, lucy_w, sampled_run
 from spam_analysis import vdw
 from spam_analysis.reproduce import lammpsrun
 
@@ -70,19 +70,15 @@ def run_film(dt, t_end=20.0, nout=40, a_wall=2.0):
     the total force on the fluid and on the wall (x, y each), and sum |f| over the wall atoms."""
     lmp = new_lammps()
     commands(lmp, wall_system(dt=dt, a_wall=a_wall) + MOTION)
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        n = lmp.extract_global("nlocal")
-        fluid = lmp.numpy.extract_atom("type")[:n] == 1
+
+    def sample(lmp, n, types):
+        fluid = types == 1
         v = lmp.numpy.extract_atom("v")[:n, :2]
         f = lmp.numpy.extract_atom("f")[:n, :2]
         ke, eint = (lmp.extract_fix("int", 0, 1, i) for i in range(2))
-        out.append([ke + eint, ke, *v[fluid].sum(axis=0), *f[fluid].sum(axis=0),
-                    *f[~fluid].sum(axis=0), np.abs(f[~fluid]).sum()])
-    lmp.close()
-    return np.array(out)
+        return [ke + eint, ke, *v[fluid].sum(axis=0), *f[fluid].sum(axis=0),
+                *f[~fluid].sum(axis=0), np.abs(f[~fluid]).sum()]
+    return sampled_run(lmp, dt, t_end, nout, sample)
 
 
 @pytest.fixture(scope="module")
@@ -343,17 +339,12 @@ def run_moving_walls(dt, t_end=10.0, nout=20):
     work (entries 9, 10, 12), the lid's centre x (unwrapped)."""
     lmp = new_lammps()
     commands(lmp, moving_lid(dt))
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        n = lmp.extract_global("nlocal")
-        fluid = lmp.numpy.extract_atom("type")[:n] == 1
-        p = lmp.numpy.extract_atom("v")[:n, :2][fluid].sum(axis=0)
+
+    def sample(lmp, n, types):
+        p = lmp.numpy.extract_atom("v")[:n, :2][types == 1].sum(axis=0)
         vec = [lmp.extract_fix("int", 0, 1, i) for i in (2, 8, 9, 11)]
-        out.append([vec[0], *p, *vec[1:], lmp.numpy.extract_compute("lid", 0, 1)[0]])
-    lmp.close()
-    return np.array(out)
+        return [vec[0], *p, *vec[1:], lmp.numpy.extract_compute("lid", 0, 1)[0]]
+    return sampled_run(lmp, dt, t_end, nout, sample)
 
 
 @pytest.fixture(scope="module")
@@ -446,17 +437,13 @@ compute         e all property/atom esph
 def run_film3d(dt, t_end=2.0, nout=10):
     lmp = new_lammps()
     commands(lmp, WALL_SYSTEM3D.format(newton="on", coeff=VDW, dt=dt))
-    steps = int(round(t_end / dt))
-    out = []
-    for k in range(nout + 1):
-        lmp.command("run 0" if k == 0 else f"run {steps // nout} pre no post no")
-        n = lmp.extract_global("nlocal")
-        fluid = lmp.numpy.extract_atom("type")[:n] == 1
+
+    def sample(lmp, n, types):
+        fluid = types == 1
         f = lmp.numpy.extract_atom("f")[:n]
-        out.append([lmp.extract_fix("int", 0, 1, 2), *f[fluid].sum(axis=0), *f[~fluid].sum(axis=0),
-                    np.abs(f[~fluid]).sum()])
-    lmp.close()
-    return np.array(out)
+        return [lmp.extract_fix("int", 0, 1, 2), *f[fluid].sum(axis=0), *f[~fluid].sum(axis=0),
+                np.abs(f[~fluid]).sum()]
+    return sampled_run(lmp, dt, t_end, nout, sample)
 
 
 def test_3d_walls_conserve_energy_and_momentum():
