@@ -343,10 +343,13 @@ def wall_interface(T, rho_w, a_fw, phase="liquid", D=None, h=5.0, H=None, dim=2,
     return s
 
 
-def laplace_dmu(T, R, gamma_lv, vapour="coexistence", a=theory.A, b=theory.B, k=theory.K):
-    """The chemical potential above coexistence, mu - mu_coex, of a 2d drop of radius R:
-    p_l(mu) - p_v(mu) = gamma_lv / R, p_v the vapour's pressure at mu ("coexistence") or 0
-    ("empty": no vapour)."""
+def laplace_dmu(T, R, gamma_lv, vapour="coexistence", a=theory.A, b=theory.B, k=theory.K, dim=2):
+    """The chemical potential above coexistence, mu - mu_coex, of a drop of radius R (a disc in
+    2d, a sphere in 3d): p_l(mu) - p_v(mu) = (dim - 1) gamma_lv / R, p_v the vapour's pressure
+    at mu ("coexistence") or 0 ("empty": no vapour)."""
+    if dim not in (2, 3):
+        raise ValueError(f"dim must be 2 or 3, got {dim}")
+    jump = (dim - 1) * gamma_lv / R
     co = vdw.coexistence(T, a, b, k)
     mu_coex = float(vdw.chemical_potential(co.rho_liquid, T, a, b, k))
 
@@ -354,10 +357,10 @@ def laplace_dmu(T, R, gamma_lv, vapour="coexistence", a=theory.A, b=theory.B, k=
         pl = vdw.pressure(theory._density_at_mu(mu_coex + dmu, T, 1, a, b, k), T, a, b, k)
         pv = 0.0 if vapour == "empty" else \
             vdw.pressure(theory._density_at_mu(mu_coex + dmu, T, 0, a, b, k), T, a, b, k)
-        return float(pl - pv) - gamma_lv / R
-    # to first order dmu = (gamma_lv/R - p_v)/(rho_l - rho_v); bracket it generously (near T_c
-    # the bracket may leave the spinodals, and _density_at_mu raises)
-    first = gamma_lv / (R * (co.rho_liquid - co.rho_gas))
+        return float(pl - pv) - jump
+    # to first order dmu = (jump - p_v)/(rho_l - rho_v); bracket it generously (near T_c the
+    # bracket may leave the spinodals, and _density_at_mu raises)
+    first = jump / (co.rho_liquid - co.rho_gas)
     lo = 0.0 if vapour == "coexistence" else -2.0 * co.p_sat / co.rho_liquid
     return brentq(excess, lo, 2.0 * first, xtol=1e-15)
 
@@ -369,13 +372,14 @@ def young_angle(T, rho_w, a_fw, vapour="coexistence", R=None, **kw):
     vapour side without fluid (a drop in an empty box, whose vapour is not represented).
     gamma_lv is theory.planar_interface's at the same T, h, H, dim, kernel.
 
-    R=None: the macroscopic angle, both phases at coexistence.  R (2d only): the angle of a
-    circular drop of radius R, at which its circle meets the wall's surface; the liquid and the
-    vapour are then at the chemical potential of the drop's Laplace pressure (laplace_dmu), and
-    the tangential balance around the contact point gives gamma_lv cos(theta) = gamma_sv(mu) -
-    gamma_sl(mu) exactly (doc/theory.md, "Walls"), with the tensions taken from the surface y = 0
-    against each phase's own pressure.  In 3d a finite drop also feels the contact line's
-    tension, which this theory does not give."""
+    R=None: the macroscopic angle, both phases at coexistence.  R: the angle of a drop of radius
+    R (a circle in 2d, a spherical cap in 3d) where it meets the wall's surface; the liquid and
+    the vapour are then at the chemical potential of the drop's Laplace pressure (laplace_dmu),
+    and the angle is gamma_lv cos(theta) = gamma_sv(mu) - gamma_sl(mu), the tensions taken from
+    the surface y = 0 against each phase's own pressure.  In 2d the tangential balance around
+    the contact point makes that exact (doc/theory.md, "Walls").  In 3d it is the modified
+    Young equation without the contact line's tension (the -kappa/r_base that a finite 3d drop
+    also feels, which this theory does not give)."""
     if vapour not in ("coexistence", "empty"):
         raise ValueError(f"vapour must be 'coexistence' or 'empty', got {vapour!r}")
     planar = {key: kw[key] for key in ("h", "H", "dim", "a", "b", "k", "kernel", "kh_c", "kh_band")
@@ -383,14 +387,11 @@ def young_angle(T, rho_w, a_fw, vapour="coexistence", R=None, **kw):
     g_lv = theory.planar_interface(T, **planar).gamma
     dmu = 0.0
     if R is not None:
-        if kw.get("dim", 2) != 2:
-            raise ValueError("young_angle: R is for 2d drops (a 3d drop's line tension is not "
-                             "in the theory)")
         if not R > 0.0:
             raise ValueError(f"R must be > 0, got {R}")
         dmu = laplace_dmu(T, R, g_lv, vapour, *(kw.get(key, d) for key, d in
                                                 (("a", theory.A), ("b", theory.B),
-                                                 ("k", theory.K))))
+                                                 ("k", theory.K))), dim=kw.get("dim", 2))
     liq = wall_interface(T, rho_w, a_fw, "liquid", dmu=dmu, **kw)
     vap = wall_interface(T, rho_w, a_fw, "vapour", dmu=dmu, **kw) \
         if vapour == "coexistence" else None

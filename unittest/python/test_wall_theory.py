@@ -84,23 +84,26 @@ def test_an_empty_vapour_side_moves_the_angle_little_at_low_vapour_density():
     assert full.cos_theta == pytest.approx((full.gamma_sv - full.gamma_sl) / full.gamma_lv)
 
 
-def test_a_finite_drop_approaches_young_angle_as_gibbs_adsorption_says():
+@pytest.mark.parametrize("dim, radii", [(2, (20.0, 40.0)), (3, (40.0,))])
+def test_a_finite_drop_approaches_young_angle_as_gibbs_adsorption_says(dim, radii):
     """At the drop's Laplace pressure the liquid's wall tension changes by -Gamma_sl dmu
-    (Gibbs), so cos(theta_R) - cos(theta) ~ Gamma_sl dmu / gamma_lv, -> 0 as 1/R."""
-    young = wall_theory.young_angle(T, RHO_L, 0.5)
+    (Gibbs), so cos(theta_R) - cos(theta) ~ Gamma_sl dmu / gamma_lv, -> 0 as 1/R; a sphere's
+    Laplace pressure is twice a circle's."""
+    young = wall_theory.young_angle(T, RHO_L, 0.5, dim=dim)
     shifts = []
-    for R in (20.0, 40.0):
-        drop = wall_theory.young_angle(T, RHO_L, 0.5, R=R)
+    for R in radii:
+        drop = wall_theory.young_angle(T, RHO_L, 0.5, R=R, dim=dim)
         dmu = drop.liquid.mu - drop.liquid.mu_coex
-        # p_l - p_v = gamma/R, dp = (rho_l - rho_g) dmu to first order (measured 0.4 % off)
-        assert dmu == pytest.approx(young.gamma_lv / (R * (RHO_L - vdw.coexistence(T).rho_gas)),
+        # p_l - p_v = (dim - 1) gamma/R, dp = (rho_l - rho_g) dmu to first order (measured 0.4 % off)
+        assert dmu == pytest.approx((dim - 1) * young.gamma_lv / (R * (RHO_L - vdw.coexistence(T).rho_gas)),
                                     rel=0.01)
         gibbs = (young.liquid.adsorption - young.vapour.adsorption) * dmu / young.gamma_lv
-        # the adsorption changes with mu too: measured 6.1 % off at R = 20, 2.3 % at R = 40
+        # the adsorption changes with mu too: measured 6.1 % off at R = 20, 2.3 % at R = 40 (2d)
         assert drop.cos_theta - young.cos_theta == pytest.approx(gibbs, rel=0.1)
         shifts.append(drop.cos_theta - young.cos_theta)
-    assert shifts[0] < shifts[1] < 0.0                       # a depleted wall: larger angles
-    assert shifts[0] / shifts[1] == pytest.approx(2.0, rel=0.1)        # measured 1.92
+    assert all(s < 0.0 for s in shifts)                      # a depleted wall: larger angles
+    if len(shifts) == 2:
+        assert shifts[0] / shifts[1] == pytest.approx(2.0, rel=0.1)        # measured 1.92
 
 
 def test_a_wall_denser_than_the_excluded_volume_allows_keeps_the_fluid_off():
@@ -117,7 +120,7 @@ def test_a_wall_denser_than_the_excluded_volume_allows_keeps_the_fluid_off():
     (lambda: wall_theory.wall_interface(T, RHO_L, 1.0, D=0.0), "D must"),
     (lambda: wall_theory.wall_interface(T, RHO_L, 1.0, kernel="gauss"), "unknown kernel"),
     (lambda: wall_theory.young_angle(T, RHO_L, 1.0, vapour="none"), "vapour"),
-    (lambda: wall_theory.young_angle(T, RHO_L, 1.0, R=20.0, dim=3), "2d"),
+    (lambda: wall_theory.laplace_dmu(T, 20.0, 3.0, dim=1), "dim must"),
     (lambda: wall_theory.young_angle(T, RHO_L, 1.0, R=-1.0), "R must"),
 ])
 def test_bad_arguments_are_refused(call, message):
