@@ -126,13 +126,17 @@ def contact_angle(positions, masses, h, wall, rho_l, rho_g=0.0, dim=2, kernel="l
     return ContactAngle(theta, R, c, points, rho_mid)
 
 
+def _mean_and_error(values):
+    """The mean of independent values and its standard error (nan for one value)."""
+    n = len(values)
+    return float(np.mean(values)), (float(np.std(values, ddof=1) / math.sqrt(n)) if n > 1 else float("nan"))
+
+
 def contact_angle_blocks(snapshots, **kw):
     """The mean contact angle of independent snapshots [(positions, masses)] and the standard
     error of the mean (nan for one snapshot); kw as contact_angle()."""
     angles = np.array([contact_angle(p, m, **kw).theta for p, m in snapshots])
-    n = len(angles)
-    err = float(np.std(angles, ddof=1) / math.sqrt(n)) if n > 1 else float("nan")
-    return BlockAngle(float(np.mean(angles)), err, n, angles)
+    return BlockAngle(*_mean_and_error(angles), len(angles), angles)
 
 
 def wall_surface(wall_positions, dim=2):
@@ -181,22 +185,40 @@ SnapshotAngle.__doc__ = """One snapshot's contact angle: its timestep, the Conta
 wall's surface and the drop's liquid density."""
 
 
+def _dump_snapshots(log, dump, skip):
+    """(setup, masses {type: mass}, [(timestep, coords n x dim, types, periodic lengths along
+    the wall)]) of a dump of the wall examples (columns id type x y [z]) after the first skip."""
+    from .lammpsio import read_dump, read_setup
+    setup = read_setup(log)
+    dim = setup.dimension
+    masses = {int(t): m for t, m in setup.masses.items() if t != "*"}
+    snaps = [(snap.timestep, np.column_stack([snap[c] for c in "xyz"[:dim]]), snap["type"],
+              [hi - lo for lo, hi in snap.box[:dim - 1, :2]]) for snap in read_dump(dump)[skip:]]
+    return setup, masses, snaps
+
+
 def snapshot_angles(log, dump, fluid_type=1, wall_type=2, skip=0):
     """sessile_drop() of every snapshot of a dump of the sessile drop examples (columns id type
     x y [z]) after the first `skip`, with h, the kernel, the dimension and the masses from the
     run's log: a list of SnapshotAngle."""
-    from .lammpsio import read_dump, read_setup
-    setup = read_setup(log)
-    dim, kernel = setup.dimension, setup.kernel or "lucy"
-    masses = {int(t): m for t, m in setup.masses.items() if t != "*"}
+    setup, masses, snaps = _dump_snapshots(log, dump, skip)
     out = []
-    for snap in read_dump(dump)[skip:]:
-        coords = np.column_stack([snap[c] for c in "xyz"[:dim]])
-        lengths = [hi - lo for lo, hi in snap.box[:dim - 1, :2]]
-        res, wall, rho_l = sessile_drop(coords, snap["type"], masses, setup.h, fluid_type,
-                                        wall_type, dim, kernel, periodic=lengths)
-        out.append(SnapshotAngle(snap.timestep, res, wall, rho_l))
+    for step, coords, types, lengths in snaps:
+        res, wall, rho_l = sessile_drop(coords, types, masses, setup.h, fluid_type, wall_type,
+                                        setup.dimension, setup.kernel or "lucy", periodic=lengths)
+        out.append(SnapshotAngle(step, res, wall, rho_l))
     return out
+
+
+def snapshot_bridges(log, dump, fluid_type=1, wall_type=2, skip=0):
+    """bridge() of every snapshot of a dump of examples/sheared_drop (columns id type x y) after
+    the first `skip`, with h, the kernel and the masses from the run's log: [(step, BridgeAngles)]."""
+    setup, masses, snaps = _dump_snapshots(log, dump, skip)
+    if setup.dimension != 2:
+        raise ValueError("snapshot_bridges: the bridge analysis is for 2d runs")
+    return [(step, bridge(coords, types, masses, setup.h, fluid_type, wall_type,
+                          setup.kernel or "lucy", periodic=lengths[0]))
+            for step, coords, types, lengths in snaps]
 
 
 def wall_mass_density(wall_positions, mass, lengths):
@@ -210,10 +232,106 @@ def wall_mass_density(wall_positions, mass, lengths):
     return len(p) * mass / (float(np.prod(lengths)) * layers.size * spacing)
 
 
+BridgeAngles = namedtuple("BridgeAngles", "advancing receding angles sides walls rho_l")
+BridgeAngles.__doc__ = """The dynamic contact angles (degrees) of a 2d liquid bridge between two
+walls sheared by the top wall moving at +x and the bottom one at -x: advancing = (bottom right,
+top left), receding = (bottom left, top right), where the contact lines move over the walls
+(in the walls' frames) out of and into the liquid; angles = {(wall, side): theta}; sides =
+{side: (a, b, c)}, each meniscus x = a + b s + c s^2 with s = y - (its walls' mid height);
+walls = (bottom, top) surfaces; rho_l the bridge's liquid density."""
+
+
+def _meniscus_points(pos, masses, h, kernel, rho_mid, centre, heights, sign):
+    """Where rho falls to rho_mid along horizontal lines from the centre's x at each height,
+    towards +x (sign 1) or -x (sign -1): the meniscus as (x, y) points."""
+    reach = np.max(np.abs(pos[:, 0] - centre)) + 2.0 * h
+    dx = np.arange(0.0, reach, 0.1 * h)
+    points = []
+    for y in heights:
+        samples = np.c_[centre + sign * dx, np.full(len(dx), y)]
+        inside = sph_density(samples, pos, masses, h, 2, kernel) >= rho_mid
+        if not inside[0] or inside.all():
+            continue
+        k = int(np.argmin(inside)) - 1
+        rho = sph_density(samples[k:k + 2], pos, masses, h, 2, kernel)
+        points.append((centre + sign * (dx[k] + (rho[0] - rho_mid) / (rho[0] - rho[1]) * (dx[k + 1] - dx[k])), y))
+    return np.array(points)
+
+
+def bridge_angles(positions, masses, h, walls, rho_l, rho_g=0.0, kernel="lucy", periodic=None,
+                  exclude=None, lines=41):
+    """The contact angles of a 2d liquid bridge of particles at `positions` (n x 2) between the
+    wall surfaces walls = (bottom, top): on `lines` heights between bottom + exclude and top -
+    exclude (default h), the rho = (rho_l + rho_g)/2 crossings on either side of the bridge's
+    centre; each side's meniscus fitted by x = a + b s + c s^2 (s from the walls' mid height; a
+    circle's arc to second order, and the shape a weakly sheared meniscus takes); the angle inside
+    the liquid between each wall and the fit's tangent where it meets the wall.  periodic: the
+    box length along x if periodic.  Returns BridgeAngles."""
+    pos = np.array(positions, float)[:, :2]
+    masses = np.broadcast_to(np.asarray(masses, float), (len(pos),))
+    if periodic:
+        pos[:, 0] = unwrap_about_centre(pos[:, 0], periodic)
+    bottom, top = walls
+    exclude = h if exclude is None else exclude
+    if top - bottom <= 2.0 * exclude:
+        raise ValueError(f"bridge_angles: the walls {bottom} and {top} are closer than twice "
+                         f"exclude = {exclude}: no free meniscus to fit")
+    rho_mid = 0.5 * (rho_l + rho_g)
+    mid = 0.5 * (bottom + top)
+    heights = np.linspace(bottom + exclude, top - exclude, lines)
+    centre = float(np.average(pos[:, 0], weights=masses))
+    angles, sides = {}, {}
+    for side, sign in (("right", 1.0), ("left", -1.0)):
+        pts = _meniscus_points(pos, masses, h, kernel, rho_mid, centre, heights, sign)
+        if len(pts) < 4:
+            raise ValueError(f"bridge_angles: {len(pts)} points on the {side} meniscus; the fluid "
+                             f"does not bridge the walls")
+        c, b, a = np.polyfit(pts[:, 1] - mid, pts[:, 0], 2)
+        sides[side] = (a, b, c)
+        for wall, y, up in (("bottom", bottom, 1.0), ("top", top, -1.0)):
+            slope = b + 2.0 * c * (y - mid)               # dx/dy of the meniscus at the wall
+            # the liquid lies at -sign of the meniscus; the tangent leaves the wall by up
+            tangent = np.array([up * slope, up])
+            angles[(wall, side)] = math.degrees(math.acos(-sign * tangent[0] / np.hypot(*tangent)))
+    return BridgeAngles((angles[("bottom", "right")], angles[("top", "left")]),
+                        (angles[("bottom", "left")], angles[("top", "right")]), angles, sides,
+                        (bottom, top), rho_l)
+
+
+def bridge(positions, types, masses, h, fluid_type=1, wall_type=2, kernel="lucy", periodic=None,
+           rho_g=0.0, **kw):
+    """bridge_angles() of the fluid atoms of one 2d snapshot between the walls of the wall_type
+    atoms below and above the fluid (their surfaces half a spacing beyond their rows next to it);
+    rho_l the mean SPH density of the fluid farther than h from the walls near the bridge's
+    middle."""
+    positions = np.asarray(positions, float)[:, :2]
+    types = np.asarray(types)
+    fluid = positions[types == fluid_type].copy()
+    if periodic:
+        fluid[:, 0] = unwrap_about_centre(fluid[:, 0], periodic)
+    wall = positions[types == wall_type]
+    middle = float(np.mean(fluid[:, 1]))
+    below, above = wall[wall[:, 1] < middle], wall[wall[:, 1] > middle]
+    if len(below) == 0 or len(above) == 0:
+        raise ValueError("bridge: the fluid needs a wall below and a wall above it")
+    bottom = wall_surface(below)
+    top = -wall_surface(-above)                             # the upper wall, seen from below
+    m = float(masses[fluid_type])
+    masses_f = np.full(len(fluid), m)
+    cx = float(np.mean(fluid[:, 0]))
+    core = fluid[(np.abs(fluid[:, 0] - cx) < 0.25 * np.ptp(fluid[:, 0]))
+                 & (fluid[:, 1] > bottom + h) & (fluid[:, 1] < top - h)]
+    if len(core) == 0:
+        raise ValueError("bridge: no fluid atom farther than h from both walls")
+    rho_l = float(np.mean(sph_density(core, fluid, masses_f, h, 2, kernel)))
+    return bridge_angles(fluid, m, h, (bottom, top), rho_l, rho_g, kernel, **kw)
+
+
 def _main(argv=None):
     """python3 -m spam_analysis.wetting LOG DUMP: the contact angle of each snapshot of a dump
     of the sessile drop examples (columns id type x y [z]), h, the kernel, the dimension and
-    the masses from the run's log; then the mean and its standard error."""
+    the masses from the run's log; then the mean and its standard error.  With --bridge, the
+    advancing and receding angles of the sheared bridge of examples/sheared_drop."""
     import argparse
     p = argparse.ArgumentParser(prog="python3 -m spam_analysis.wetting", description=_main.__doc__)
     p.add_argument("log")
@@ -221,15 +339,29 @@ def _main(argv=None):
     p.add_argument("--fluid-type", type=int, default=1)
     p.add_argument("--wall-type", type=int, default=2)
     p.add_argument("--skip", type=int, default=0, help="snapshots to leave out at the start")
+    p.add_argument("--bridge", action="store_true",
+                   help="a 2d bridge between two walls sheared at +x (top) and -x (bottom), as in "
+                        "examples/sheared_drop: its advancing and receding angles")
     args = p.parse_args(argv)
+    if args.bridge:
+        _print_bridges(snapshot_bridges(args.log, args.dump, args.fluid_type, args.wall_type, args.skip))
+        return
     snaps = snapshot_angles(args.log, args.dump, args.fluid_type, args.wall_type, args.skip)
     for s in snaps:
         print(f"step {s.step}: theta = {s.angle.theta:.2f} degrees, R = {s.angle.R:.2f}, wall at "
               f"{s.wall:.3f}, rho_l = {s.rho_l:.4f}, {len(s.angle.points)} interface points")
-    angles = [s.angle.theta for s in snaps]
-    n = len(angles)
-    err = np.std(angles, ddof=1) / math.sqrt(n) if n > 1 else float("nan")
-    print(f"contact angle: {np.mean(angles):.2f} +- {err:.2f} degrees ({n} snapshots)")
+    mean, err = _mean_and_error([s.angle.theta for s in snaps])
+    print(f"contact angle: {mean:.2f} +- {err:.2f} degrees ({len(snaps)} snapshots)")
+
+
+def _print_bridges(bridges):
+    for step, b in bridges:
+        print(f"step {step}: advancing {b.advancing[0]:.2f} (bottom right) {b.advancing[1]:.2f} (top left), "
+              f"receding {b.receding[0]:.2f} (bottom left) {b.receding[1]:.2f} (top right) degrees; walls at "
+              f"{b.walls[0]:.3f} and {b.walls[1]:.3f}, rho_l = {b.rho_l:.4f}")
+    for name in ("advancing", "receding"):
+        mean, err = _mean_and_error([a for _, b in bridges for a in getattr(b, name)])
+        print(f"{name} angle: {mean:.2f} +- {err:.2f} degrees ({len(bridges)} snapshots, both walls)")
 
 
 if __name__ == "__main__":

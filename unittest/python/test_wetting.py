@@ -122,3 +122,58 @@ def test_command_line_reads_the_run(tmp_path):
     theta = float(proc.stdout.split("contact angle: ")[1].split()[0])
     assert theta == pytest.approx(120.0, abs=0.5)
     assert "(2 snapshots)" in proc.stdout
+
+
+def bridge_sites(half_width, tilt, bow, gap, spacing):
+    """Lattice sites (spacing apart, half a spacing from the walls y = 0 and y = gap) between the
+    menisci x = +-half_width + tilt s +- bow s^2, s = y - gap/2: a bridge leaning by tilt and
+    widening (bow > 0) towards the walls."""
+    g = np.arange(-3 * half_width, 3 * half_width, spacing) + 0.5 * spacing
+    ys = np.arange(0.5 * spacing, gap, spacing)
+    X, Y = np.meshgrid(g, ys, indexing="ij")
+    s = Y - 0.5 * gap
+    keep = np.abs(X - tilt * s) < half_width + bow * s * s
+    return np.c_[X[keep], Y[keep]]
+
+
+@pytest.mark.parametrize("lean", [0.0, 10.0])
+def test_a_tilted_bridge_advances_and_recedes_by_its_tilt(lean):
+    """A parallelogram leaning by `lean` degrees towards +x at the top: its sides meet the walls
+    at 90 + lean (bottom right, top left) and 90 - lean (bottom left, top right)."""
+    sites = bridge_sites(15.0, math.tan(math.radians(lean)), 0.0, 30.0, 0.5)
+    res = wetting.bridge_angles(sites, 1.0, 3.0, (0.0, 30.0), rho_l=4.0)
+    # measured 90.0 and 99.90 / 80.10
+    np.testing.assert_allclose(res.advancing, [90.0 + lean] * 2, atol=0.5)
+    np.testing.assert_allclose(res.receding, [90.0 - lean] * 2, atol=0.5)
+
+
+def test_a_concave_bridge_meets_both_walls_at_the_angle_of_its_menisci():
+    """Menisci x = +-(15 + c s^2) meet the walls at s = +-15 with the slope 30 c: all four angles
+    are 90 - atan(30 c); with tan(15 degrees) = 30 c, 75 degrees."""
+    c = math.tan(math.radians(15.0)) / 30.0
+    res = wetting.bridge_angles(bridge_sites(15.0, 0.0, c, 30.0, 0.5), 1.0, 3.0, (0.0, 30.0), rho_l=4.0)
+    # measured 74.34: the lattice's edge is not quite the mid-density contour where it curves
+    np.testing.assert_allclose(list(res.angles.values()), [75.0] * 4, atol=0.75)
+
+
+def test_bridge_finds_both_walls_across_the_periodic_boundary():
+    """bridge(): the walls' surfaces half a spacing beyond their rows next to the fluid, rho_l
+    from the bridge's middle, the bridge straddling x = 0 of a periodic box."""
+    sites = bridge_sites(15.0, math.tan(math.radians(10.0)), 0.0, 30.0, 0.5) + [50.0, 0.0]
+    walls = np.r_[wall_rows(100.0, 0.5, 6, -0.25), wall_rows(100.0, 0.5, 6, 30.25 + 2.5)]
+    atoms = np.r_[sites, walls]
+    atoms[:, 0] = (atoms[:, 0] + 50.0) % 100.0                   # the bridge now at x = 0 = 100
+    types = np.r_[np.ones(len(sites), int), np.full(len(walls), 2)]
+    res = wetting.bridge(atoms, types, {1: 1.0, 2: 1.0}, 3.0, periodic=100.0)
+    assert res.walls == pytest.approx((0.0, 30.0))
+    assert res.rho_l == pytest.approx(4.0, rel=0.01)
+    np.testing.assert_allclose(res.advancing + res.receding, [100.0, 100.0, 80.0, 80.0], atol=0.5)
+
+
+def test_a_fluid_that_does_not_bridge_the_walls_is_an_error():
+    with pytest.raises(ValueError, match="closer than twice"):
+        wetting.bridge_angles(bridge_sites(15.0, 0.0, 0.0, 5.0, 0.5), 1.0, 3.0, (0.0, 5.0), rho_l=4.0)
+    drop, wall = cap(90.0, 10.0, 0.5, 2) + [50.0, 0.0], wall_rows(100.0, 0.5, 4, -0.25)
+    with pytest.raises(ValueError, match="a wall below and a wall above"):          # a sessile drop
+        wetting.bridge(np.r_[drop, wall], np.r_[np.ones(len(drop), int), np.full(len(wall), 2)],
+                       {1: 1.0, 2: 1.0}, 3.0)
