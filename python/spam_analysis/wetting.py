@@ -258,6 +258,15 @@ def _meniscus_points(pos, masses, h, kernel, rho_mid, centre, heights, sign):
     return np.array(points)
 
 
+def _bridge_centre(pos, mid, h):
+    """The x of a bridge's middle: the median x of the particles within h of the walls' mid
+    height (single atoms on the walls beside the bridge do not move it)."""
+    band = np.abs(pos[:, 1] - mid) < h
+    if not band.any():
+        raise ValueError("bridge: no fluid at the walls' mid height; the fluid does not bridge the walls")
+    return float(np.median(pos[band, 0]))
+
+
 def bridge_angles(positions, masses, h, walls, rho_l, rho_g=0.0, kernel="lucy", periodic=None,
                   exclude=None, lines=41):
     """The contact angles of a 2d liquid bridge of particles at `positions` (n x 2) between the
@@ -279,7 +288,7 @@ def bridge_angles(positions, masses, h, walls, rho_l, rho_g=0.0, kernel="lucy", 
     rho_mid = 0.5 * (rho_l + rho_g)
     mid = 0.5 * (bottom + top)
     heights = np.linspace(bottom + exclude, top - exclude, lines)
-    centre = float(np.average(pos[:, 0], weights=masses))
+    centre = _bridge_centre(pos, mid, h)
     angles, sides = {}, {}
     for side, sign in (("right", 1.0), ("left", -1.0)):
         pts = _meniscus_points(pos, masses, h, kernel, rho_mid, centre, heights, sign)
@@ -302,8 +311,8 @@ def bridge(positions, types, masses, h, fluid_type=1, wall_type=2, kernel="lucy"
            rho_g=0.0, **kw):
     """bridge_angles() of the fluid atoms of one 2d snapshot between the walls of the wall_type
     atoms below and above the fluid (their surfaces half a spacing beyond their rows next to it);
-    rho_l the mean SPH density of the fluid farther than h from the walls near the bridge's
-    middle."""
+    rho_l the mean SPH density of the fluid farther than h from the walls within a quarter of
+    the bridge's width (at mid height) of its middle."""
     positions = np.asarray(positions, float)[:, :2]
     types = np.asarray(types)
     fluid = positions[types == fluid_type].copy()
@@ -318,8 +327,10 @@ def bridge(positions, types, masses, h, fluid_type=1, wall_type=2, kernel="lucy"
     top = -wall_surface(-above)                             # the upper wall, seen from below
     m = float(masses[fluid_type])
     masses_f = np.full(len(fluid), m)
-    cx = float(np.mean(fluid[:, 0]))
-    core = fluid[(np.abs(fluid[:, 0] - cx) < 0.25 * np.ptp(fluid[:, 0]))
+    mid = 0.5 * (bottom + top)
+    cx = _bridge_centre(fluid, mid, h)
+    band = fluid[np.abs(fluid[:, 1] - mid) < h, 0]
+    core = fluid[(np.abs(fluid[:, 0] - cx) < 0.25 * np.ptp(band))
                  & (fluid[:, 1] > bottom + h) & (fluid[:, 1] < top - h)]
     if len(core) == 0:
         raise ValueError("bridge: no fluid atom farther than h from both walls")

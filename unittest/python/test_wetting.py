@@ -158,8 +158,11 @@ def test_a_concave_bridge_meets_both_walls_at_the_angle_of_its_menisci():
 
 def test_bridge_finds_both_walls_across_the_periodic_boundary():
     """bridge(): the walls' surfaces half a spacing beyond their rows next to the fluid, rho_l
-    from the bridge's middle, the bridge straddling x = 0 of a periodic box."""
+    from the bridge's middle, the bridge straddling x = 0 of a periodic box; single fluid atoms
+    on the walls beside the bridge (as in examples/sheared_drop) move neither."""
     sites = bridge_sites(15.0, math.tan(math.radians(10.0)), 0.0, 30.0, 0.5) + [50.0, 0.0]
+    lone = np.array([(x, y) for x in np.arange(2.0, 28.0, 2.0) for y in (0.25, 29.75)])
+    sites = np.r_[sites, lone, lone + [70.0, 0.0]]
     walls = np.r_[wall_rows(100.0, 0.5, 6, -0.25), wall_rows(100.0, 0.5, 6, 30.25 + 2.5)]
     atoms = np.r_[sites, walls]
     atoms[:, 0] = (atoms[:, 0] + 50.0) % 100.0                   # the bridge now at x = 0 = 100
