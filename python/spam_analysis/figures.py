@@ -142,20 +142,24 @@ def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None,
     return _save(fig, path)
 
 
-def fig12_contact_angles(path, a_fw, theta, err, theta_of_R, young):
+def fig12_contact_angles(path, drops, young):
     """Contact angles of sessile drops on a SPAM wall against the fluid-wall a_fw (not in the
-    paper): measured (err the standard error of the snapshots), the mean-field theory's for a
-    drop of each run's radius, and Young's curve young = (a_fw, theta)."""
+    paper).  drops = {label: (a_fw, theta, err, theta_of_R)} for each set of drops (label "2d",
+    "3d"): measured (err the standard error of the snapshots) and the mean-field theory's for a
+    drop of each run's radius; young = {label: (a_fw, theta)}, Young's curve of each set."""
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    ax.plot(young[0], young[1], "-", color="gray", lw=1.5, label="Young's angle (mean-field theory)")
-    ax.plot(a_fw, theta_of_R, "s", mfc="none", ms=7, color="C1",
-            label="theory for a drop of the measured radius")
-    ax.errorbar(a_fw, theta, yerr=np.asarray(err, float), fmt="o", ms=5, capsize=3, color="C0",
-                label="simulated sessile drops")
+    for (label, (aw, theta, err, theta_of_R)), colour in zip(sorted(drops.items()), ("C0", "C3", "C2")):
+        if label in young:
+            ax.plot(*young[label], "-" if label == "2d" else "--", color="gray", lw=1.2,
+                    label=f"Young's angle, {label} (mean-field theory)")
+        ax.plot(aw, theta_of_R, "s", mfc="none", ms=7, color=colour,
+                label=f"theory for a {label} drop of the measured radius")
+        ax.errorbar(aw, theta, yerr=np.asarray(err, float), fmt="o", ms=5, capsize=3, color=colour,
+                    label=f"simulated sessile drops, {label}")
     ax.set_xlabel(r"fluid-wall cohesion $a_{fw}$ (fluid: $a$ = 2)")
     ax.set_ylabel(r"contact angle $\theta$ (degrees)")
     ax.set_ylim(0.0, 180.0)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     ax.set_title("Contact angle on a SPAM wall, T = 0.6 (not in the paper)")
     return _save(fig, path)
 

@@ -179,6 +179,8 @@ SHORT = {
     "rotation3d": dict(nprep=400, nsettle=0, nspin=10, ndecay=10),
     "wall": dict(nprep=200, nrun=10),
     "wetting": dict(nprep=400, nspread=0, nrun=0),
+    "wetting3d": dict(nprep=200, nspread=0, nrun=0, image="no"),
+    "sheared_drop": dict(nprep=400, nsettle=0, nshear=0, image="no"),
 }
 
 

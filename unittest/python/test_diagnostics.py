@@ -77,14 +77,3 @@ def test_tau_omega_runs_and_tabulates(tmp_path):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert re.search(r"^\| 0.01 \| \S+ \| \d+ ± \d+ \|", proc.stdout, re.M), proc.stdout
     assert "control (no spin)" in proc.stdout
-
-
-def test_sessile3d_dumps_a_drop_whose_angle_the_analysis_reads(tmp_path):
-    run_lmp((DIAG / "in.sessile3d").read_text(), tmp_path,
-            args=["-var", "nspread", "10", "-var", "nrun", "20", "-var", "nevery", "10"])
-    env = dict(lammpsrun.clean_env(), PYTHONPATH=str(REPO / "python"))
-    out = subprocess.run([sys.executable, "-m", "spam_analysis.wetting", "log.lammps", "sessile3d.dump"],
-                         cwd=tmp_path, env=env, capture_output=True, text=True, check=True).stdout
-    # the wall's surface half a spacing above its top layer (z = 8); three snapshots
-    assert re.search(r"^step 30: theta = \S+ degrees, R = \S+, wall at 9\.000,", out, re.M), out
-    assert re.search(r"^contact angle: \S+ \+- \S+ degrees \(3 snapshots\)$", out, re.M), out

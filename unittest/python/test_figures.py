@@ -64,9 +64,11 @@ def test_all_figures(tmp_path):
 
 def test_fig12_contact_angles(tmp_path):
     from spam_analysis import figures
-    _check_png(figures.fig12_contact_angles(tmp_path / "f12.png", [0.5, 1.0, 1.5], [161, 117, 81],
-                                            [0.2, 0.1, 0.2], [161, 118, 82],
-                                            ([0.25, 0.5, 1.0, 1.5], [163, 146, 114, 80])))
+    young = ([0.25, 0.5, 1.0, 1.5], [163, 146, 114, 80])
+    _check_png(figures.fig12_contact_angles(
+        tmp_path / "f12.png", {"2d": ([0.5, 1.0, 1.5], [161, 117, 81], [0.2, 0.1, 0.2], [161, 118, 82]),
+                               "3d": ([1.0, 1.5], [123, 79], [0.2, 0.05], [122, 84])},
+        {"2d": young, "3d": young}))
 
 
 def test_fig2b_planar_profile(tmp_path):

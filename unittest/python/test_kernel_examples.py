@@ -15,7 +15,8 @@ SMOKE = dict(SHORT,
              rotation3d=dict(SHORT["rotation3d"], nprep=100),
              slab=dict(Lx=10, nprep=200, nrun=100, nblock=50, nprofile=100),
              drop3d=dict(SHORT["drop3d"], n=10, L=40, nprep=100),
-             oscillation3d=dict(SHORT["oscillation3d"], n=10, nprep=100))
+             oscillation3d=dict(SHORT["oscillation3d"], n=10, nprep=100),
+             wetting3d=dict(SHORT["wetting3d"], n=8, Lwall=40, nprep=100))
 
 
 @pytest.mark.parametrize("kernel", ["wendland/c2", "wendland/c4"])

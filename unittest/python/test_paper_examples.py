@@ -1,6 +1,7 @@
 """examples/{drops,oscillation,squeeze,rotation} and their 3d counterparts {drop3d,oscillation3d,
-rotation3d}: the quick variants against their reference logs log.DDMonYY.<name>.g++.1 and .g++.4,
-and the physics the reference logs record (the 3d physics in test_examples3d.py).
+rotation3d}, examples/wall, the sessile drops {wetting,wetting3d} and the sheared_drop: the quick
+variants against their reference logs log.DDMonYY.<name>.g++.1 and .g++.4, and the physics the
+reference logs record (the 3d physics in test_examples3d.py).
 
 A fresh serial run with the first stage shortened (-var nprep 400 ..., the later stages cut to a
 few steps) must reproduce the first 400 steps of the serial reference log to its 8 printed
@@ -10,17 +11,21 @@ scaled by the largest |L_z| a log holds.  Over the full quick runs the two rank 
 until chaos amplifies the round-off (the inviscid oscillation: a few per cent after 4000 steps),
 so only the first stage is compared between them.
 """
+import re
 import shutil
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
-from conftest import run_lmp, thermo_table
+from conftest import REPO, run_lmp, thermo_table
 from spam_analysis import outputs
+from spam_analysis.reproduce import lammpsrun
 from helpers import EXAMPLES, SHORT, column, column_index, example_reference as reference
 
 NAMES = ("drops", "oscillation", "squeeze", "rotation", "drop3d", "oscillation3d", "rotation3d", "wall",
-         "wetting")
+         "wetting", "wetting3d", "sheared_drop")
 
 # L_z (fix spam/rk4 and compute spam/shape), L_z/I: zero up to round-off at first; by their
 # names and, in a log written before the examples named them, their positions
@@ -54,7 +59,7 @@ def test_first_stage_serial(name, tmp_path):
     cols, want = ref[0]
     got_cols, got = fresh(name, tmp_path, 1, **SHORT[name])[0]
     assert got_cols == cols
-    assert len(got) == 3                                   # steps 0, 200, 400 (3d drops: 0, 100, 200)
+    assert len(got) == 3                                   # steps 0, 200, 400 (3d: 0, 100, 200)
     compare(cols, got, want, lz_scale(ref, cols))
 
 
@@ -164,3 +169,29 @@ def test_drops_refuse_a_negative_vapour_density(tmp_path):
                    args=["-var", "N", "100", "-var", "rhog", "-0.1"], check=False)
     assert "in.drops: rhog = -0.1 is negative" in proc.stdout
     assert "Step" not in proc.stdout                        # stopped before any run
+
+
+def test_wetting3d_dumps_a_drop_whose_angle_the_analysis_reads(tmp_path):
+    fresh("wetting3d", tmp_path, 1, nprep=10, nspread=0, nrun=20, nevery=10, image="no")
+    env = dict(lammpsrun.clean_env(), PYTHONPATH=str(REPO / "python"))
+    out = subprocess.run([sys.executable, "-m", "spam_analysis.wetting", "log.lammps", "wetting3d.dump"],
+                         cwd=tmp_path, env=env, capture_output=True, text=True, check=True).stdout
+    # the wall's surface half a spacing above its top layer (z = 8); three snapshots
+    assert re.search(r"^step 30: theta = \S+ degrees, R = \S+, wall at 9\.000,", out, re.M), out
+    assert re.search(r"^contact angle: \S+ \+- \S+ degrees \(3 snapshots\)$", out, re.M), out
+
+
+def test_reference_sheared_bridge_is_dragged_by_its_walls():
+    """examples/sheared_drop, while sheared: the walls' x forces balance (the bridge's momentum
+    changes little), each opposes its wall's motion, the bridge leans the top wall's way, and the
+    walls' work (fix spam/rk4, from the RK4 stages' forces) grows at U (F_bottom - F_top), the
+    power of the forces the walls feel at their own speeds."""
+    block = reference("sheared_drop", 1)[-1]
+    t, F_top, F_bottom, tilt, W = (column(block, c) for c in ("Time", "F_top", "F_bottom", "tilt", "W_walls"))
+    U = 0.1                                                   # in.sheared_drop's default
+    late = t > t[0] + 0.5 * (t[-1] - t[0])                    # the second half of the shear
+    assert F_top[late].mean() < 0.0 < F_bottom[late].mean()
+    assert F_top[late].mean() + F_bottom[late].mean() == pytest.approx(0.0, abs=0.05 * F_bottom[late].mean())
+    assert np.all(tilt[late] > 0.0)
+    power = np.polyfit(t[late], W[late], 1)[0]
+    assert power == pytest.approx(U * (F_bottom[late] - F_top[late]).mean(), rel=0.03)

@@ -64,10 +64,12 @@ def draw_figures(out, a, log=print):
     wet = a.summary.get("wetting", {})
     done = [d for d in wet.get("drops", {}).values() if "theta" in d]
     if done:
+        sets = {f"{dim}d": [d for d in done if d["model"]["dim"] == dim] for dim in (2, 3)}
         figs["fig12"] = figures.fig12_contact_angles(
-            out / "fig12.png", [d["a_fw"] for d in done], [d["theta"] for d in done],
-            [d["theta_err"] for d in done], [d["theta_of_R"] for d in done],
-            (wet["young"]["a_fw"], wet["young"]["theta"]))
+            out / "fig12.png",
+            {label: tuple([d[key] for d in ds] for key in ("a_fw", "theta", "theta_err", "theta_of_R"))
+             for label, ds in sets.items() if ds},
+            {label: (c["a_fw"], c["theta"]) for label, c in wet["young"].items()})
     if "fit" in osc:
         figs["fig7"] = figures.fig7_oscillation(out / "fig7.png", osc["t"], osc["x"], osc["y"],
                                                 osc["fit"].fit_x, osc["fit"].fit_y)

@@ -43,7 +43,7 @@ STAGES = {"drops": ("nprep", "nrun"), "oscillation": ("nprep", "nrelax", "nosc")
           "rotation": ("nprep", "nsettle", "nspin", "ndecay"), "drop3d": ("nprep", "nrun"),
           "oscillation3d": ("nprep", "nrelax", "nosc"),
           "rotation3d": ("nprep", "nsettle", "nspin", "ndecay"), "slab": ("nprep", "nrun"),
-          "wetting": ("nprep", "nspread", "nrun")}
+          "wetting": ("nprep", "nspread", "nrun"), "wetting3d": ("nprep", "nspread", "nrun")}
 
 
 @dataclass
@@ -63,6 +63,8 @@ class Job:
     def group(self):
         if self.tag.startswith("fig6_"):    # analysis_fig6: drops and oscillations of Fig. 6
             return "fig6"
+        if self.tag.startswith("wetting"):  # analysis_wetting: the 2d and 3d sessile drops
+            return "wetting"
         # analysis3d's jobs: the 3d examples, and its thermal slabs (examples/slab, tags 3d_slab_*)
         return "3d" if self.tag.startswith("3d_") or self.example.endswith("3d") else self.example
 

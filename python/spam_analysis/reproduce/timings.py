@@ -31,8 +31,9 @@ MEASURED = {
         "rotation": (58, 18000, QUICK),
         "slab": (77, 5000, QUICK),
         "3d": (686, 7700, "reproduce.sh quick --only 3d on 1 rank: the runs' LAMMPS loop times"),
-        "wetting": (626, 30000, "examples/wetting at a_fw = 0.5, 1.0 and 1.5 on 1 rank (its reference "
-                                "log and two runs of doc/notes/walls.md): their LAMMPS loop times"),
+        "wetting": (1694, 45000, "examples/wetting and wetting3d at a_fw = 0.5, 1.0 and 1.5 on 1 rank "
+                                 "(the runs of doc/notes/walls.md): their LAMMPS loop times, 626 s in 2d "
+                                 "and 1068 s in 3d"),
     },
     "full": {
         "drops": (3720, 205000, FULL2D),
@@ -43,8 +44,8 @@ MEASURED = {
         "3d": (72000, 153760, "about 20 CPU hours (doc/reproduce.md, the groups' table)"),
         "fig6": (11400, 253000, "reproduce.sh full --only fig6 --np 1 --jobs 2: 95 min of wall time on "
                                 "2 cores (doc/reproduce.md, the groups' table)"),
-        "wetting": (1369, 65600, "not measured: the quick group's CPU time per step (the same drops) x "
-                                 "the steps of the four full-mode jobs"),
+        "wetting": (4217, 105600, "not measured: the quick group's CPU time per step (the same drops), "
+                                  "in 2d and in 3d, x the steps of the four full-mode jobs of each"),
     },
 }
 # the tiny mode (tests): its runs take seconds
