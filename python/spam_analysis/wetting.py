@@ -86,6 +86,20 @@ def _fit_sphere(points):
     return centre, R
 
 
+def _first_exit(origin, direction, steps, pos, masses, h, dim, kernel, rho_mid):
+    """The distance s along origin + s direction (s sampled at `steps`) where the particles'
+    density first falls below rho_mid, interpolated linearly between samples; None if the
+    origin is not in the liquid or the density never falls (a satellite droplet or a cluster of
+    vapour farther out does not count: the first crossing out of the liquid is taken)."""
+    samples = origin + steps[:, None] * direction
+    inside = sph_density(samples, pos, masses, h, dim, kernel) >= rho_mid
+    if not inside[0] or inside.all():
+        return None
+    k = int(np.argmin(inside)) - 1           # the last sample before the first one outside
+    rho = sph_density(samples[k:k + 2], pos, masses, h, dim, kernel)
+    return steps[k] + (rho[0] - rho_mid) / (rho[0] - rho[1]) * (steps[k + 1] - steps[k])
+
+
 def contact_angle(positions, masses, h, wall, rho_l, rho_g=0.0, dim=2, kernel="lucy",
                   periodic=None, exclude=None, rays=181):
     """The contact angle (degrees) of the drop of particles at `positions` (n x dim) with the
@@ -106,13 +120,9 @@ def contact_angle(positions, masses, h, wall, rho_l, rho_g=0.0, dim=2, kernel="l
     radii = np.arange(0.0, reach, 0.1 * h)
     crossings = []
     for u in _directions(dim, rays):
-        samples = centre + radii[:, None] * u
-        inside = sph_density(samples, pos, masses, h, dim, kernel) >= rho_mid
-        if not inside[0] or inside.all():
-            continue                             # the centre is not in the liquid
-        k = int(np.argmin(inside)) - 1           # the last sample before the first one outside
-        rho = sph_density(samples[k:k + 2], pos, masses, h, dim, kernel)
-        r = radii[k] + (rho[0] - rho_mid) / (rho[0] - rho[1]) * (radii[k + 1] - radii[k])
+        r = _first_exit(centre, u, radii, pos, masses, h, dim, kernel, rho_mid)
+        if r is None:
+            continue
         point = centre + r * u
         if point[-1] - wall > exclude:
             crossings.append(point)
@@ -129,7 +139,8 @@ def contact_angle(positions, masses, h, wall, rho_l, rho_g=0.0, dim=2, kernel="l
 def _mean_and_error(values):
     """The mean of independent values and its standard error (nan for one value)."""
     n = len(values)
-    return float(np.mean(values)), (float(np.std(values, ddof=1) / math.sqrt(n)) if n > 1 else float("nan"))
+    err = float(np.std(values, ddof=1) / math.sqrt(n)) if n > 1 else float("nan")
+    return float(np.mean(values)), err
 
 
 def contact_angle_blocks(snapshots, **kw):
@@ -248,13 +259,10 @@ def _meniscus_points(pos, masses, h, kernel, rho_mid, centre, heights, sign):
     dx = np.arange(0.0, reach, 0.1 * h)
     points = []
     for y in heights:
-        samples = np.c_[centre + sign * dx, np.full(len(dx), y)]
-        inside = sph_density(samples, pos, masses, h, 2, kernel) >= rho_mid
-        if not inside[0] or inside.all():
-            continue
-        k = int(np.argmin(inside)) - 1
-        rho = sph_density(samples[k:k + 2], pos, masses, h, 2, kernel)
-        points.append((centre + sign * (dx[k] + (rho[0] - rho_mid) / (rho[0] - rho[1]) * (dx[k + 1] - dx[k])), y))
+        r = _first_exit(np.array([centre, y]), np.array([sign, 0.0]), dx, pos, masses, h, 2, kernel,
+                        rho_mid)
+        if r is not None:
+            points.append((centre + sign * r, y))
     return np.array(points)
 
 

@@ -3,9 +3,9 @@ examples/wetting3d/in.wetting3d) at several fluid-wall strengths a_fw, their con
 (spam_analysis.wetting, every snapshot of the rest) against the mean-field theory's
 (spam_analysis.wall_theory, doc/theory.md §12): Young's angle, the macroscopic drop's, and the
 angle of a drop of the measured radius at its Laplace pressure, which the theory gives exactly
-in 2d and without the contact line's tension in 3d.  Everything the theory needs comes from the run: T from fix
-spam/rk4, a, b, kB and a_fw from the pair coefficients, h, H, the kernel and the dimension
-from the pair style, the wall's mass density from its atoms in the dump."""
+in 2d and without the contact line's tension in 3d.  Everything the theory needs comes from the
+run: T from fix spam/rk4, a, b, kB and a_fw from the pair coefficients, h, H, the kernel and
+the dimension from the pair style, the wall's mass density from its atoms in the dump."""
 import math
 
 import numpy as np

@@ -11,9 +11,9 @@ runs the input scripts examples/{drops,oscillation,squeeze,rotation}/in.*, the p
 examples/slab/in.slab (module analysis_slab: its gamma_excess against the mean-field theory) and,
 in full mode or with --only 3d, examples/{drop3d,oscillation3d,rotation3d} (module analysis3d), and
 in full mode or with --only wetting, the 2d and 3d sessile drops of examples/wetting and
-examples/wetting3d against the theory's contact angles (module analysis_wetting, Fig. 12: not in the paper), with the LAMMPS
-of build/ (N ranks per job, J jobs at a time; default J = cores / N), each in DIR/runs/<tag>/;
-reads their logs, dumps and fix ave/time files with spam_analysis.lammpsio; fits; draws
+examples/wetting3d against the theory's contact angles (module analysis_wetting, Fig. 12: not in
+the paper), with the LAMMPS of build/ (N ranks per job, J jobs at a time; default J = cores / N),
+each in DIR/runs/<tag>/; reads their logs, dumps and fix ave/time files with spam_analysis.lammpsio; fits; draws
 DIR/fig1.png ... DIR/fig12.png; and writes DIR/report.md (the table "paper vs this run", the
 runs and their timings) and DIR/results.json (every number of the table, for tests).
 
