@@ -98,7 +98,8 @@ def test_a_finite_drop_approaches_young_angle_as_gibbs_adsorption_says(dim, radi
         assert dmu == pytest.approx((dim - 1) * young.gamma_lv / (R * (RHO_L - vdw.coexistence(T).rho_gas)),
                                     rel=0.01)
         gibbs = (young.liquid.adsorption - young.vapour.adsorption) * dmu / young.gamma_lv
-        # the adsorption changes with mu too: measured 6.1 % off at R = 20, 2.3 % at R = 40 (2d)
+        # the adsorption changes with mu too: measured 6.1 % off at R = 20, 2.3 % at R = 40 (2d),
+        # 6.1 % at R = 40 (3d)
         assert drop.cos_theta - young.cos_theta == pytest.approx(gibbs, rel=0.1)
         shifts.append(drop.cos_theta - young.cos_theta)
     assert all(s < 0.0 for s in shifts)                      # a depleted wall: larger angles
