@@ -276,7 +276,9 @@ def test_every_example_names_its_spam_thermo_columns(path):
     styles = {**declared(commands, "compute"), **declared(commands, "fix")}
     lines = thermo_names(commands)
     assert lines, path
-    for printed, names in lines:
+    # every column each thermo_style prints (SPAM's or not): a colname must name one of them
+    columns = [set(words[2:]) for words in commands if words[0] == "thermo_style"]
+    for (printed, names), every in zip(lines, columns):
         for word in printed:
             kind, ident, n = SPAM_OUTPUT.fullmatch(word).groups()
             style = styles.get(ident)
@@ -284,7 +286,7 @@ def test_every_example_names_its_spam_thermo_columns(path):
                 continue
             assert outputs.EXAMPLE_ID[style] == ident, (path.name, word)
             assert names.get(word) == outputs.COLUMN[style][int(n) - 1], (path.name, word, names.get(word))
-        assert set(names) <= set(printed), (path.name, set(names) - set(printed))
+        assert set(names) <= every, (path.name, set(names) - every)
 
 
 def test_the_check_sees_an_unnamed_column(tmp_path):

@@ -187,7 +187,7 @@ def test_reference_sheared_bridge_is_dragged_by_its_walls():
     walls' work (fix spam/rk4, from the RK4 stages' forces) grows at U (F_bottom - F_top), the
     power of the forces the walls feel at their own speeds."""
     block = reference("sheared_drop", 1)[-1]
-    t, F_top, F_bottom, tilt, W = (column(block, c) for c in ("Time", "F_top", "F_bottom", "tilt", "W_walls"))
+    t, F_top, F_bottom, tilt, W = (column(block, c) for c in ("Time", "F_top", "F_bottom", "tilt", "W_wall"))
     U = 0.1                                                   # in.sheared_drop's default
     late = t > t[0] + 0.5 * (t[-1] - t[0])                    # the second half of the shear
     assert F_top[late].mean() < 0.0 < F_bottom[late].mean()
