@@ -32,6 +32,7 @@ PLUGIN = "plugin/spamplugin.cpp"    # built in build/plugin (tools/build-plugin.
 PY = "unittest/python/"
 WETTING = "python/spam_analysis/wetting.py"
 WALL_THEORY = "python/spam_analysis/wall_theory.py"
+SHEAR_WAVE_FIT = "examples/diagnostics/shear_wave_fit.py"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
 COHESION_WORK = "      const double work = 0.5 * dot<DIM>(fij, dv);"
@@ -428,6 +429,12 @@ MUTATIONS = [
     ("walls keyword: the walls' impulse without the stage weights", FIX,
      "wall_step[k] += weight * f[i][k];", "wall_step[k] += f[i][k] / 6.0;",
      [PY + "test_walls.py::test_the_walls_take_up_the_fluid_momentum_change_over_a_run"]),
+    ("shear wave: the decay's viscosity with k instead of k^2", SHEAR_WAVE_FIT,
+     '"decay": rho / (fit.tau * k * k),', '"decay": rho / (fit.tau * k),',
+     [PY + "test_diagnostics.py::test_shear_wave_fit_recovers_the_decay_and_the_stress_shares"]),
+    ("shear wave: a stress share over the velocity amplitude, not the shear rate", SHEAR_WAVE_FIT,
+     'rate = k * np.trapz(block["v_as"][inside], t[inside])', 'rate = np.trapz(block["v_as"][inside], t[inside])',
+     [PY + "test_diagnostics.py::test_shear_wave_fit_recovers_the_decay_and_the_stress_shares"]),
     ("wetting: the outermost crossing of the mid density", WETTING,
      "k = int(np.argmin(inside)) - 1", "k = int(np.flatnonzero(inside)[-1])",
      [PY + "test_wetting.py::test_a_satellite_droplet_is_not_the_drop"]),

@@ -1,7 +1,11 @@
 """examples/diagnostics: each diagnostic runs (a few steps, small systems) and prints its result."""
+import math
 import re
 import subprocess
 import sys
+
+import numpy as np
+import pytest
 
 from conftest import REPO, run_lmp
 from spam_analysis.reproduce import lammpsrun
@@ -44,12 +48,46 @@ def test_shear_wave_with_fluctuations_runs(tmp_path):
     assert re.search(r"^wave: L_z = \S+ k = \S+ U = 0.2", proc.stdout, re.M), proc.stdout[-2000:]
 
 
-def test_shear_wave2d_runs(tmp_path):
-    proc = run_lmp((DIAG / "in.shear_wave2d").read_text().replace("run             1000", "run 20")
-                   .replace("run             4000", "run 40"), tmp_path,
-                   args=["-var", "nx", "10", "-var", "ny", "20"])
-    assert re.search(r"^wave: L_y = 20 k = \S+ U = 0.2", proc.stdout, re.M), proc.stdout[-2000:]
-    assert "Fix spam/rk4 fluctuations: KB = 0.05" in proc.stdout
+def test_shear_wave2d_runs_and_its_fit_reads_it(tmp_path):
+    run_lmp((DIAG / "in.shear_wave2d").read_text(), tmp_path,
+            args=["-var", "nx", "10", "-var", "ny", "20", "-var", "tprep", "1", "-var", "twave", "12"])
+    text = (tmp_path / "log.lammps").read_text()
+    assert re.search(r"^wave: L_y = 20 k = \S+ U = 0.2", text, re.M), text[-2000:]
+    assert "Fix spam/rk4 fluctuations: KB = 0.05" in text
+    proc = subprocess.run([sys.executable, str(DIAG / "shear_wave_fit.py"), "log.lammps", "1", "12"],
+                          cwd=tmp_path, env=lammpsrun.lmprun_env(), capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert re.search(r"^shear wave: eta \S+ from the decay over t = 1-12; shares: friction 1 \(stated\), "
+                     r"pair stress \S+ \(SPH eta 0 among it\), kinetic \S+; their sum \S+, the decay's eta "
+                     r"\S+ % from it$", proc.stdout, re.M), proc.stdout
+
+
+def synthetic_wave_log(path, rho, eta_decay, eta_pair, eta_kin, friction_line):
+    """A log of in.shear_wave2d's form whose wave decays with eta_decay and whose stress shares
+    carry eta_pair and eta_kin exactly."""
+    k, U = 2 * math.pi / 60.0, 0.2
+    t = np.arange(0.0, 201.0)
+    v = U * np.exp(-eta_decay / rho * k * k * t)
+    rows = "\n".join(f"{20 * i} {ti} 0.6 {rho} {eta_pair * k * vi:.15g} {eta_kin * k * vi:.15g} {vi:.15g}"
+                      for i, (ti, vi) in enumerate(zip(t, v)))
+    path.write_text(f"{friction_line}\nwave: L_y = 60 k = {k!r} U = {U}\n"
+                    f"Step Time T_spam c_rho v_sigma_pair v_sigma_kin v_as\n{rows}\nLoop time of 1.0 on 1 procs\n")
+
+
+@pytest.mark.parametrize("friction_line, friction, sph", [
+    ("Fix spam/rk4 fluctuations: KB = 0.05, seed 1; pair friction of shear viscosity 0.7 and bulk viscosity "
+     "1.4, pair conduction kappa 5; SPH eta now 0.3, eta_v 0, kappa 0; total shear viscosity 1, bulk 1.4", 0.7, 0.3),
+    ("Pair spam/vdw: eta = 1.5, eta_v = 0.1, kappa = 5", 0.0, 1.5)])
+def test_shear_wave_fit_recovers_the_decay_and_the_stress_shares(tmp_path, friction_line, friction, sph):
+    sys.path.insert(0, str(DIAG))
+    import shear_wave_fit
+    synthetic_wave_log(tmp_path / "log.lammps", 1.5, 1.3, 0.4, 0.02, friction_line)
+    first, total = shear_wave_fit.main(tmp_path / "log.lammps")
+    assert first["decay"] == pytest.approx(1.3, rel=1e-9)
+    assert first["pair"] == pytest.approx(0.4, rel=1e-4)      # trapezoids of one exponential
+    assert first["kinetic"] == pytest.approx(0.02, rel=1e-4)
+    assert total == pytest.approx(friction + 0.42, rel=1e-4)
+    assert shear_wave_fit.stated_friction((tmp_path / "log.lammps").read_text()) == (friction, sph)
 
 
 def test_wall_layer_prints_the_densities(tmp_path):
