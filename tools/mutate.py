@@ -33,6 +33,7 @@ PY = "unittest/python/"
 WETTING = "python/spam_analysis/wetting.py"
 WALL_THEORY = "python/spam_analysis/wall_theory.py"
 SHEAR_WAVE_FIT = "examples/diagnostics/shear_wave_fit.py"
+ANALYSIS3D = "python/spam_analysis/reproduce/analysis3d.py"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
 COHESION_WORK = "      const double work = 0.5 * dot<DIM>(fij, dv);"
@@ -429,6 +430,9 @@ MUTATIONS = [
     ("walls keyword: the walls' impulse without the stage weights", FIX,
      "wall_step[k] += weight * f[i][k];", "wall_step[k] += f[i][k] / 6.0;",
      [PY + "test_walls.py::test_the_walls_take_up_the_fluid_momentum_change_over_a_run"]),
+    ("3d reproduction: fix spam/rk4 fluctuations not taken as thermal motion", ANALYSIS3D,
+     'return d["kTnoise"] > 0.0 or d.get("KB", 0.0) > 0.0', 'return d["kTnoise"] > 0.0',
+     [PY + "test_reproduce_analysis.py::test_3d_oscillation_with_fix_fluctuations_is_compared_with_the_mechanical_laplace_gamma"]),
     ("shear wave: the decay's viscosity with k instead of k^2", SHEAR_WAVE_FIT,
      '"decay": rho / (fit.tau * k * k),', '"decay": rho / (fit.tau * k),',
      [PY + "test_diagnostics.py::test_shear_wave_fit_recovers_the_decay_and_the_stress_shares"]),

@@ -191,6 +191,39 @@ def test_3d_thermal_oscillation_is_compared_with_the_mechanical_laplace_gamma(tm
     assert laplace[0][1:3] == pytest.approx((kinetic[0][1], gamma_mech), rel=1e-12)
 
 
+def test_3d_oscillation_with_fix_fluctuations_is_compared_with_the_mechanical_laplace_gamma(tmp_path):
+    """fix spam/rk4 fluctuations (KB in the log, no kTnoise) is thermal motion too: γ_τ against
+    the mechanical Laplace γ, the rows name K_B, and the mean field takes theta = KB T/m."""
+    from spam_analysis import theory, vdw
+    from spam_analysis.reproduce import analysis3d
+    from spam_analysis.reproduce.jobs import Job
+    from spam_analysis.reproduce.running import Result
+    rho, R, p_eos, p_core, pg_eos, p_vap = 1.65, 19.2, 0.33, 0.36, 0.0, 0.0
+    gamma_mech = (p_core - p_vap) * R / 2.0
+    tau = vdw.rayleigh_period(R, rho, gamma_mech, dim=3)
+    t = np.arange(0, 300, 1.0)
+    swing = 4 * np.exp(-t / 250) * np.cos(2 * np.pi * t / tau)
+    rows = "\n".join(f"{10 * i} {ti:g} {71 + x:.6f} {71 - 2 * x:.6f}" for i, (ti, x) in enumerate(zip(t, swing)))
+    (tmp_path / "osc3d.laplace").write_text(
+        "# TimeStep c_rad[1] c_rad[2] c_rad[3] c_rad[4] c_rad[5] c_rad[6] f_int[5] v_Tc v_pcore c_tkin v_pvap\n"
+        f"3000 {rho} 0.01 {R} {p_eos} {pg_eos} {(p_eos - pg_eos) * R / 2} 0.58 0.60 {p_core} 0.55 {p_vap}\n")
+    (tmp_path / "log.lammps").write_text(
+        setup_lines(3, m=12.0, fixes=("int all spam/rk4 temp 0.6 thermostat 0.6 20.0 fluctuations 1.0 4928",))
+        + f"Step Time v_gxx v_gzz\n{rows}\nLoop time of 1 on 1 procs\n")
+    tag = "3d_oscillation_T0.6_fluctuations_s1.05"
+    job = Job(tag, "oscillation3d", {"T": "0.6", "s": "1.05", "KB": "1.0", "kTnoise": "0.0"})
+    summary, report_rows = analysis3d.analyse({tag: Result(job, tmp_path, 0, 0.0)})
+    assert summary[tag]["KB"] == 1.0
+    mech = [r for r in report_rows if r[0].startswith("3d: γ_τ at T") and "mechanical pressure" in r[0]]
+    assert len(mech) == 1 and "thermal motion T_kin = 0.55 (fluctuations K_B = 1)" in mech[0][0]
+    assert mech[0][1] == pytest.approx(gamma_mech, rel=1e-9) and mech[0][2] == pytest.approx(gamma_mech, rel=0.01)
+    damped = [r for r in report_rows if "of a damped oscillator" in r[0] and "Laplace γ" in r[0]]
+    assert len(damped) == 1 and damped[0][1] == pytest.approx(gamma_mech, rel=1e-9)
+    kinetic = [r for r in report_rows if "kinetic pressure ρ T_kin/m" in r[0]]
+    assert kinetic and kinetic[0][1] == pytest.approx(theory.surface_tension(0.6, dim=3, theta=1.0 * 0.6 / 12.0),
+                                                      rel=1e-12)
+
+
 def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):
     """Two drop sizes, three h each, exact exponential decays with tau = c/h^2 (c = 6e3 and
     5.4e4) at eta = 5 and one eta = 10 run: the rows name N, give c = tau h^2 per size against

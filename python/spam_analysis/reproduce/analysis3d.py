@@ -52,6 +52,13 @@ VAPOUR_OSC = dict(n=25, m=3.0, spacing=VAPOUR_DROP["spacing"], dt=0.075, L=64, k
 # Laplace gamma, yes; the period, no)
 HALF_NOISE_OSC = dict(VAPOUR_OSC, kTnoise=VAPOUR_OSC["kTnoise"] / 2.0)
 HALF_NOISE_THETA = 0.028    # its drop's T_kin/m (doc/notes/reproduce.md, "T = 0.8 with half the noise")
+# thermal motion from fix spam/rk4 fluctuations itself: KB = 1 at m = 12 makes the packing a
+# fluid (doc/notes/fluctuations.md); the random heat sets dt (the fix's estimate at each T); the
+# small stretch, as s = 1.1 is not a small amplitude for a fluid drop (ibid., "A 3d drop's l = 2
+# oscillation with fluctuations")
+FLUCTUATION_S = 1.05
+FLUCTUATION_OSC = {0.6: dict(KB=1.0, dt=0.025, nprep=2400, nrelax=2400, nave=1200, nosc=8000),
+                   0.8: dict(KB=1.0, dt=0.009, nprep=6600, nrelax=6600, nave=3300, nosc=44400)}
 LATE_START = 0.4    # the oscillation's late swings: the last 60 % of the record
 # planar slabs of the thermal drops' particles (the same mass, noise, friction and inviscid
 # stage 2): is the noisy model's planar gamma the mean field's, with its kinetic pressure?  Liquid
@@ -114,6 +121,10 @@ def jobs(mode, add):
             "3d l = 2 oscillation at T = 0.8, m = 3, s = 1.1, half the thermal motion, in the vapour of "
             f"the coexistence with theta = {HALF_NOISE_THETA:g}",
             T=0.8, s=1.1, rhog=vdw.coexistence(0.8, theta=HALF_NOISE_THETA).rho_gas, **HALF_NOISE_OSC)
+        for T, v in FLUCTUATION_OSC.items():
+            add(f"3d_oscillation_T{T:g}_fluctuations_s{FLUCTUATION_S:g}", "oscillation3d",
+                f"3d l = 2 oscillation at T = {T:g}, s = {FLUCTUATION_S:g}, with fix spam/rk4 "
+                f"fluctuations KB = {v['KB']:g}", T=T, s=FLUCTUATION_S, **v)
         for tag, (T, theta, v) in THERMAL_SLABS.items():
             coex = vdw.coexistence(T, theta=theta)
             add(tag, "slab", f"3d planar slab at T = {T:g}, m = {v['m']:g}, with thermal motion "
@@ -313,10 +324,16 @@ def analyse_rotation(res):
     return d
 
 
+def thermal(d):
+    """Whether an oscillation's particles have thermal motion: the dpd/tstat overlay (kTnoise) or
+    fix spam/rk4 fluctuations (KB, from its log)."""
+    return d["kTnoise"] > 0.0 or d.get("KB", 0.0) > 0.0
+
+
 def _against_laplace_and_theory(d, key, label):
     """Report rows of the oscillation's d[key] against its Laplace gamma (the mechanical one with
     thermal motion) and against the mean field (with its kinetic pressure, if any)."""
-    laplace = "gamma_mech" if d["kTnoise"] > 0.0 else "gamma"
+    laplace = "gamma_mech" if thermal(d) else "gamma"
     of = " from the core's mechanical pressure" if laplace == "gamma_mech" else ""
     rows = [(f"{label} (Laplace γ{of})", d[laplace], d[key], "3d")]
     theory = "gamma_theory_kinetic" if "gamma_theory_kinetic" in d else "gamma_theory"
@@ -358,12 +375,13 @@ def analyse(by_tag):
         if "tau" not in d:
             continue
         T, m = d["T_set"], f", m = {d['m']:g}, s = {d['s']:g}"
-        if d["kTnoise"] > 0.0:
-            m += f", thermal motion T_kin = {d['T_kin']:.2f}"
+        if thermal(d):
+            by = f" (fluctuations K_B = {d['KB']:g})" if d.get("KB", 0.0) > 0.0 else ""
+            m += f", thermal motion T_kin = {d['T_kin']:.2f}{by}"
         rows.append((f"3d: l = 2 period at T = {T:g}{m} (Rayleigh, this run's Laplace γ)", d["tau_rayleigh"],
                      d["tau"], "3d"))
         rows.append((f"3d: γ_τ at T = {T:g}{m} (this run's Laplace γ)", d["gamma"], d["gamma_tau"], "3d"))
-        if d["kTnoise"] > 0.0:    # the EOS route leaves out the kinetic pressure of the thermal motion
+        if thermal(d):    # the EOS route leaves out the kinetic pressure of the thermal motion
             rows.append((f"3d: γ_τ at T = {T:g}{m} (Laplace γ from the core's mechanical pressure)",
                          d["gamma_mech"], d["gamma_tau"], "3d"))
             if "gamma_theory_kinetic" in d:

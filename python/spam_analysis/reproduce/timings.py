@@ -41,7 +41,10 @@ MEASURED = {
         "squeeze": (360, 12745, FULL2D),
         "rotation": (1080, 142760, FULL2D),
         "slab": (945, 63000, "the slabs on 1 rank each: 1.5-3 min each (doc/reproduce.md, the groups' table)"),
-        "3d": (72000, 153760, "about 20 CPU hours (doc/reproduce.md, the groups' table)"),
+        "3d": (72000 + 723 + 4204, 153760 + 12800 + 57600,
+               "about 20 CPU hours (doc/reproduce.md, the groups' table), and the two oscillations "
+               "with fix spam/rk4 fluctuations run by hand: 723 s on 1 rank (T = 0.6), 2 x 2102 s "
+               "on 2 ranks (T = 0.8)"),
         "fig6": (11400, 253000, "reproduce.sh full --only fig6 --np 1 --jobs 2: 95 min of wall time on "
                                 "2 cores (doc/reproduce.md, the groups' table)"),
         "wetting": (4217, 105600, "not measured: the quick group's CPU time per step (the same drops), "
