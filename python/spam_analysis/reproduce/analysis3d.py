@@ -54,7 +54,8 @@ HALF_NOISE_OSC = dict(VAPOUR_OSC, kTnoise=VAPOUR_OSC["kTnoise"] / 2.0)
 HALF_NOISE_THETA = 0.028    # its drop's T_kin/m (doc/notes/reproduce.md, "T = 0.8 with half the noise")
 # thermal motion from fix spam/rk4 fluctuations itself: KB = 1 at m = 12 makes the packing a
 # fluid (doc/notes/fluctuations.md); the random heat sets dt (the fix's estimate at each T); the
-# small stretch, as s = 1.1 is not a small amplitude for a fluid drop (ibid., "A 3d drop's l = 2
+# smaller stretch, which at T = 0.6 first brought gamma_tau to the Laplace gamma where s = 1.1 gave
+# it 12 % low; a second history and T = 0.8 did not confirm it (ibid., "A 3d drop's l = 2
 # oscillation with fluctuations")
 FLUCTUATION_S = 1.05
 FLUCTUATION_OSC = {0.6: dict(KB=1.0, dt=0.025, nprep=2400, nrelax=2400, nave=1200, nosc=8000),
