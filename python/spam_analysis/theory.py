@@ -309,7 +309,7 @@ class PlanarInterface:
     kernel: str = "lucy"
 
 
-def _width_10_90(y, f, lo, hi):
+def width_10_90(y, f, lo, hi):
     """Distance between the outermost crossings of lo + 0.1(hi - lo) and lo + 0.9(hi - lo) of a
     profile that falls from hi (small y) to lo (large y); linear interpolation."""
     def crossing(level, outermost_right):
@@ -509,8 +509,8 @@ def planar_interface(T, h=5.0, H=None, dim=2, a=A, b=B, k=K, dy=None, L=None,
     return PlanarInterface(
         T=T, h=h, H=H, dim=dim, a=a, b=b, k=k, y=s["y"], rho=s["rho"], rhobar=s["rb"],
         rhoH=s["rH"], omega_excess=s["om"], gamma=s["gamma"],
-        width=_width_10_90(s["y"], s["rb"], co.rho_gas, co.rho_liquid),
-        width_rho=_width_10_90(s["y"], s["rho"], co.rho_gas, co.rho_liquid),
+        width=width_10_90(s["y"], s["rb"], co.rho_gas, co.rho_liquid),
+        width_rho=width_10_90(s["y"], s["rho"], co.rho_gas, co.rho_liquid),
         rho_l=float(s["rb"][0]), rho_g=float(s["rb"][-1]), p_coex=co.p_sat, mu=s["mu"],
         mu_coex=float(vdw.chemical_potential(co.rho_liquid, T, a, b, k, theta)), coexistence=co,
         kh_c=kh_c, kh_band=kh_band, filter_energy=s["filter_energy"], dy=dy, L=s["L"],

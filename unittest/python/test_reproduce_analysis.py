@@ -14,7 +14,7 @@ NEEDS_LAMMPS = False    # pure Python: runs without build/lmp (conftest.py)
 
 def _drop(T, gamma, state="circular drop", R=21.0, h=5.0):
     c = vdw.coexistence(T)
-    return {"T_set": T, "T": T, "h": h, "H": 2 * h, "dim": 2, "kernel": "lucy", "state": state, "gamma": gamma,
+    return {"T_set": T, "T": T, "h": h, "H": 2 * h, "dim": 2, "kernel": "lucy", "m": 1.0, "state": state, "gamma": gamma,
             "R": R, "rho_l": c.rho_liquid, "rho_g": c.rho_gas, "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
 
 
@@ -30,6 +30,13 @@ def test_fig6_drops_mean_and_standard_error_over_histories():
     assert S["maxwell_rho_g"] == pytest.approx(vdw.coexistence(0.8).rho_gas)
     assert S["gamma_theory"] == pytest.approx(2.146, abs=0.002)      # doc/theory.md
     assert S["delta"] == pytest.approx(-0.284, abs=0.002)
+    # a lone particle of mass 1 (w_h(0) = 5/(25 pi) = 0.064) is lighter than rho_g = 0.072 at
+    # T = 0.8, not than rho_g = 0.037 at T = 0.7, and the report says which
+    assert (S["self_density"], S["vapour_represented"]) == (pytest.approx(0.2 / math.pi), True)
+    S7 = analysis_fig6.summarise_drops([_drop(0.7, 2.5), _drop(0.7, 2.6)])
+    assert not S7["0.7"]["vapour_represented"]
+    rho_g_rows = [r[0] for r in analysis_fig6.rows({"drops": S7, "oscillation": {}}) if "ρ_g" in r[0]]
+    assert rho_g_rows and "not represented" in rho_g_rows[0]
 
 
 def test_fig6_drops_of_half_the_h_in_units_of_h_5():
@@ -52,6 +59,48 @@ def test_fig6_rows_compare_drops_with_the_slab_in_the_units_of_h_5():
     assert sorted(vs_slab) == [(2.1, pytest.approx(2.1)), (2.1, pytest.approx(2.2))]
     vs_theory = [r[1] for r in rows if "planar mean field" in r[0]]
     assert vs_theory == [pytest.approx(analysis_fig6.theory_gamma(0.8)[0])] * 2
+
+
+def test_fig6_blocks_cover_only_the_averaging_window(tmp_path):
+    """The within-history blocks are those of the last nave steps: a gamma that is 9 before
+    the window and 1, 2, 3 in its three thirds gives the blocks 1, 2, 3 and their error."""
+    from spam_analysis.reproduce import analysis_fig6
+    from spam_analysis.reproduce.jobs import Job
+    from spam_analysis.reproduce.running import Result
+    steps = np.arange(0, 9001, 200)
+    gamma = np.where(steps <= 6000, 9.0, 1.0 + ((steps - 6001) // 1000))
+    rows = "\n".join(f"{s} {0.1 * s:g} {g:g}" for s, g in zip(steps, gamma))
+    (tmp_path / "log.lammps").write_text(setup_lines() + f"Step Time gamma_Laplace\n{rows}\n"
+                                         "Loop time of 1 on 1 procs\n")
+    res = Result(Job("fig6_drop_T0.8_s1", "drops", {"T": "0.8", "nave": "3000"}), tmp_path, 0, 0.0)
+    means, err = analysis_fig6.window_blocks(res)
+    assert means == [pytest.approx(1.0), pytest.approx(2.0), pytest.approx(3.0)]
+    assert err == pytest.approx(1.0 / math.sqrt(3))
+
+
+def test_fig6_interface_width_of_a_tanh_profile():
+    """A tanh profile of half-width xi has the 10-90 % width 2 xi artanh(0.8), between the
+    drop's own rho_l and rho_g; a profile that never reaches the 10 % level has none."""
+    from spam_analysis.reproduce import analysis_fig6
+    r = np.arange(0.25, 150, 0.5)
+    rho_l, rho_g, R, xi = 1.2, 0.2, 70.0, 6.0
+    rho = rho_g + 0.5 * (rho_l - rho_g) * (1 - np.tanh((r - R) / xi))
+    d = {"rho_l": rho_l, "rho_g": rho_g, "profile": {"r": r, "rho": rho}}
+    assert analysis_fig6.interface_width(d) == pytest.approx(2 * xi * math.atanh(0.8), rel=2e-3)
+    assert math.isnan(analysis_fig6.interface_width(dict(d, rho_g=-5.0)))
+
+
+def test_fig6_gamma_at_the_surface_of_tension_against_the_theory_of_radius():
+    """A drop whose Delta p R_s is the theory's gamma(R_s) = gamma (1 - delta/R_s) at R_s = R_e - delta
+    (Tolman) agrees with it; its Laplace gamma Delta p R_e is then the planar gamma to first order."""
+    from spam_analysis.reproduce import analysis_fig6
+    g_inf, delta = analysis_fig6.theory_gamma(0.9)
+    R_e = 50.0
+    R_s = R_e - delta
+    laplace = g_inf * (1 - delta / R_s) / R_s * R_e
+    S = analysis_fig6.summarise_drops([_drop(0.9, laplace, R=R_e)])["0.9"]
+    assert S["gamma_s"] == pytest.approx(S["gamma_theory_R"], rel=1e-4)
+    assert S["gamma_theory_R"] == pytest.approx(g_inf * (1 - delta / R_s))
 
 
 def test_late_period_of_a_3d_oscillation_sees_the_fast_late_swings():

@@ -50,6 +50,7 @@ def analyse_drop(res):
     h, H = (out.setup.h, out.setup.H) if out else (float(res.job.var("h")), float(res.job.var("H")))
     d = {"tag": res.job.tag, "T_set": float(res.job.var("T")), "L": float(res.job.var("L")),
          "h": h, "H": H, "dim": out.setup.dimension if out else None, "kernel": out.setup.kernel if out else None,
+         "m": out.setup.mass if out and out.setup.masses else None,
          "variant": variant(res.job), "status": res.status, "error": res.error}
     snaps = read_dump(res.dir / "drops.dump") if (res.dir / "drops.dump").exists() else []
     if snaps:

@@ -1,22 +1,23 @@
-"""The fig6 group of the reproduction driver: Fig. 6 redone (issue 11).  Drops with their vapour
-seeded at the coexistence density, three independent histories (vapour seeds) per temperature,
-drops with R/h doubled near T_c, and oscillating drops at two more temperatures (Sec. IV's at
-T = 0.54 is the third), against the slab
-(analysis_slab) and the planar mean-field gamma of the model (theory.surface_tension).
+"""The fig6 group of the reproduction driver: Fig. 6 redone.  Drops five interface widths in
+radius (drop_size), started as discs at the liquid's density with their vapour seeded at the
+coexistence density, three independent histories (seeds) per temperature, and oscillating drops
+at two more temperatures (Sec. IV's at T = 0.54 is the third), against the slab (analysis_slab)
+and the mean-field gamma of the model (theory.surface_tension), planar and at the drop's radius.
 
 The Laplace gamma (p_l - p_g) R_e with the equimolar radius estimates the planar gamma to first
 order in 1/R (doc/theory.md, section 7: gamma (1 - delta/R)(1 + delta/R)), so that is the theory
 it is compared with; the theory's Tolman length delta is reported beside it.  With the lammps
 module at hand, the circular drops also get their mechanical pressures (droppressure).
 """
+import functools
 import importlib.util
 import math
 
 import numpy as np
 
-from .. import vdw
+from .. import outputs, vdw
 from . import droppressure
-from .analysis2d import analyse_drop, analyse_oscillation
+from .analysis2d import _last_block, analyse_drop, analyse_oscillation, run_outputs
 from .analysis_slab import SLAB_T_FULL
 from .running import finished
 from .scripts import full_vars
@@ -30,38 +31,68 @@ UNITS_H = 5.0
 # in.oscillation's free boundaries: the drop evaporates and cools, to T = 0.64 from 0.7; from 0.8
 # it loses half its mass (R = 10.5, T = 0.61 after the preparation), so no higher T
 OSC_T = (0.6, 0.7)
-BIG_T = (1.0, 1.05)
-BIG = dict(N=10000, h=2.5, H=5.0)
-BIG_STEPS = dict(nprep=4000, nrun=8000, nave=4000, ndump=4000)
-DT = 0.1
-# t = 300 thermostatted, 600 microcanonical, the last 300 averaged (in steps of DT)
-DROP_STEPS = dict(nprep=3000, nrun=6000, nave=3000, ndump=1500)
+# t = 300 thermostatted, 600 microcanonical, the last 300 averaged, a snapshot every 150
+DROP_TIMES = dict(nprep=300.0, nrun=600.0, nave=300.0, ndump=150.0)
+# the time step by particle mass: fix spam/rk4's heat-conduction estimate is 0.126 at m = 1
+# (T = 1.05) and 0.048 at m = 1/2 (T = 0.7)
+TIME_STEP = {1.0: 0.1, 0.5: 0.04}
+# the drop's radius in planar interface widths (10-90 %, the mean field's), and the vapour
+# between the drop's surface and the edge of its periodic cell, in widths and in ranges H
+RADIUS_IN_WIDTHS = 5.0
+GAP_IN_WIDTHS, GAP_IN_H = 2.0, 2.0
+# the particle masses a drop may have, the cheapest first: the largest whose lone particle's
+# density m w_h(0) is at most rho_g represents the vapour (the slab's criterion, doc/notes/slab.md);
+# where none is (T <= 0.6: m = 0.25 would cost 6 times per atom and 4 times the atoms) m = 1
+PARTICLE_MASSES = (1.0, 0.5)
+# the averaging window is cut into this many consecutive blocks for the error within a history
+BLOCKS = 3
 MECHANICAL = ("gamma_mech", "gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos",
               "p_vap_mech", "p_vap_eos", "core_clear")
+
+
+@functools.lru_cache(maxsize=None)     # a planar solve (about 1 s) per T, for every job list
+def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H):
+    """The fig6 drop at T, sized by the mean field's planar interface width w (10-90 %) so that
+    its radius is RADIUS_IN_WIDTHS w: its mass M, its number of particles N (of mass m, from
+    PARTICLE_MASSES; vapour_represented says whether m w_h(0) <= rho_g), the liquid density
+    rho0 it starts at (a disc), the box side L (the cell's half width is
+    R + GAP_IN_WIDTHS w + GAP_IN_H H: the drop sees neither its images nor their vapour
+    tails), and w and R themselves."""
+    from .. import theory
+    w = float(theory.planar_interface(T, h=h, H=H).width)
+    c = vdw.coexistence(T)
+    R = RADIUS_IN_WIDTHS * w
+    M = round(math.pi * R * R * c.rho_liquid)
+    L = math.ceil(2.0 * (R + GAP_IN_WIDTHS * w + GAP_IN_H * H))
+    self_density = float(theory.smoothing_kernel(0.0, h))
+    represented = [m for m in PARTICLE_MASSES if m * self_density <= c.rho_gas]
+    m = represented[0] if represented else PARTICLE_MASSES[0]
+    return dict(M=M, N=round(M / m), m=m, vapour_represented=bool(represented), rho0=float(c.rho_liquid),
+                L=L, width=w, R=R)
+
+
+def drop_steps(m):
+    """The time step of particles of mass m and the stages of DROP_TIMES in its steps."""
+    dt = TIME_STEP[m]
+    return dict(dt=dt, **{k: round(t / dt) for k, t in DROP_TIMES.items()})
 
 
 def jobs(mode, add):
     """Adds the fig6 jobs (full mode only) with add(tag, example, what, **vars)."""
     if mode != "full":
         return
+    # Each T's drop starts as a disc at the liquid's density in vapour seeded at Maxwell's rho_g,
+    # with R five interface widths (drop_size): R = 25 at T = 0.5, 84 at T = 1.05 (the paper's
+    # 2500 particles give R = 22, hardly larger than the interface near T_c).  A square of that
+    # size would not round off within the run.  The seed picks the vapour and the disc's jitter.
     for T in FIG6_T:
         rhog = vdw.coexistence(T).rho_gas
+        size = drop_size(T)
         for seed in SEEDS:
             add(f"fig6_drop_T{T:g}_s{seed}", "drops",
-                f"drop at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
-                T=T, N=2500, dt=DT, rhog=repr(float(rhog)), seed=seed, **DROP_STEPS)
-    # Near T_c the drop (R = 16-18) is hardly larger than its interface: the same drop twice as
-    # large in units of h, by similarity (h and H halved, m = 2500/N quartered: rho, T and p are
-    # unchanged, lengths halve, gamma halves as the theory's gamma ~ H; the viscous and thermal
-    # times, eta and kappa not being scaled, quarter, which a static gamma does not see).  The
-    # heat-conduction limit of dt (~ h^2/kappa) is a quarter: dt = DT/4.  In the units of h = 5
-    # the stages are t = 200 + 400, the last 200 averaged, with 4 times the particles and 4
-    # times the steps per time of the small drops.
-    for T in BIG_T:
-        rhog = vdw.coexistence(T).rho_gas
-        add(f"fig6_bigdrop_T{T:g}_s{SEEDS[0]}", "drops",
-            f"drop at T = {T:g} with R/h doubled (h = {BIG['h']:g}), vapour at rho_g = {rhog:.4f}",
-            T=T, dt=DT / 4, rhog=repr(float(rhog)), seed=SEEDS[0], **BIG, **BIG_STEPS)
+                f"drop of R = {size['R']:.0f} at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
+                T=T, N=size["N"], M=size["M"], L=size["L"], rho0=repr(size["rho0"]), start="disc",
+                rhog=repr(float(rhog)), seed=seed, **drop_steps(size["m"]))
     for T in OSC_T:
         add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
             T=T, **full_vars("oscillation"))
@@ -82,12 +113,46 @@ def mean_and_error(values):
     return float(v.mean()), err
 
 
+def window_blocks(res, nblocks=BLOCKS):
+    """The Laplace gamma of the drop in nblocks consecutive blocks of its averaging window (the
+    last nave steps), from the thermo rows there (the same instantaneous (p_l - p_g) R_e that
+    drops.laplace averages every nevery steps): (the block means, their standard error)."""
+    out, blk = run_outputs(res), _last_block(res)
+    if out is None or blk is None:
+        return None
+    step = np.asarray(blk["Step"], float)
+    gamma = np.asarray(outputs.value(blk, out.thermo("spam/radial", "gamma"), "log.lammps"), float)
+    in_window = step > step[-1] - float(res.job.var("nave"))
+    means = [float(b.mean()) for b in np.array_split(gamma[in_window], nblocks) if b.size]
+    if len(means) < 2:
+        return None
+    return means, float(np.std(means, ddof=1) / np.sqrt(len(means)))
+
+
+def interface_width(d):
+    """The drop's 10-90 % interface width from its averaged radial profile, between its own
+    rho_l (centre) and rho_g (far field); NaN without a profile that crosses both levels."""
+    p = d.get("profile")
+    if not p or not all(k in d for k in ("rho_l", "rho_g")):
+        return float("nan")
+    from .. import theory
+    r, rho = np.asarray(p["r"], float), np.asarray(p["rho"], float)
+    ok = np.isfinite(rho)
+    try:
+        return theory.width_10_90(r[ok], rho[ok], d["rho_g"], d["rho_l"])
+    except IndexError:      # a level not crossed
+        return float("nan")
+
+
 def summarise_drops(drops):
     """Per temperature and smoothing length h: the circular drops' Laplace gamma (mean and
     standard error over the histories), R, the drop-centre T, rho_g and p_g against
-    coexistence, the planar theory, the mechanical gamma where measured, and gamma_h5 = gamma 5/h
-    (gamma_err_h5, R_h5, gamma_mech_h5, ... likewise): the same drop's values in the units of
-    h = 5 (similarity)."""
+    coexistence, the planar theory, the mechanical gamma where measured, the spread of the
+    histories (gamma_spread) and the mean standard error of the blocks within one
+    (gamma_block_err), the measured interface width, gamma at the surface of tension against the
+    theory's gamma(R) (gamma_s, gamma_theory_R), and gamma_h5 = gamma 5/h (gamma_err_h5, R_h5,
+    gamma_mech_h5, ... likewise): the same drop's values in the units of h = 5 (similarity)."""
+    from .. import theory
     out = {}
     for T, h in sorted({(d["T_set"], d["h"]) for d in drops}):
         ds = [d for d in drops if d["T_set"] == T and d["h"] == h]
@@ -103,11 +168,24 @@ def summarise_drops(drops):
                 for k in MECHANICAL[1:-1]:
                     s[k] = float(np.mean([d[k] for d in ok]))    # NaN without a bulk interior
                 s["core_clear"] = all(d["core_clear"] for d in ok)
+            s["gamma_spread"] = float(np.std(s["gammas"], ddof=1)) if len(ok) > 1 else float("nan")
+            s["width"] = float(np.mean([interface_width(d) for d in ok]))
+            blocks = [d["gamma_block_err"] for d in ok if "gamma_block_err" in d]
+            s["gamma_block_err"] = float(np.mean(blocks)) if blocks else float("nan")
             c = vdw.coexistence(T)
             s["maxwell_rho_g"], s["p_sat"] = float(c.rho_gas), float(c.p_sat)
-            run = ok[0]     # the model the drops ran (their logs): h, H, dimension, kernel
+            run = ok[0]     # the model the drops ran (their logs): h, H, dimension, kernel, m
+            if run.get("m"):    # a lone particle's density against the vapour's
+                s["self_density"] = float(run["m"] * theory.smoothing_kernel(0.0, h, run["dim"], run["kernel"]))
+                s["vapour_represented"] = s["self_density"] <= s["maxwell_rho_g"]
             s["gamma_theory"], s["delta"] = theory_gamma(T, h, run["H"], run["dim"], run["kernel"])
-            for k in ("gamma", "gamma_err", "R", "gamma_mech", "gamma_mech_err", "gamma_mech_interface"):
+            # at the surface of tension R_s = R_e - delta: the drops' Delta p R_s against the
+            # theory's gamma(R_s) (Tolman, to first order in delta/R)
+            R_s = s["R"] - s["delta"]
+            s["gamma_s"] = float(np.mean([d["gamma"] * (1.0 - s["delta"] / d["R"]) for d in ok]))
+            s["gamma_theory_R"] = float(theory.gamma_of_radius(s["gamma_theory"], s["delta"], R_s, run["dim"]))
+            for k in ("gamma", "gamma_err", "R", "gamma_mech", "gamma_mech_err", "gamma_mech_interface",
+                      "gamma_spread", "gamma_block_err", "gamma_s", "gamma_theory_R", "width"):
                 if k in s:
                     s[k + "_h5"] = UNITS_H / h * s[k]
         out[f"{T:g}" if h == UNITS_H else f"{T:g}, h = {h:g}"] = s
@@ -145,6 +223,15 @@ def with_mechanical_pressure(d, res):
     return d
 
 
+def with_blocks(d, res):
+    """d with its block means of the Laplace gamma (gamma_blocks) and their standard error
+    (gamma_block_err), when the run got as far as its averaging window."""
+    b = window_blocks(res) if "gamma" in d else None
+    if b:
+        d["gamma_blocks"], d["gamma_block_err"] = b
+    return d
+
+
 def analyse(by_tag, slab_summary=None):
     """The fig6 results from {tag: Result} and the slab group's summary (analysis_slab):
     (summary for results.json, report rows).  Runs that have neither finished (LAMMPS's closing
@@ -152,8 +239,8 @@ def analyse(by_tag, slab_summary=None):
     drops, oscs = [], []
     for t, r in by_tag.items():
         ran = finished(r.dir)
-        if t.startswith(("fig6_drop", "fig6_bigdrop")):
-            drops.append(with_mechanical_pressure(analyse_drop(r), r) if ran else
+        if t.startswith("fig6_drop"):
+            drops.append(with_blocks(with_mechanical_pressure(analyse_drop(r), r), r) if ran else
                          {"T_set": float(r.job.var("T")), "h": float(r.job.var("h")), "state": "not run"})
         elif t.startswith("fig6_osc") and ran:
             oscs.append(dict(analyse_oscillation(r), T_set=float(r.job.var("T"))))
@@ -179,6 +266,15 @@ def rows(S, slab_summary=None):
                       s["gamma_h5"], "fig6"))
         R.append((f"Fig. 6: {what} vs the planar mean field (Tolman δ = {s['delta']:.2f})", theory,
                   s["gamma_h5"], "fig6"))
+        R.append((f"Fig. 6: drops' γ at the surface of tension R_e − δ at T = {key} vs the theory's "
+                  f"γ(R) = γ(1 − δ/R)", UNITS_H / s["h"] * s["gamma_theory_R"], s["gamma_s_h5"], "fig6"))
+        if s["circular"] > 1:
+            R.append((f"Fig. 6: drops' Laplace γ at T = {key}: spread of the histories (std) vs the "
+                      f"mean standard error of {BLOCKS} blocks within one", s["gamma_block_err_h5"],
+                      s["gamma_spread_h5"], "fig6"))
+        R.append((f"Fig. 6: drops' R at T = {key} in their measured 10–90 % interface widths "
+                  f"(target: {RADIUS_IN_WIDTHS:g} of the mean field's)", RADIUS_IN_WIDTHS,
+                  s["R"] / s["width"], "fig6"))
         if "gamma_mech" in s:
             err = f", ±{s['gamma_mech_err_h5']:.2g}" if s["circular"] > 1 else ""
             clear = "" if s["core_clear"] else "; core within H of the interface"
@@ -188,7 +284,9 @@ def rows(S, slab_summary=None):
                 R.append((f"Fig. 6: the same without the bulk interior's anisotropic stress at T = {key} "
                           f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})", theory,
                           s["gamma_mech_interface_h5"], "fig6"))
-        R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell)", s["maxwell_rho_g"], s["rho_g"], "fig6"))
+        lone = "" if s.get("vapour_represented", True) else \
+            f"; not represented: a lone particle's m w_h(0) = {s['self_density']:.3f}"
+        R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell{lone})", s["maxwell_rho_g"], s["rho_g"], "fig6"))
         R.append((f"Fig. 6: drops' p_g at T = {key} (p_sat)", s["p_sat"], s["p_g"], "fig6"))
     for key, o in S["oscillation"].items():
         R.append((f"Fig. 6: γ_τ of the l = 2 oscillation at T = {key} (its Laplace γ)",

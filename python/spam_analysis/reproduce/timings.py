@@ -45,8 +45,9 @@ MEASURED = {
                "about 20 CPU hours (doc/reproduce.md, the groups' table), and the two oscillations "
                "with fix spam/rk4 fluctuations run by hand: 723 s on 1 rank (T = 0.6), 2 x 2102 s "
                "on 2 ranks (T = 0.8)"),
-        "fig6": (11400, 253000, "reproduce.sh full --only fig6 --np 1 --jobs 2: 95 min of wall time on "
-                                "2 cores (doc/reproduce.md, the groups' table)"),
+        "fig6": (37600, 269500, "not measured as a whole: the drops at T = 1.0 and 1.05 took 1415 s and "
+                                "2100 s on 1 rank each beside another run; the others scaled by their "
+                                "atoms x neighbours x steps, and the two oscillations 15 min"),
         "wetting": (4217, 105600, "not measured: the quick group's CPU time per step (the same drops), "
                                   "in 2d and in 3d, x the steps of the four full-mode jobs of each"),
     },
