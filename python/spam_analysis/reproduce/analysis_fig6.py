@@ -46,7 +46,7 @@ GAP_IN_WIDTHS, GAP_IN_H = 2.0, 2.0
 PARTICLE_MASSES = (1.0, 0.5)
 # the averaging window is cut into this many consecutive blocks for the error within a history
 BLOCKS = 3
-MECHANICAL = ("gamma_mech", "gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos",
+MECHANICAL = ("gamma_mech", "gamma_stress", "gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos",
               "p_vap_mech", "p_vap_eos", "core_clear")
 
 
@@ -165,7 +165,8 @@ def summarise_drops(drops):
                 s[k] = float(np.mean([d[k] for d in ok]))
             if all("gamma_mech" in d for d in ok):
                 s["gamma_mech"], s["gamma_mech_err"] = mean_and_error([d["gamma_mech"] for d in ok])
-                for k in MECHANICAL[1:-1]:
+                s["gamma_stress"], s["gamma_stress_err"] = mean_and_error([d["gamma_stress"] for d in ok])
+                for k in MECHANICAL[2:-1]:
                     s[k] = float(np.mean([d[k] for d in ok]))    # NaN without a bulk interior
                 s["core_clear"] = all(d["core_clear"] for d in ok)
             s["gamma_spread"] = float(np.std(s["gammas"], ddof=1)) if len(ok) > 1 else float("nan")
@@ -185,6 +186,7 @@ def summarise_drops(drops):
             s["gamma_s"] = float(np.mean([d["gamma"] * (1.0 - s["delta"] / d["R"]) for d in ok]))
             s["gamma_theory_R"] = float(theory.gamma_of_radius(s["gamma_theory"], s["delta"], R_s, run["dim"]))
             for k in ("gamma", "gamma_err", "R", "gamma_mech", "gamma_mech_err", "gamma_mech_interface",
+                      "gamma_stress", "gamma_stress_err",
                       "gamma_spread", "gamma_block_err", "gamma_s", "gamma_theory_R", "width"):
                 if k in s:
                     s[k + "_h5"] = UNITS_H / h * s[k]
@@ -284,6 +286,9 @@ def rows(S, slab_summary=None):
                 R.append((f"Fig. 6: the same without the bulk interior's anisotropic stress at T = {key} "
                           f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})", theory,
                           s["gamma_mech_interface_h5"], "fig6"))
+            err = f", ±{s['gamma_stress_err_h5']:.2g}" if s["circular"] > 1 else ""
+            R.append((f"Fig. 6: drops' interfacial stress ∫(P_rr − P_θθ) dr at T = {key} (no bulk "
+                      f"pressure{err}) vs the planar mean field", theory, s["gamma_stress_h5"], "fig6"))
         lone = "" if s.get("vapour_represented", True) else \
             f"; not represented: a lone particle's m w_h(0) = {s['self_density']:.3f}"
         R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell{lone})", s["maxwell_rho_g"], s["rho_g"], "fig6"))

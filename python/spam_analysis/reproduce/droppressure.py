@@ -18,9 +18,12 @@ compute stress/atom (s, pressure x area, LAMMPS's sign) over
   liquid (doc/notes/slab.md) adds A.
 
 gamma_mech = (p_core - p_vapour) R with the run's equimolar R (drops.laplace), and
-gamma_mech_interface = (p_core - p_vapour - A) R.  In a homogeneous region the per-atom stresses
-sum to its pressure times its area however each pair's virial is split, so the results are
-flagged (core_clear) unless the core lies H inside r_90.
+gamma_mech_interface = (p_core - p_vapour - A) R.  gamma_stress = int (P_rr - P_tt) dr from
+max(r_in, 0) to R + 2H, the interface's own tension (as the slab's gamma_excess): it needs no
+bulk pressure, so the slow pressure swings of a large drop's interior (its flow) do not enter it.
+In a homogeneous region the per-atom stresses sum to its pressure times its area however each
+pair's virial is split, so the results are flagged (core_clear) unless the core lies H inside
+r_90.
 
     PYTHONPATH=python:build/python /usr/bin/python3 -m spam_analysis.reproduce.droppressure RUN_DIR...
 
@@ -106,6 +109,16 @@ def radial_minus_tangential(stress, d):
     return -((xx - yy) * np.cos(2 * theta) + 2.0 * xy * np.sin(2 * theta))
 
 
+def annulus_integral(stress, d, lo, hi, power):
+    """The integral of (P_rr - P_tt)/r^power dr over lo < r < hi from per-atom stresses
+    (pressure x area, LAMMPS's sign) at offsets d: sum_i (P_rr - P_tt)_i A_i / (2 pi r_i^(1 + power)).
+    power 1: the interior's anisotropy term A; power 0: the interfacial stress, whose integral
+    across an interface between isotropic bulk phases is its mechanical tension."""
+    r = np.hypot(d[:, 0], d[:, 1])
+    inside = (r > lo) & (r < hi)
+    return float(np.sum(radial_minus_tangential(stress, d)[inside] / (2.0 * np.pi * r[inside] ** (1 + power))))
+
+
 def area_beyond(box, radius, n=800):
     """Area of the periodic cell (centred on the drop) farther than radius from its centre."""
     g = (np.arange(n) + 0.5) / n - 0.5                       # cell centres
@@ -137,12 +150,12 @@ def pressures(snap, v, R, out, r90=None):
     core, vap = r < r_core, r > r_vap
     trace = -(stress[:, STRESS.index("xx")] + stress[:, STRESS.index("yy")]) / 2.0
     r_in = np.nan if r90 is None else r90 - H
-    interior = (r > r_core) & (r < r_in)
-    aniso = float(np.sum(radial_minus_tangential(stress, d)[interior] / (2.0 * np.pi * r[interior] ** 2))) \
-        if r_in > r_core else np.nan
+    aniso = annulus_integral(stress, d, r_core, r_in, 1) if r_in > r_core else np.nan
+    # from the bulk liquid (or the centre) to the vapour: no bulk pressure in it
+    tension = annulus_integral(stress, d, max(r_in, 0.0), r_vap, 0) if r90 is not None else np.nan
     area_vap = area_beyond(box, r_vap)
     return dict(p_core_mech=trace[core].sum() / (np.pi * r_core ** 2), p_core_eos=p[core].mean(),
-                interior_anisotropy=aniso,
+                interior_anisotropy=aniso, interfacial_stress=tension,
                 p_vap_mech=trace[vap].sum() / area_vap if vap.any() else np.nan,
                 p_vap_eos=p[vap].mean() if vap.any() else np.nan,
                 T_core=outputs.value(snap, out.peratom("spam/atom", "temp"), "the dump")[core].mean(),
@@ -179,6 +192,8 @@ def analyse(run, variables=None):
     m["gamma_mech"] = (m["p_core_mech"] - m["p_vap_mech"]) * R
     m["gamma_mech_interface"] = (m["p_core_mech"] - m["p_vap_mech"] - m["interior_anisotropy"]) * R
     m["gamma_mech_snapshots"] = [float((e["p_core_mech"] - e["p_vap_mech"]) * R) for e in each]
+    m["gamma_stress"] = m["interfacial_stress"]
+    m["gamma_stress_snapshots"] = [e["interfacial_stress"] for e in each]
     return m
 
 

@@ -118,7 +118,7 @@ def surface_tension_figures(out, a, drop_points):
     series = []
     for h in sorted({d["h"] for d in drops}, reverse=True):
         dh = [d for d in drops if d["h"] == h]
-        label = "drops in vapour at coexistence (± s.e. over histories)" if h == UNITS_H else \
+        label = "drops in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H else \
             f"drops with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})"
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
                        [no_bar(d["gamma_err_h5"]) for d in dh]))
@@ -126,6 +126,8 @@ def surface_tension_figures(out, a, drop_points):
     if mech:
         series.append(("drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in mech],
                        [d["gamma_mech_h5"] for d in mech], [no_bar(d["gamma_mech_err_h5"]) for d in mech]))
+        series.append(("drops, interfacial stress ∫(P_rr − P_θθ) dr (γ × 5/h)", [d["T"] for d in mech],
+                       [d["gamma_stress_h5"] for d in mech], [no_bar(d["gamma_stress_err_h5"]) for d in mech]))
     if not drops and drop_points:
         series.append((DROPS_GROUP_FIG6, [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
