@@ -34,6 +34,7 @@ WETTING = "python/spam_analysis/wetting.py"
 WALL_THEORY = "python/spam_analysis/wall_theory.py"
 SHEAR_WAVE_FIT = "examples/diagnostics/shear_wave_fit.py"
 ANALYSIS3D = "python/spam_analysis/reproduce/analysis3d.py"
+DROPS = "examples/drops/in.drops"
 
 # patterns that occur in more than one pass, pinned down by their indentation and neighbours
 COHESION_WORK = "      const double work = 0.5 * dot<DIM>(fij, dv);"
@@ -433,6 +434,13 @@ MUTATIONS = [
     ("3d reproduction: fix spam/rk4 fluctuations not taken as thermal motion", ANALYSIS3D,
      'return d["kTnoise"] > 0.0 or d.get("KB", 0.0) > 0.0', 'return d["kTnoise"] > 0.0',
      [PY + "test_reproduce_analysis.py::test_3d_oscillation_with_fix_fluctuations_is_compared_with_the_mechanical_laplace_gamma"]),
+    ("drops: the disc's start not jittered with the seed", DROPS,
+     '"displace_atoms all random $(0.1*v_side/sqrt(v_N)) $(0.1*v_side/sqrt(v_N)) 0 ${seed} units box"',
+     '"displace_atoms all random 0 0 0 ${seed} units box"',
+     [PY + "test_paper_examples.py::test_drops_start_as_a_disc_of_mass_M"]),
+    ("drops: the disc's mass per particle M/N instead of M/count", DROPS,
+     '"variable m equal $(v_M/count(all))"', '"variable m equal $(v_M/v_N)"',
+     [PY + "test_paper_examples.py::test_drops_start_as_a_disc_of_mass_M"]),
     ("shear wave: the decay's viscosity with k instead of k^2", SHEAR_WAVE_FIT,
      '"decay": rho / (fit.tau * k * k),', '"decay": rho / (fit.tau * k),',
      [PY + "test_diagnostics.py::test_shear_wave_fit_recovers_the_decay_and_the_stress_shares"]),

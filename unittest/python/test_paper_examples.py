@@ -163,6 +163,39 @@ def test_drops_without_vapour_by_default(tmp_path):
     assert len(read_dump(tmp_path / "drops.dump")[0]["id"]) == 100
 
 
+def test_drops_start_as_a_disc_of_mass_M(tmp_path):
+    """-var start disc: the square's lattice sites within the radius of the same area, about N
+    of them, of total mass M, jittered with the seed (another seed, another start); the vapour
+    lies outside the disc."""
+    from spam_analysis.lammpsio import read_dump
+    N, M, rho0, L, rhog = 400, 800.0, 1.2, 60.0, 0.05
+    radius = np.sqrt(M / rho0 / np.pi)
+    starts = []
+    for seed in (4928, 777):
+        run = tmp_path / str(seed)
+        run.mkdir()
+        fresh("drops", run, 1, N=N, M=M, rho0=rho0, L=L, start="disc", rhog=rhog, seed=seed,
+              nprep=0, nrun=10, nave=10, ndump=10)
+        log = (run / "log.lammps").read_text()
+        mass = float(re.findall(r"^mass\s+\*\s+([0-9.e+-]+)\s*$", log, re.M)[-1])
+        n_drop = int(re.findall(r"^Created (\d+) atoms", log, re.M)[0])     # the disc, then the vapour
+        snap = read_dump(run / "drops.dump")[0]
+        r = np.hypot(snap["x"], snap["y"])
+        drop = snap["id"] <= n_drop
+        assert abs(n_drop - N) <= 0.05 * N and n_drop * mass == pytest.approx(M, rel=1e-9)
+        assert np.all(r[~drop] >= radius - 1e-9)
+        starts.append(np.sort(r[drop]))
+    assert not np.allclose(starts[0], starts[1])
+
+
+def test_drops_refuse_an_unknown_start(tmp_path):
+    shutil.copy(EXAMPLES / "drops" / "in.drops", tmp_path)
+    proc = run_lmp((EXAMPLES / "drops" / "in.drops").read_text(), tmp_path,
+                   args=["-var", "N", "100", "-var", "start", "circle"], check=False)
+    assert "in.drops: start = circle is not square or disc" in proc.stdout
+    assert "Step" not in proc.stdout
+
+
 def test_drops_refuse_a_negative_vapour_density(tmp_path):
     shutil.copy(EXAMPLES / "drops" / "in.drops", tmp_path)
     proc = run_lmp((EXAMPLES / "drops" / "in.drops").read_text(), tmp_path,
