@@ -17,7 +17,8 @@ import numpy as np
 
 from .. import outputs, vdw
 from . import droppressure
-from .analysis2d import _last_block, analyse_drop, analyse_oscillation, run_outputs
+from ..lammpsio import read_log
+from .analysis2d import analyse_drop, analyse_oscillation, run_outputs
 from .analysis_slab import SLAB_T_FULL
 from .running import finished
 from .scripts import full_vars
@@ -46,8 +47,10 @@ GAP_IN_WIDTHS, GAP_IN_H = 2.0, 2.0
 PARTICLE_MASSES = (1.0, 0.5)
 # the averaging window is cut into this many consecutive blocks for the error within a history
 BLOCKS = 3
-MECHANICAL = ("gamma_mech", "gamma_stress", "gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos",
-              "p_vap_mech", "p_vap_eos", "core_clear")
+# droppressure's results kept per drop: the two gammas averaged with their errors, then the
+# means of the rest, then the flag
+MECHANICAL = ("gamma_mech", "gamma_stress", "gamma_mech_interface", "interior_anisotropy", "p_core_mech",
+              "p_core_eos", "p_vap_mech", "p_vap_eos", "core_clear")
 
 
 @functools.lru_cache(maxsize=None)     # a planar solve (about 1 s) per T, for every job list
@@ -117,9 +120,11 @@ def window_blocks(res, nblocks=BLOCKS):
     """The Laplace gamma of the drop in nblocks consecutive blocks of its averaging window (the
     last nave steps), from the thermo rows there (the same instantaneous (p_l - p_g) R_e that
     drops.laplace averages every nevery steps): (the block means, their standard error)."""
-    out, blk = run_outputs(res), _last_block(res)
-    if out is None or blk is None:
+    out = run_outputs(res)
+    blocks = read_log(res.dir / "log.lammps") if out is not None else []
+    if not blocks:
         return None
+    blk = blocks[-1]
     step = np.asarray(blk["Step"], float)
     gamma = np.asarray(outputs.value(blk, out.thermo("spam/radial", "gamma"), "log.lammps"), float)
     in_window = step > step[-1] - float(res.job.var("nave"))
