@@ -231,8 +231,8 @@ def test_analyse_only_counts_only_finished_runs(driver):
     assert result_of(job, folder, float("nan")).status == "ok"
     (folder / "screen.txt").write_text("Step Temp\n 100 0.6\n")          # still going
     going = result_of(job, folder, float("nan"))
-    assert going.status == "FAILED" and "not finished" in going.error
+    assert going.status == "not run, or not finished" and not going.ok and not going.as_expected
     missing = result_of(job, runs / "never_ran", float("nan"))
-    assert missing.status == "FAILED" and not missing.ok
+    assert missing.status == "not run, or not finished" and not missing.ok
     (folder / "screen.txt").write_text("ERROR: Lost atoms (src/verlet.cpp:1)\n")
     assert result_of(job, folder, float("nan")).error.startswith("ERROR: Lost atoms")

@@ -29,6 +29,9 @@ from .lmprun import CHECKPOINT, remove_checkpoints
 
 LMPRUN = Path(__file__).with_name("lmprun.py")
 ATTEMPT = "--- spam_analysis.running: new attempt, from the checkpoint at step"
+# the error of a result read from a folder without LAMMPS's closing line: missing, still going
+# or killed; reported as such, not as a failure of the run
+NOT_FINISHED = "not run, or not finished"
 
 
 @dataclass
@@ -50,6 +53,8 @@ class Result:
     def status(self):
         if self.ok:
             return "error expected, none" if self.job.expect_error else "ok"
+        if self.error == NOT_FINISHED:
+            return NOT_FINISHED
         return "stopped as expected" if self.job.expect_error else "FAILED"
 
     @property
@@ -101,7 +106,7 @@ def result_of(job, rundir, wall, rc=None, reused=False, resumed_from=None):
     rundir = Path(rundir)
     err = next(iter(lammpsrun.errors(screen_text(rundir))), "")
     if rc is None and not err and not finished(rundir):
-        err = "not run, or not finished"
+        err = NOT_FINISHED
     log = rundir / "log.lammps"
     loops = lammpsrun.loop_seconds(log.read_text(errors="replace")) if log.exists() else []
     return Result(job, rundir, (1 if err else 0) if rc is None else rc, wall, err, sum(loops), reused,
