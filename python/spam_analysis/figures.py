@@ -118,6 +118,10 @@ def fig5_phase_diagram(path, T_sim, rho_liquid, rho_vapour, a=vdw.A, b=vdw.B, k=
     return _save(fig, path)
 
 
+# the markers of the series of a figure, in turn (a figure may have more series than markers)
+SERIES_MARKERS = "osD^vp<>h*"
+
+
 def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None,
                          title="Fig. 6: surface tension"):
     """Fig. 6: gamma(T).  series: (label, T, gamma, err) tuples, err the measured uncertainty
@@ -129,7 +133,8 @@ def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None,
     if theory is not None:
         ax.plot(np.asarray(theory[0]) * scale, theory[1], "-", color="gray", lw=1.5,
                 label="mean-field theory (planar)")
-    for (label, T, gamma, err), mk in zip(series, "osD^v"):
+    for i, (label, T, gamma, err) in enumerate(series):
+        mk = SERIES_MARKERS[i % len(SERIES_MARKERS)]
         ax.errorbar(np.asarray(T) * scale, gamma, yerr=None if err is None else np.asarray(err, float),
                     fmt=mk, ms=5, capsize=3, label=label)
     if paper is not None:

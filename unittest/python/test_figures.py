@@ -62,6 +62,21 @@ def test_all_figures(tmp_path):
         _check_png(p)
 
 
+def test_fig6_draws_every_series(tmp_path, monkeypatch):
+    """The full report's Fig. 6 has more series (drops of two sizes, their mechanical readings,
+    oscillations, slabs) than there are markers: every one is drawn and in the legend."""
+    from spam_analysis import figures
+    drawn, save = {}, figures._save
+
+    def keep_legend(fig, path):
+        drawn["labels"] = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+        return save(fig, path)
+    monkeypatch.setattr(figures, "_save", keep_legend)
+    series = [(f"series {i}", [0.6, 0.8], [3.7 - 0.1 * i, 2.1], None) for i in range(len(figures.SERIES_MARKERS) + 2)]
+    _check_png(figures.fig6_surface_tension(tmp_path / "f6.png", series))
+    assert drawn["labels"] == [s[0] for s in series]
+
+
 def test_fig12_contact_angles(tmp_path):
     from spam_analysis import figures
     young = ([0.25, 0.5, 1.0, 1.5], [163, 146, 114, 80])

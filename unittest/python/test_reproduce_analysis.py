@@ -12,10 +12,18 @@ from spam_analysis import vdw
 NEEDS_LAMMPS = False    # pure Python: runs without build/lmp (conftest.py)
 
 
-def _drop(T, gamma, state="circular drop", R=21.0, h=5.0):
+def _drop(T, gamma, state="circular drop", R=21.0, h=5.0, series="fig6_drop"):
     c = vdw.coexistence(T)
-    return {"T_set": T, "T": T, "h": h, "H": 2 * h, "dim": 2, "kernel": "lucy", "m": 1.0, "state": state, "gamma": gamma,
-            "R": R, "rho_l": c.rho_liquid, "rho_g": c.rho_gas, "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
+    return {"series": series, "T_set": T, "T": T, "h": h, "H": 2 * h, "dim": 2, "kernel": "lucy", "m": 1.0,
+            "state": state, "gamma": gamma, "R": R, "rho_l": c.rho_liquid, "rho_g": c.rho_gas,
+            "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
+
+
+def _mechanical(d, gamma_mech, gamma_stress, core_clear=True):
+    """d with droppressure's readings: its mechanical Laplace gamma and interfacial stress."""
+    return dict(d, gamma_mech=gamma_mech, gamma_stress=gamma_stress, gamma_mech_interface=gamma_mech,
+                interior_anisotropy=0.0, p_core_mech=d["p_l"], p_core_eos=d["p_l"], p_vap_mech=d["p_g"],
+                p_vap_eos=d["p_g"], core_clear=core_clear)
 
 
 def test_fig6_drops_mean_and_standard_error_over_histories():
@@ -59,6 +67,31 @@ def test_fig6_rows_compare_drops_with_the_slab_in_the_units_of_h_5():
     assert sorted(vs_slab) == [(2.1, pytest.approx(2.1)), (2.1, pytest.approx(2.2))]
     vs_theory = [r[1] for r in rows if "planar mean field" in r[0]]
     assert vs_theory == [pytest.approx(analysis_fig6.theory_gamma(0.8)[0])] * 2
+
+
+def test_fig6_series_are_summarised_apart_with_their_mechanical_gammas():
+    """The drops of R = 5 w and the paper's N = 2500 drops at one T are two entries, each with
+    its own mean and error of the Laplace gamma, the mechanical gamma and the interfacial
+    stress; only the sized drops are compared with their target of five widths."""
+    from spam_analysis.reproduce import analysis_fig6 as f6
+    assert (f6.drop_series("fig6_drop_T1_s4928"), f6.drop_series("fig6_n2500_T1_s4928"),
+            f6.drop_series("fig6_osc_T0.6")) == (f6.SIZED, f6.PAPER_SIZE, None)
+    sized = [_mechanical(_drop(0.8, 2.0), 2.1, 1.9), _mechanical(_drop(0.8, 2.2), 2.3, 2.1, core_clear=False)]
+    paper = [_mechanical(_drop(0.8, 3.0, series=f6.PAPER_SIZE), 2.6, 2.5)]
+    S = f6.summarise_drops(sized + paper)
+    assert set(S) == {"0.8", "0.8, N = 2500"}
+    s, p = S["0.8"], S["0.8, N = 2500"]
+    assert (s["circular"], s["gamma"], p["circular"], p["gamma"]) == (2, pytest.approx(2.1), 1, pytest.approx(3.0))
+    assert (s["gamma_mech"], s["gamma_mech_err"]) == (pytest.approx(2.2), pytest.approx(0.1))
+    assert (s["gamma_stress"], s["gamma_stress_err"]) == (pytest.approx(2.0), pytest.approx(0.1))
+    assert (s["p_core_mech"], s["core_clear"], p["core_clear"]) == (pytest.approx(np.mean([d["p_l"] for d in sized])),
+                                                                  False, True)
+    rows = f6.rows({"drops": S, "oscillation": {}})
+    stress = {r[0]: r[2] for r in rows if "interfacial stress" in r[0]}
+    assert sorted(stress.values()) == [pytest.approx(2.0), pytest.approx(2.5)]
+    assert any("T = 0.8, N = 2500" in k for k in stress)
+    widths = [r[0] for r in rows if "interface widths" in r[0]]
+    assert len(widths) == 1 and "N = 2500" not in widths[0]
 
 
 def test_fig6_blocks_cover_only_the_averaging_window(tmp_path):

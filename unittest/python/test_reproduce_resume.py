@@ -194,6 +194,15 @@ def test_fig6_jobs_are_independent_histories_in_vapour_at_coexistence():
             assert 0 <= float(j.var("L")) / 2 - (R + 2 * w + 2 * float(j.var("H"))) < 1
     assert all(len({j.vars["seed"] for j in js}) == 3 for js in by_T.values())
     assert {float(j.var("T")) for j in drops if j.var("N") != j.var("M")} == {0.7}
+    # beside them the paper's drops, the validation page's table: N = 2500 from in.drops's
+    # square in its box, the same vapour, seeds and stages
+    paper = [j for j in fig6 if j.tag.startswith("fig6_n2500_")]
+    assert sorted((float(j.vars["T"]), j.vars["seed"]) for j in paper) == \
+        sorted((float(j.vars["T"]), j.vars["seed"]) for j in drops)
+    for j in paper:
+        rhog = repr(float(vdw.coexistence(float(j.vars["T"])).rho_gas))
+        assert j.vars == dict(T=j.vars["T"], N="2500", rhog=rhog, seed=j.vars["seed"], dt="0.1", nprep="3000",
+                              nrun="6000", nave="3000", ndump="1500")
     assert not reproduce.selected("quick", {"fig6"})
 
 

@@ -1,8 +1,9 @@
 """The fig6 group of the reproduction driver: Fig. 6 redone.  Drops five interface widths in
 radius (drop_size), started as discs at the liquid's density with their vapour seeded at the
-coexistence density, three independent histories (seeds) per temperature, and oscillating drops
-at two more temperatures (Sec. IV's at T = 0.54 is the third), against the slab (analysis_slab)
-and the mean-field gamma of the model (theory.surface_tension), planar and at the drop's radius.
+coexistence density, and beside them the paper's drops of 2500 particles in the same vapour,
+three independent histories (seeds) per temperature each, and oscillating drops at two more
+temperatures (Sec. IV's at T = 0.54 is the third), against the slab (analysis_slab) and the
+mean-field gamma of the model (theory.surface_tension), planar and at the drop's radius.
 
 The Laplace gamma (p_l - p_g) R_e with the equimolar radius estimates the planar gamma to first
 order in 1/R (doc/theory.md, section 7: gamma (1 - delta/R)(1 + delta/R)), so that is the theory
@@ -47,6 +48,12 @@ GAP_IN_WIDTHS, GAP_IN_H = 2.0, 2.0
 PARTICLE_MASSES = (1.0, 0.5)
 # the averaging window is cut into this many consecutive blocks for the error within a history
 BLOCKS = 3
+# the drop series, by the prefix of their tags, and what their keys in the summary add to T: the
+# drops of R = 5 w (drop_size), and the paper's drops of PAPER_N particles (R = 22 at T = 0.5
+# to 26.5 at 1.05, 1.6 w there) in in.drops's box (L = 80), started as its square
+PAPER_N = 2500
+SIZED, PAPER_SIZE = "fig6_drop", "fig6_n2500"
+DROP_SERIES = {SIZED: "", PAPER_SIZE: f", N = {PAPER_N}"}
 # droppressure's results kept per drop: the two gammas averaged with their errors, then the
 # means of the rest, then the flag
 MECHANICAL = ("gamma_mech", "gamma_stress", "gamma_mech_interface", "interior_anisotropy", "p_core_mech",
@@ -86,19 +93,27 @@ def jobs(mode, add):
         return
     # Each T's drop starts as a disc at the liquid's density in vapour seeded at Maxwell's rho_g,
     # with R five interface widths (drop_size): R = 25 at T = 0.5, 84 at T = 1.05 (the paper's
-    # 2500 particles give R = 22, hardly larger than the interface near T_c).  A square of that
+    # 2500 particles give R = 22-26.5, 1.6 widths at T = 1.05).  A square of that
     # size would not round off within the run.  The seed picks the vapour and the disc's jitter.
     for T in FIG6_T:
         rhog = vdw.coexistence(T).rho_gas
         size = drop_size(T)
         for seed in SEEDS:
-            add(f"fig6_drop_T{T:g}_s{seed}", "drops",
+            add(f"{SIZED}_T{T:g}_s{seed}", "drops",
                 f"drop of R = {size['R']:.0f} at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
                 T=T, N=size["N"], M=size["M"], L=size["L"], rho0=repr(size["rho0"]), start="disc",
                 rhog=repr(float(rhog)), seed=seed, **drop_steps(size["m"]))
+            add(f"{PAPER_SIZE}_T{T:g}_s{seed}", "drops",
+                f"drop of {PAPER_N} particles at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
+                T=T, N=PAPER_N, rhog=repr(float(rhog)), seed=seed, **drop_steps(1.0))
     for T in OSC_T:
         add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
             T=T, **full_vars("oscillation"))
+
+
+def drop_series(tag):
+    """The series (a key of DROP_SERIES) of a fig6 drop's tag; None for another job."""
+    return next((s for s in DROP_SERIES if tag.startswith(s + "_")), None)
 
 
 def theory_gamma(T, h=UNITS_H, H=None, dim=2, kernel="lucy"):
@@ -150,7 +165,7 @@ def interface_width(d):
 
 
 def summarise_drops(drops):
-    """Per temperature and smoothing length h: the circular drops' Laplace gamma (mean and
+    """Per series (DROP_SERIES), temperature and smoothing length h: the circular drops' Laplace gamma (mean and
     standard error over the histories), R, the drop-centre T, rho_g and p_g against
     coexistence, the planar theory, the mechanical gamma where measured, the spread of the
     histories (gamma_spread) and the mean standard error of the blocks within one
@@ -159,10 +174,10 @@ def summarise_drops(drops):
     gamma_mech_h5, ... likewise): the same drop's values in the units of h = 5 (similarity)."""
     from .. import theory
     out = {}
-    for T, h in sorted({(d["T_set"], d["h"]) for d in drops}):
-        ds = [d for d in drops if d["T_set"] == T and d["h"] == h]
+    for series, T, h in sorted({(d["series"], d["T_set"], d["h"]) for d in drops}):
+        ds = [d for d in drops if (d["series"], d["T_set"], d["h"]) == (series, T, h)]
         ok = [d for d in ds if d.get("state") == "circular drop" and "gamma" in d]
-        s = {"T_set": T, "h": h, "histories": len(ds), "circular": len(ok),
+        s = {"series": series, "T_set": T, "h": h, "histories": len(ds), "circular": len(ok),
              "gammas": [d["gamma"] for d in ok], "states": [d.get("state") for d in ds]}
         if ok:
             s["gamma"], s["gamma_err"] = mean_and_error(s["gammas"])
@@ -195,7 +210,7 @@ def summarise_drops(drops):
                       "gamma_spread", "gamma_block_err", "gamma_s", "gamma_theory_R", "width"):
                 if k in s:
                     s[k + "_h5"] = UNITS_H / h * s[k]
-        out[f"{T:g}" if h == UNITS_H else f"{T:g}, h = {h:g}"] = s
+        out[f"{T:g}" + ("" if h == UNITS_H else f", h = {h:g}") + DROP_SERIES[series]] = s
     return out
 
 
@@ -246,9 +261,11 @@ def analyse(by_tag, slab_summary=None):
     drops, oscs = [], []
     for t, r in by_tag.items():
         ran = finished(r.dir)
-        if t.startswith("fig6_drop"):
-            drops.append(with_blocks(with_mechanical_pressure(analyse_drop(r), r), r) if ran else
-                         {"T_set": float(r.job.var("T")), "h": float(r.job.var("h")), "state": "not run"})
+        series = drop_series(t)
+        if series:
+            d = with_blocks(with_mechanical_pressure(analyse_drop(r), r), r) if ran else \
+                {"T_set": float(r.job.var("T")), "h": float(r.job.var("h")), "state": "not run"}
+            drops.append(dict(d, series=series))
         elif t.startswith("fig6_osc") and ran:
             oscs.append(dict(analyse_oscillation(r), T_set=float(r.job.var("T"))))
     S = {"drops": summarise_drops(drops), "oscillation": summarise_oscillations(oscs)}
@@ -279,9 +296,10 @@ def rows(S, slab_summary=None):
             R.append((f"Fig. 6: drops' Laplace γ at T = {key}: spread of the histories (std) vs the "
                       f"mean standard error of {BLOCKS} blocks within one", s["gamma_block_err_h5"],
                       s["gamma_spread_h5"], "fig6"))
-        R.append((f"Fig. 6: drops' R at T = {key} in their measured 10–90 % interface widths "
-                  f"(target: {RADIUS_IN_WIDTHS:g} of the mean field's)", RADIUS_IN_WIDTHS,
-                  s["R"] / s["width"], "fig6"))
+        if s["series"] == SIZED:
+            R.append((f"Fig. 6: drops' R at T = {key} in their measured 10–90 % interface widths "
+                      f"(target: {RADIUS_IN_WIDTHS:g} of the mean field's)", RADIUS_IN_WIDTHS,
+                      s["R"] / s["width"], "fig6"))
         if "gamma_mech" in s:
             err = f", ±{s['gamma_mech_err_h5']:.2g}" if s["circular"] > 1 else ""
             clear = "" if s["core_clear"] else "; core within H of the interface"

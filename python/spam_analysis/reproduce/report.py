@@ -111,18 +111,20 @@ def surface_tension_figures(out, a, drop_points):
     groups ran."""
     from .. import figures
     from ..theory import planar_interface, surface_tension
-    from .analysis_fig6 import UNITS_H, gamma_tau_error
+    from .analysis_fig6 import PAPER_N, RADIUS_IN_WIDTHS, SIZED, UNITS_H, gamma_tau_error
     F6, slabs = a.summary.get("fig6", {}), a.summary.get("slab", {})
     drops = [d for d in F6.get("drops", {}).values() if "gamma" in d]
     no_bar = lambda e: 0.0 if e is None or math.isnan(e) else e      # noqa: E731 (one history, one block)
     series = []
-    for h in sorted({d["h"] for d in drops}, reverse=True):
-        dh = [d for d in drops if d["h"] == h]
-        label = "drops in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H else \
-            f"drops with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})"
+    for kind, h in sorted({(d["series"], d["h"]) for d in drops}, key=lambda k: (k[0], -k[1])):
+        dh = [d for d in drops if (d["series"], d["h"]) == (kind, h)]
+        label = (f"drops of R = {RADIUS_IN_WIDTHS:g} interface widths" if kind == SIZED else f"drops of {PAPER_N} particles") + \
+            (" in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H else
+             f" with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})")
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
                        [no_bar(d["gamma_err_h5"]) for d in dh]))
-    mech = [d for d in drops if "gamma_mech_h5" in d]
+    # the mechanical readings of the drops of R = RADIUS_IN_WIDTHS w only: the figure stays readable
+    mech = [d for d in drops if "gamma_mech_h5" in d and d["series"] == SIZED]
     if mech:
         series.append(("drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in mech],
                        [d["gamma_mech_h5"] for d in mech], [no_bar(d["gamma_mech_err_h5"]) for d in mech]))
