@@ -67,7 +67,8 @@ MUTATIONS = [
     ("paper: R = 21.7 recorded as the printed radius", PAPER, '"sec4_R": {"value": 22.2', '"sec4_R": {"value": 21.7'),
     ("paper: missing shown as 0", PAPER, '        return "—"\n    if isinstance(v, bool)', '        return "0"\n    if isinstance(v, bool)'),
     # Fig. 6 of the reproduction (analysis_fig6)
-    ("fig6: error of the mean without 1/sqrt(n)", FIG6, "v.std(ddof=1) / np.sqrt(v.size)", "v.std(ddof=1)"),
+    ("fig6: error of the mean without 1/sqrt(n)", SLAB, "err = x.std(ddof=1) / np.sqrt(n) if n > 1",
+     "err = x.std(ddof=1) if n > 1"),
     ("fig6: non-circular drops averaged in", FIG6, 'if d.get("state") == "circular drop" and "gamma" in d]',
      'if "gamma" in d]'),
     ("fig6: theory at h = 5 for every drop", FIG6, "theory_gamma(T, h, run", "theory_gamma(T, 5.0, run"),

@@ -62,9 +62,9 @@ def test_radial_minus_tangential_pressure_of_a_uniform_tensor(theta):
 
 
 def test_interfacial_stress_of_a_ring_of_tangential_tension():
-    """Atoms on a fine polar grid, each carrying the pressure p + tau(r) e_t e_t times its area
+    """Atoms on a fine polar grid, each carrying the pressure p - tau(r) e_t e_t times its area
     (a ring of tangential tension tau = tau0 exp(-(r - r0)^2/2s^2) in an isotropic p): the
-    interfacial stress int (P_rr - P_tt) dr is -tau0 s sqrt(2 pi), the anisotropy term
+    interfacial stress int (P_rr - P_tt) dr is tau0 s sqrt(2 pi), the anisotropy term
     int (P_rr - P_tt)/r dr nearly that over r0; an annulus that misses the ring gives 0."""
     dr, r0, s, tau0, p = 0.05, 20.0, 1.5, 0.3, 0.15
     r = np.arange(dr / 2, 40, dr)
@@ -75,12 +75,12 @@ def test_interfacial_stress_of_a_ring_of_tangential_tension():
         area = 2 * np.pi * ri * dr / n
         tau = tau0 * np.exp(-(ri - r0) ** 2 / (2 * s * s))
         et = np.column_stack([-np.sin(th), np.cos(th)])
-        P = p * np.eye(2)[None] + tau * et[:, :, None] * et[:, None, :]
+        P = p * np.eye(2)[None] - tau * et[:, :, None] * et[:, None, :]
         rows.append(-area * np.column_stack([P[:, 0, 0], P[:, 1, 1], np.zeros(n), P[:, 0, 1],
                                              np.zeros(n), np.zeros(n)]))
         offsets.append(ri * np.column_stack([np.cos(th), np.sin(th)]))
     stress, d = np.vstack(rows), np.vstack(offsets)
-    expect = -tau0 * s * np.sqrt(2 * np.pi)
+    expect = tau0 * s * np.sqrt(2 * np.pi)
     assert droppressure.annulus_integral(stress, d, 5.0, 35.0, 0) == pytest.approx(expect, rel=1e-3)
     assert droppressure.annulus_integral(stress, d, 5.0, 35.0, 1) == pytest.approx(expect / r0, rel=1e-2)
     assert abs(droppressure.annulus_integral(stress, d, 30.0, 38.0, 0)) < 1e-6

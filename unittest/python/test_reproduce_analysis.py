@@ -106,9 +106,8 @@ def test_fig6_blocks_cover_only_the_averaging_window(tmp_path):
     (tmp_path / "log.lammps").write_text(setup_lines() + f"Step Time gamma_Laplace\n{rows}\n"
                                          "Loop time of 1 on 1 procs\n")
     res = Result(Job("fig6_drop_T0.8_s1", "drops", {"T": "0.8", "nave": "3000"}), tmp_path, 0, 0.0)
-    means, err = analysis_fig6.window_blocks(res)
-    assert means == [pytest.approx(1.0), pytest.approx(2.0), pytest.approx(3.0)]
-    assert err == pytest.approx(1.0 / math.sqrt(3))
+    blocks = analysis_fig6.window_blocks(res)
+    assert (blocks.mean, blocks.stderr, blocks.n) == (pytest.approx(2.0), pytest.approx(1.0 / math.sqrt(3)), 3)
 
 
 def test_fig6_interface_width_of_a_tanh_profile():

@@ -19,6 +19,7 @@ import numpy as np
 from .. import outputs, vdw
 from . import droppressure
 from ..lammpsio import read_log
+from ..slab import block_average
 from .analysis2d import analyse_drop, analyse_oscillation, run_outputs
 from .analysis_slab import SLAB_T_FULL
 from .running import finished
@@ -63,11 +64,11 @@ MECHANICAL = ("gamma_mech", "gamma_stress", "gamma_mech_interface", "interior_an
 @functools.lru_cache(maxsize=None)     # a planar solve (about 1 s) per T, for every job list
 def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H):
     """The fig6 drop at T, sized by the mean field's planar interface width w (10-90 %) so that
-    its radius is RADIUS_IN_WIDTHS w: its mass M, its number of particles N (of mass m, from
-    PARTICLE_MASSES; vapour_represented says whether m w_h(0) <= rho_g), the liquid density
-    rho0 it starts at (a disc), the box side L (the cell's half width is
-    R + GAP_IN_WIDTHS w + GAP_IN_H H: the drop sees neither its images nor their vapour
-    tails), and w and R themselves."""
+    its radius R is RADIUS_IN_WIDTHS w: its mass M, its number of particles N (of mass m, the
+    first of PARTICLE_MASSES whose lone particle's density m w_h(0) is at most rho_g, else the
+    first), the liquid density rho0 it starts at (a disc), the box side L (the cell's half
+    width is R + GAP_IN_WIDTHS w + GAP_IN_H H: the drop sees neither its images nor their
+    vapour tails), and R.  summarise_drops says whether the run's m represents its vapour."""
     from .. import theory
     w = float(theory.planar_interface(T, h=h, H=H).width)
     c = vdw.coexistence(T)
@@ -77,8 +78,7 @@ def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H):
     self_density = float(theory.smoothing_kernel(0.0, h))
     represented = [m for m in PARTICLE_MASSES if m * self_density <= c.rho_gas]
     m = represented[0] if represented else PARTICLE_MASSES[0]
-    return dict(M=M, N=round(M / m), m=m, vapour_represented=bool(represented), rho0=float(c.rho_liquid),
-                L=L, width=w, R=R)
+    return dict(M=M, N=round(M / m), m=m, rho0=float(c.rho_liquid), L=L, R=R)
 
 
 def drop_steps(m):
@@ -126,15 +126,15 @@ def theory_gamma(T, h=UNITS_H, H=None, dim=2, kernel="lucy"):
 
 def mean_and_error(values):
     """The mean over independent histories and its standard error (std / sqrt(n); NaN for one)."""
-    v = np.asarray(values, float)
-    err = float(v.std(ddof=1) / np.sqrt(v.size)) if v.size > 1 else float("nan")
-    return float(v.mean()), err
+    b = block_average(values)
+    return float(b.mean), float(b.stderr)
 
 
 def window_blocks(res, nblocks=BLOCKS):
     """The Laplace gamma of the drop in nblocks consecutive blocks of its averaging window (the
     last nave steps), from the thermo rows there (the same instantaneous (p_l - p_g) R_e that
-    drops.laplace averages every nevery steps): (the block means, their standard error)."""
+    drops.laplace averages every nevery steps): slab.block_average's mean of the block means and
+    their standard error; None before the window has nblocks rows."""
     out = run_outputs(res)
     blocks = read_log(res.dir / "log.lammps") if out is not None else []
     if not blocks:
@@ -143,10 +143,9 @@ def window_blocks(res, nblocks=BLOCKS):
     step = np.asarray(blk["Step"], float)
     gamma = np.asarray(outputs.value(blk, out.thermo("spam/radial", "gamma"), "log.lammps"), float)
     in_window = step > step[-1] - float(res.job.var("nave"))
-    means = [float(b.mean()) for b in np.array_split(gamma[in_window], nblocks) if b.size]
-    if len(means) < 2:
+    if np.count_nonzero(in_window) < nblocks:
         return None
-    return means, float(np.std(means, ddof=1) / np.sqrt(len(means)))
+    return block_average(gamma[in_window], nblocks)
 
 
 def interface_width(d):
@@ -246,11 +245,11 @@ def with_mechanical_pressure(d, res):
 
 
 def with_blocks(d, res):
-    """d with its block means of the Laplace gamma (gamma_blocks) and their standard error
-    (gamma_block_err), when the run got as far as its averaging window."""
+    """d with the standard error of its Laplace gamma's block means (gamma_block_err), when the
+    run got as far as its averaging window."""
     b = window_blocks(res) if "gamma" in d else None
     if b:
-        d["gamma_blocks"], d["gamma_block_err"] = b
+        d["gamma_block_err"] = float(b.stderr)
     return d
 
 
