@@ -55,10 +55,12 @@ BLOCKS = 3
 PAPER_N = 2500
 SIZED, PAPER_SIZE = "fig6_drop", "fig6_n2500"
 DROP_SERIES = {SIZED: "", PAPER_SIZE: f", N = {PAPER_N}"}
-# droppressure's results kept per drop: the two gammas averaged with their errors, then the
-# means of the rest, then the flag
-MECHANICAL = ("gamma_mech", "gamma_stress", "gamma_mech_interface", "interior_anisotropy", "p_core_mech",
-              "p_core_eos", "p_vap_mech", "p_vap_eos", "core_clear")
+# droppressure's results kept per drop: the gammas whose mean and error over the histories the
+# summary gives, the values it only averages, and the flag that every core was clear
+MECHANICAL_GAMMAS = ("gamma_mech", "gamma_stress")
+MECHANICAL_MEANS = ("gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos", "p_vap_mech",
+                    "p_vap_eos")
+MECHANICAL = MECHANICAL_GAMMAS + MECHANICAL_MEANS + ("core_clear",)
 
 
 @functools.lru_cache(maxsize=None)     # a planar solve (about 1 s) per T, for every job list
@@ -183,9 +185,9 @@ def summarise_drops(drops):
             for k in ("R", "T", "rho_l", "rho_g", "p_l", "p_g"):
                 s[k] = float(np.mean([d[k] for d in ok]))
             if all("gamma_mech" in d for d in ok):
-                s["gamma_mech"], s["gamma_mech_err"] = mean_and_error([d["gamma_mech"] for d in ok])
-                s["gamma_stress"], s["gamma_stress_err"] = mean_and_error([d["gamma_stress"] for d in ok])
-                for k in MECHANICAL[2:-1]:
+                for k in MECHANICAL_GAMMAS:
+                    s[k], s[k + "_err"] = mean_and_error([d[k] for d in ok])
+                for k in MECHANICAL_MEANS:
                     s[k] = float(np.mean([d[k] for d in ok]))    # NaN without a bulk interior
                 s["core_clear"] = all(d["core_clear"] for d in ok)
             s["gamma_spread"] = float(np.std(s["gammas"], ddof=1)) if len(ok) > 1 else float("nan")
