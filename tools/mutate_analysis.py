@@ -88,6 +88,8 @@ MUTATIONS = [
      "unittest/python/test_reproduce_resume.py"),
     ("fig6: the vapour's criterion on the liquid's density", FIG6, "m * self_density <= c.rho_gas",
      "m * self_density <= c.rho_liquid", "unittest/python/test_reproduce_resume.py"),
+    ("fig6: drops sized by Lucy's interface whatever the kernel", FIG6,
+     "theory.planar_interface(T, h=h, H=H, kernel=kernel).width", "theory.planar_interface(T, h=h, H=H).width"),
     ("fig6: the two drop series summarised together", FIG6,
      'ds = [d for d in drops if (d["series"], d["T_set"], d["h"]) == (series, T, h)]',
      'ds = [d for d in drops if (d["T_set"], d["h"]) == (T, h)]'),

@@ -115,3 +115,22 @@ def test_tau_omega_runs_and_tabulates(tmp_path):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert re.search(r"^\| 0.01 \| \S+ \| \d+ ± \d+ \|", proc.stdout, re.M), proc.stdout
     assert "control (no spin)" in proc.stdout
+
+
+def test_fig6_kernel_plans_the_groups_drops_with_the_kernels_own_size(tmp_path):
+    """fig6_kernel.py writes a plan of the fig6 group's drops (three seeds) and a wide slab with
+    the kernel: the drops sized by that kernel's mean-field interface width, not Lucy's."""
+    import json
+    from spam_analysis import theory
+    proc = subprocess.run([sys.executable, str(DIAG / "fig6_kernel.py"), str(tmp_path), "--kernel", "wendland/c4",
+                           "--T", "1.0", "--dt", "0.05"], env=lammpsrun.lmprun_env(), capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    jobs = {j["tag"]: j["vars"] for j in json.loads((tmp_path / "jobs.json").read_text())["jobs"]}
+    assert sorted(jobs) == ["fig6_drop_T1_s1234", "fig6_drop_T1_s4928", "fig6_drop_T1_s777", "slab_T1"]
+    assert {v["kernel"] for v in jobs.values()} == {"wendland/c4"}
+    drop = jobs["fig6_drop_T1_s4928"]
+    w = theory.planar_interface(1.0, kernel="wendland/c4").width
+    R = math.sqrt(float(drop["M"]) / (math.pi * float(drop["rho0"])))
+    assert R == pytest.approx(5 * w, abs=0.05) and w < 0.8 * theory.planar_interface(1.0).width
+    assert (drop["start"], drop["dt"], drop["nrun"], jobs["slab_T1"]["nrun"]) == ("disc", "0.05", "12000", "16000")

@@ -333,3 +333,15 @@ def test_3d_rotation_rows_are_grouped_by_drop_size(tmp_path):
         assert by_name[f"3d rotation, N = {N}: τη at η = 10 (η = 5)"][2] == pytest.approx(5 * c / 7.5 ** 2, rel=1e-4)
     assert len(report_rows) == 2 * 5
     assert summary["3d_rotation_n20_h6_eta5"]["n"] == 20
+
+
+def test_fig6_drop_size_follows_the_kernels_own_interface():
+    """A Wendland C4 drop is sized by C4's mean-field interface (narrower than Lucy's), and a
+    lone C4 particle of mass 1 (m w(0) = 0.115) is still lighter than rho_g = 0.206 at T = 1.0."""
+    from spam_analysis import theory
+    from spam_analysis.reproduce import analysis_fig6
+    for kernel in ("lucy", "wendland/c4"):
+        size = analysis_fig6.drop_size(1.0, kernel=kernel)
+        assert size["R"] == pytest.approx(5 * theory.planar_interface(1.0, kernel=kernel).width)
+        assert size["m"] == 1.0 and size["N"] == size["M"]
+    assert analysis_fig6.drop_size(1.0, kernel="wendland/c4")["R"] < 0.8 * analysis_fig6.drop_size(1.0)["R"]

@@ -64,20 +64,21 @@ MECHANICAL = MECHANICAL_GAMMAS + MECHANICAL_MEANS + ("core_clear",)
 
 
 @functools.lru_cache(maxsize=None)     # a planar solve (about 1 s) per T, for every job list
-def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H):
-    """The fig6 drop at T, sized by the mean field's planar interface width w (10-90 %) so that
+def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H, kernel="lucy"):
+    """The fig6 drop at T, sized by the mean field's planar interface width w (10-90 %, with
+    the kernel's theory) so that
     its radius R is RADIUS_IN_WIDTHS w: its mass M, its number of particles N (of mass m, the
     first of PARTICLE_MASSES whose lone particle's density m w_h(0) is at most rho_g, else the
     first), the liquid density rho0 it starts at (a disc), the box side L (the cell's half
     width is R + GAP_IN_WIDTHS w + GAP_IN_H H: the drop sees neither its images nor their
     vapour tails), and R.  summarise_drops says whether the run's m represents its vapour."""
     from .. import theory
-    w = float(theory.planar_interface(T, h=h, H=H).width)
+    w = float(theory.planar_interface(T, h=h, H=H, kernel=kernel).width)
     c = vdw.coexistence(T)
     R = RADIUS_IN_WIDTHS * w
     M = round(math.pi * R * R * c.rho_liquid)
     L = math.ceil(2.0 * (R + GAP_IN_WIDTHS * w + GAP_IN_H * H))
-    self_density = float(theory.smoothing_kernel(0.0, h))
+    self_density = float(theory.smoothing_kernel(0.0, h, kernel=kernel))
     represented = [m for m in PARTICLE_MASSES if m * self_density <= c.rho_gas]
     m = represented[0] if represented else PARTICLE_MASSES[0]
     return dict(M=M, N=round(M / m), m=m, rho0=float(c.rho_liquid), L=L, R=R)
@@ -311,8 +312,9 @@ def rows(S, slab_summary=None):
                           f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})", theory,
                           s["gamma_mech_interface_h5"], "fig6"))
             err = f", ±{s['gamma_stress_err_h5']:.2g}" if s["circular"] > 1 else ""
-            R.append((f"Fig. 6: drops' interfacial stress ∫(P_rr − P_θθ) dr at T = {key} (no bulk "
-                      f"pressure{err}) vs the planar mean field", theory, s["gamma_stress_h5"], "fig6"))
+            R.append((f"Fig. 6: drops' interfacial stress ∫(P_rr − P_θθ) dr of the per-atom stresses at "
+                      f"T = {key} (not γ at R ~ 5w: it depends on how a pair's virial is placed{err}) vs "
+                      f"the planar mean field", theory, s["gamma_stress_h5"], "fig6"))
         lone = "" if s.get("vapour_represented", True) else \
             f"; not represented: a lone particle's m w_h(0) = {s['self_density']:.3f}"
         R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell{lone})", s["maxwell_rho_g"], s["rho_g"], "fig6"))
