@@ -103,6 +103,8 @@ MUTATIONS = [
     ("droppressure: interfacial stress over 2 pi r^2", DRIVER + "droppressure.py",
      "(2.0 * np.pi * r[inside] ** (1 + power))", "(2.0 * np.pi * r[inside] ** (2 + power))",
      "unittest/python/test_droppressure.py"),
+    ("fig6: the jump's error from the core's gamma", FIG6, 'for k in MECHANICAL_GAMMAS:\n                    s[k], s[k + "_err"] = mean_and_error([d[k] for d in ok])',
+     'for k in MECHANICAL_GAMMAS:\n                    s[k], s[k + "_err"] = mean_and_error([d["gamma_mech" if k == "gamma_jump" else k] for d in ok])'),
     ("droppressure: core pressure over twice the area", DRIVER + "droppressure.py",
      "trace[core].sum() / (np.pi * r_core ** 2)", "trace[core].sum() / (2 * np.pi * r_core ** 2)",
      "unittest/python/test_droppressure.py"),

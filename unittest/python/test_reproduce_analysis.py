@@ -19,9 +19,11 @@ def _drop(T, gamma, state="circular drop", R=21.0, h=5.0, series="fig6_drop"):
             "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
 
 
-def _mechanical(d, gamma_mech, gamma_stress, core_clear=True):
-    """d with droppressure's readings: its mechanical Laplace gamma and interfacial stress."""
-    return dict(d, gamma_mech=gamma_mech, gamma_stress=gamma_stress, gamma_mech_interface=gamma_mech,
+def _mechanical(d, gamma_mech, gamma_stress, core_clear=True, gamma_jump=None):
+    """d with droppressure's readings: its mechanical Laplace gamma (from the core, and through
+    the interface: gamma_jump, by default the same) and its interfacial stress."""
+    return dict(d, gamma_mech=gamma_mech, gamma_jump=gamma_mech if gamma_jump is None else gamma_jump,
+                gamma_stress=gamma_stress, gamma_mech_interface=gamma_mech,
                 interior_anisotropy=0.0, p_core_mech=d["p_l"], p_core_eos=d["p_l"], p_vap_mech=d["p_g"],
                 p_vap_eos=d["p_g"], core_clear=core_clear)
 
@@ -76,7 +78,8 @@ def test_fig6_series_are_summarised_apart_with_their_mechanical_gammas():
     from spam_analysis.reproduce import analysis_fig6 as f6
     assert (f6.drop_series("fig6_drop_T1_s4928"), f6.drop_series("fig6_n2500_T1_s4928"),
             f6.drop_series("fig6_osc_T0.6")) == (f6.SIZED, f6.PAPER_SIZE, None)
-    sized = [_mechanical(_drop(0.8, 2.0), 2.1, 1.9), _mechanical(_drop(0.8, 2.2), 2.3, 2.1, core_clear=False)]
+    sized = [_mechanical(_drop(0.8, 2.0), 2.1, 1.9, gamma_jump=2.05),
+             _mechanical(_drop(0.8, 2.2), 2.3, 2.1, core_clear=False, gamma_jump=2.15)]
     paper = [_mechanical(_drop(0.8, 3.0, series=f6.PAPER_SIZE), 2.6, 2.5)]
     S = f6.summarise_drops(sized + paper)
     assert set(S) == {"0.8", "0.8, N = 2500"}
@@ -84,12 +87,15 @@ def test_fig6_series_are_summarised_apart_with_their_mechanical_gammas():
     assert (s["circular"], s["gamma"], p["circular"], p["gamma"]) == (2, pytest.approx(2.1), 1, pytest.approx(3.0))
     assert (s["gamma_mech"], s["gamma_mech_err"]) == (pytest.approx(2.2), pytest.approx(0.1))
     assert (s["gamma_stress"], s["gamma_stress_err"]) == (pytest.approx(2.0), pytest.approx(0.1))
+    assert (s["gamma_jump"], s["gamma_jump_err"]) == (pytest.approx(2.1), pytest.approx(0.05))
     assert (s["p_core_mech"], s["core_clear"], p["core_clear"]) == (pytest.approx(np.mean([d["p_l"] for d in sized])),
                                                                   False, True)
     rows = f6.rows({"drops": S, "oscillation": {}})
     stress = {r[0]: r[2] for r in rows if "interfacial stress" in r[0]}
     assert sorted(stress.values()) == [pytest.approx(2.0), pytest.approx(2.5)]
     assert any("T = 0.8, N = 2500" in k for k in stress)
+    jump = sorted(r[2] for r in rows if "Laplace jump through the interface" in r[0])
+    assert jump == [pytest.approx(2.1), pytest.approx(2.6)]
     widths = [r[0] for r in rows if "interface widths" in r[0]]
     assert len(widths) == 1 and "N = 2500" not in widths[0]
 

@@ -57,7 +57,7 @@ SIZED, PAPER_SIZE = "fig6_drop", "fig6_n2500"
 DROP_SERIES = {SIZED: "", PAPER_SIZE: f", N = {PAPER_N}"}
 # droppressure's results kept per drop: the gammas whose mean and error over the histories the
 # summary gives, the values it only averages, and the flag that every core was clear
-MECHANICAL_GAMMAS = ("gamma_mech", "gamma_stress")
+MECHANICAL_GAMMAS = ("gamma_mech", "gamma_jump", "gamma_stress")
 MECHANICAL_MEANS = ("gamma_mech_interface", "interior_anisotropy", "p_core_mech", "p_core_eos", "p_vap_mech",
                     "p_vap_eos")
 MECHANICAL = MECHANICAL_GAMMAS + MECHANICAL_MEANS + ("core_clear",)
@@ -208,7 +208,7 @@ def summarise_drops(drops):
             s["gamma_s"] = float(np.mean([d["gamma"] * (1.0 - s["delta"] / d["R"]) for d in ok]))
             s["gamma_theory_R"] = float(theory.gamma_of_radius(s["gamma_theory"], s["delta"], R_s, run["dim"]))
             for k in ("gamma", "gamma_err", "R", "gamma_mech", "gamma_mech_err", "gamma_mech_interface",
-                      "gamma_stress", "gamma_stress_err",
+                      "gamma_jump", "gamma_jump_err", "gamma_stress", "gamma_stress_err",
                       "gamma_spread", "gamma_block_err", "gamma_s", "gamma_theory_R", "width"):
                 if k in s:
                     s[k + "_h5"] = UNITS_H / h * s[k]
@@ -311,6 +311,10 @@ def rows(S, slab_summary=None):
                 R.append((f"Fig. 6: the same without the bulk interior's anisotropic stress at T = {key} "
                           f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})", theory,
                           s["gamma_mech_interface_h5"], "fig6"))
+            err = f", ±{s['gamma_jump_err_h5']:.2g}" if s["circular"] > 1 else ""
+            R.append((f"Fig. 6: drops' Laplace jump through the interface at T = {key} (R ∫(P_rr − P_θθ)/r dr "
+                      f"from the liquid to the vapour{err}) vs the planar mean field", theory, s["gamma_jump_h5"],
+                      "fig6"))
             err = f", ±{s['gamma_stress_err_h5']:.2g}" if s["circular"] > 1 else ""
             R.append((f"Fig. 6: drops' interfacial stress ∫(P_rr − P_θθ) dr of the per-atom stresses at "
                       f"T = {key} (not γ at R ~ 5w: it depends on how a pair's virial is placed{err}) vs "

@@ -18,11 +18,15 @@ compute stress/atom (s, pressure x area, LAMMPS's sign) over
   liquid (doc/notes/slab.md) adds A.
 
 gamma_mech = (p_core - p_vapour) R with the run's equimolar R (drops.laplace), and
-gamma_mech_interface = (p_core - p_vapour - A) R.  gamma_stress = int (P_rr - P_tt) dr from
+gamma_mech_interface = (p_core - p_vapour - A) R.  gamma_jump = R int (P_rr - P_tt)/r dr from
+max(r_in, r_core) to R + 2H: the same Laplace jump through the interface by force balance, read
+from the interface's stresses instead of the small core's pressure, which a large drop's flow
+moves.  gamma_stress = int (P_rr - P_tt) dr from
 max(r_in, 0) to R + 2H, the tension of the interface and of whatever anisotropic stress lies in
 that annulus (nothing of the bulk phases' anisotropy is subtracted, unlike the slab's
-gamma_excess): it needs no bulk pressure, so the slow pressure swings of a large drop's interior
-(its flow) do not enter it.
+gamma_excess): it needs no bulk pressure either, but it is not gamma at R ~ 5w, where the
+per-atom stresses' tension and compression lobes lie 10 % of R apart and weights 1 and R/r
+differ by 25 % (doc/notes/reproduce.md, "Fig. 6 drops with the Wendland C2 kernel").
 In a homogeneous region the per-atom stresses sum to its pressure times its area however each
 pair's virial is split, so the results are flagged (core_clear) unless the core lies H inside
 r_90.
@@ -132,7 +136,7 @@ def pressures(snap, v, R, out, r90=None):
     """Mechanical and EOS pressures of the core and the vapour of one snapshot of the run with
     the Outputs out, the interior's anisotropy term (NaN without a bulk interior,
     r_90 - H <= r_core, or without r90) and the interfacial stress gamma_stress (NaN without
-    r90)."""
+    r90), and the Laplace jump through the interface, interface_jump (NaN without r90)."""
     h, H = out.setup.h, out.setup.H
     lmp = rebuild(snap, v, out)
     x = gather(lmp, "x", 3)
@@ -156,9 +160,10 @@ def pressures(snap, v, R, out, r90=None):
     aniso = annulus_integral(stress, d, r_core, r_in, 1) if r_in > r_core else np.nan
     # from the bulk liquid (or the centre) to the vapour: no bulk pressure in it
     tension = annulus_integral(stress, d, max(r_in, 0.0), r_vap, 0) if r90 is not None else np.nan
+    jump = annulus_integral(stress, d, max(r_in, r_core), r_vap, 1) if r90 is not None else np.nan
     area_vap = area_beyond(box, r_vap)
     return dict(p_core_mech=trace[core].sum() / (np.pi * r_core ** 2), p_core_eos=p[core].mean(),
-                interior_anisotropy=aniso, gamma_stress=tension,
+                interior_anisotropy=aniso, gamma_stress=tension, interface_jump=jump,
                 p_vap_mech=trace[vap].sum() / area_vap if vap.any() else np.nan,
                 p_vap_eos=p[vap].mean() if vap.any() else np.nan,
                 T_core=outputs.value(snap, out.peratom("spam/atom", "temp"), "the dump")[core].mean(),
@@ -175,7 +180,7 @@ def inner_edge(r, rho, level=0.9):
 def analyse(run, variables=None):
     """Per run: the pressures averaged over the snapshots of the averaging window (the last nave
     steps), the Laplace values of drops.laplace, gamma_mech, gamma_mech_interface and
-    gamma_stress, and the last two gammas of each snapshot.
+    gamma_jump and gamma_stress, and the gammas of each snapshot.
     variables: the run's -var settings (default: read from its command)."""
     run = Path(run)
     v = script_vars(command_vars(run) if variables is None else variables)
@@ -196,6 +201,8 @@ def analyse(run, variables=None):
     m["gamma_mech"] = (m["p_core_mech"] - m["p_vap_mech"]) * R
     m["gamma_mech_interface"] = (m["p_core_mech"] - m["p_vap_mech"] - m["interior_anisotropy"]) * R
     m["gamma_mech_snapshots"] = [float((e["p_core_mech"] - e["p_vap_mech"]) * R) for e in each]
+    m["gamma_jump"] = m["interface_jump"] * R
+    m["gamma_jump_snapshots"] = [float(e["interface_jump"] * R) for e in each]
     m["gamma_stress_snapshots"] = [e["gamma_stress"] for e in each]
     return m
 
@@ -209,8 +216,8 @@ def finished(run):
 
 def main(dirs):
     print("| run | T | R/h | core clear | p_l (Laplace, EOS) | p_core EOS | p_core mech | p_g (Laplace, EOS) | "
-          "p_vap EOS | p_vap mech | A | γ EOS (Laplace) | γ mech | γ mech − A R | ∫(P_rr − P_θθ) dr |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "p_vap EOS | p_vap mech | A | γ EOS (Laplace) | γ mech | γ mech − A R | γ jump | ∫(P_rr − P_θθ) dr |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = {}
     for run in map(Path, dirs):
         if not finished(run):
@@ -221,7 +228,7 @@ def main(dirs):
               f"{o['p_l_laplace']:.4f} | {o['p_core_eos']:.4f} | {o['p_core_mech']:.4f} | "
               f"{o['p_g_laplace']:.4f} | {o['p_vap_eos']:.4f} | {o['p_vap_mech']:.4f} | "
               f"{o['interior_anisotropy']:.4f} | {o['gamma_eos']:.3f} | {o['gamma_mech']:.3f} | "
-              f"{o['gamma_mech_interface']:.3f} | {o['gamma_stress']:.3f} |", flush=True)
+              f"{o['gamma_mech_interface']:.3f} | {o['gamma_jump']:.3f} | {o['gamma_stress']:.3f} |", flush=True)
     return rows
 
 

@@ -128,6 +128,9 @@ def surface_tension_figures(out, a, drop_points):
     if mech:
         series.append(("drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in mech],
                        [d["gamma_mech_h5"] for d in mech], [no_bar(d["gamma_mech_err_h5"]) for d in mech]))
+        series.append(("drops, Laplace jump through the interface (R ∫(P_rr − P_θθ)/r dr; γ × 5/h)",
+                       [d["T"] for d in mech], [d["gamma_jump_h5"] for d in mech],
+                       [no_bar(d["gamma_jump_err_h5"]) for d in mech]))
     if not drops and drop_points:
         series.append((DROPS_GROUP_FIG6, [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
