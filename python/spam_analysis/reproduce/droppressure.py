@@ -21,12 +21,12 @@ gamma_mech = (p_core - p_vapour) R with the run's equimolar R (drops.laplace), a
 gamma_mech_interface = (p_core - p_vapour - A) R.  gamma_jump = R int (P_rr - P_tt)/r dr from
 max(r_in, r_core) to R + 2H: the same Laplace jump through the interface by force balance, read
 from the interface's stresses instead of the small core's pressure, which a large drop's flow
-moves.  gamma_stress = int (P_rr - P_tt) dr from
-max(r_in, 0) to R + 2H, the tension of the interface and of whatever anisotropic stress lies in
-that annulus (nothing of the bulk phases' anisotropy is subtracted, unlike the slab's
-gamma_excess): it needs no bulk pressure either, but it is not gamma at R ~ 5w, where the
-per-atom stresses' tension and compression lobes lie 10 % of R apart and weights 1 and R/r
-differ by 25 % (doc/notes/reproduce.md, "Fig. 6 drops with the Wendland C2 kernel").
+moves.  gamma_stress = int (P_rr - P_tt) dr from max(r_in, 0) to R + 2H, the tension of the
+interface and of whatever anisotropic stress lies in that annulus (nothing of the bulk phases'
+anisotropy is subtracted, unlike the slab's gamma_excess): it needs no bulk pressure either, but
+it is not gamma at R ~ 5w, where the per-atom stresses' tension and compression lobes lie R/7
+apart and the integrals with weights 1 and R/r differ by 25 % (doc/notes/reproduce.md, "Fig. 6
+drops with the Wendland C2 kernel").
 In a homogeneous region the per-atom stresses sum to its pressure times its area however each
 pair's virial is split, so the results are flagged (core_clear) unless the core lies H inside
 r_90.
@@ -135,8 +135,8 @@ def area_beyond(box, radius, n=800):
 def pressures(snap, v, R, out, r90=None):
     """Mechanical and EOS pressures of the core and the vapour of one snapshot of the run with
     the Outputs out, the interior's anisotropy term (NaN without a bulk interior,
-    r_90 - H <= r_core, or without r90) and the interfacial stress gamma_stress (NaN without
-    r90), and the Laplace jump through the interface, interface_jump (NaN without r90)."""
+    r_90 - H <= r_core, or without r90), the interfacial stress gamma_stress and the Laplace
+    jump through the interface interface_jump (both NaN without r90)."""
     h, H = out.setup.h, out.setup.H
     lmp = rebuild(snap, v, out)
     x = gather(lmp, "x", 3)
@@ -179,8 +179,8 @@ def inner_edge(r, rho, level=0.9):
 
 def analyse(run, variables=None):
     """Per run: the pressures averaged over the snapshots of the averaging window (the last nave
-    steps), the Laplace values of drops.laplace, gamma_mech, gamma_mech_interface and
-    gamma_jump and gamma_stress, and the gammas of each snapshot.
+    steps), the Laplace values of drops.laplace, gamma_mech, gamma_mech_interface, gamma_jump
+    and gamma_stress, and the gammas of each snapshot.
     variables: the run's -var settings (default: read from its command)."""
     run = Path(run)
     v = script_vars(command_vars(run) if variables is None else variables)
@@ -216,7 +216,8 @@ def finished(run):
 
 def main(dirs):
     print("| run | T | R/h | core clear | p_l (Laplace, EOS) | p_core EOS | p_core mech | p_g (Laplace, EOS) | "
-          "p_vap EOS | p_vap mech | A | γ EOS (Laplace) | γ mech | γ mech − A R | γ jump | ∫(P_rr − P_θθ) dr |")
+          "p_vap EOS | p_vap mech | A | γ EOS (Laplace) | γ mech | γ mech − A R | γ jump | "
+          "∫(P_rr − P_θθ) dr |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = {}
     for run in map(Path, dirs):

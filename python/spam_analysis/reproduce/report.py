@@ -118,9 +118,9 @@ def surface_tension_figures(out, a, drop_points):
     series = []
     for kind, h in sorted({(d["series"], d["h"]) for d in drops}, key=lambda k: (k[0], -k[1])):
         dh = [d for d in drops if (d["series"], d["h"]) == (kind, h)]
-        label = (f"drops of R = {RADIUS_IN_WIDTHS:g} interface widths" if kind == SIZED else f"drops of {PAPER_N} particles") + \
-            (" in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H else
-             f" with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})")
+        size = f"R = {RADIUS_IN_WIDTHS:g} interface widths" if kind == SIZED else f"{PAPER_N} particles"
+        label = f"drops of {size}" + (" in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H
+                                      else f" with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})")
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
                        [no_bar(d["gamma_err_h5"]) for d in dh]))
     # the mechanical readings of the drops of R = RADIUS_IN_WIDTHS w only: the figure stays readable
