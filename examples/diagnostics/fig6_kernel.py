@@ -4,8 +4,8 @@ the reproduction driver (OUT/jobs.json) to run and analyse like the group itself
 
 Each drop is the fig6 group's (analysis_fig6): a disc of radius five planar interface widths
 (the kernel's own mean field, drop_size) at the Maxwell rho_l, in vapour seeded at rho_g, t = 300
-thermostatted and 600 microcanonical, the last 300 averaged; the slab is the slab group's wide
-box (L_x = 80, L_normal = 240, a liquid 100 wide) run to t = 800 in blocks of t = 200.
+thermostatted and 600 microcanonical, the last 300 averaged; the slab is the wide one of
+doc/notes/reproduce.md (L_x = 80, L_normal = 240, a liquid 100 wide), t = 800 in blocks of 200.
 
     PYTHONPATH=python /usr/bin/python3 examples/diagnostics/fig6_kernel.py OUT --kernel wendland/c2 \
         --T 1.0,1.05 --dt 0.08
