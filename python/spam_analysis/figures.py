@@ -4,6 +4,7 @@ contact angles of sessile drops on a SPAM wall, not in the paper).
 Every function takes the output path first, writes a PNG there and returns the path.
 Optional `paper=` arguments overlay the paper's reported values where it gives numbers.
 """
+import itertools
 from pathlib import Path
 
 import matplotlib
@@ -122,17 +123,17 @@ def fig5_phase_diagram(path, T_sim, rho_liquid, rho_vapour, a=vdw.A, b=vdw.B, k=
 SERIES_MARKERS = "osD^vp<>h*"
 
 
-def fig6_surface_tension(path, series, theory=None, paper=None, Tc=None,
+def fig6_surface_tension(path, series, theory=(), paper=None, Tc=None,
                          title="Fig. 6: surface tension"):
     """Fig. 6: gamma(T).  series: (label, T, gamma, err) tuples, err the measured uncertainty
-    of each point (None: no error bar, e.g. one history each); theory = (T, gamma) drawn as a
-    line; paper = (T, gamma) points to overlay; T is plotted as T/T_c if Tc is given; title
-    says what the points are when the labels alone would not."""
+    of each point (None: no error bar, e.g. one history each); theory: (label, T, gamma) curves
+    drawn as lines (the mean field of each kernel); paper = (T, gamma) points to overlay; T is
+    plotted as T/T_c if Tc is given; title says what the points are when the labels alone would
+    not."""
     scale = 1.0 if Tc is None else 1.0 / Tc
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    if theory is not None:
-        ax.plot(np.asarray(theory[0]) * scale, theory[1], "-", color="gray", lw=1.5,
-                label="mean-field theory (planar)")
+    for (label, T, gamma), style in zip(theory, itertools.cycle(("-", "--", ":", "-."))):
+        ax.plot(np.asarray(T) * scale, gamma, style, color="gray", lw=1.5, label=label)
     for i, (label, T, gamma, err) in enumerate(series):
         mk = SERIES_MARKERS[i % len(SERIES_MARKERS)]
         ax.errorbar(np.asarray(T) * scale, gamma, yerr=None if err is None else np.asarray(err, float),

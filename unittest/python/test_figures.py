@@ -3,6 +3,7 @@
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from spam_analysis import fits
 
@@ -46,7 +47,7 @@ def test_all_figures(tmp_path):
         figures.fig6_surface_tension(tmp_path / "f6.png",
                                      [("drops", [0.54, 0.8, 1.0], [4.2, 2.5, 1.0], [0.1, 0.05, 0.2]),
                                       ("slab", [0.8], [2.1], None)],
-                                     theory=([0.5, 1.0, 1.15], [4.5, 0.76, 0.07]),
+                                     theory=[("theory", [0.5, 1.0, 1.15], [4.5, 0.76, 0.07])],
                                      paper=([0.54], [4.2]), Tc=TC),
         figures.fig7_oscillation(tmp_path / "f7.png", t, xe, ye, px.fit_x, px.fit_y),
         figures.fig8_snapshot_sequence(tmp_path / "f8.png", [(x, y * s) for s in (1, 0.8, 0.6)],
@@ -91,3 +92,31 @@ def test_fig2b_planar_profile(tmp_path):
     n = np.linspace(-30, 30, 31)
     rho = 0.8 - 0.7 * np.tanh(n / 5)
     _check_png(figures.fig2b_planar_profile(tmp_path / "f2b.png", [("T = 0.8", n, rho, n, rho)]))
+
+
+def test_fig6_of_the_report_draws_each_kernel_with_its_own_theory_and_slab(tmp_path, monkeypatch):
+    """The report's Fig. 6 with Lucy's slab (the slab group) and the fig6 group's C2 drops and
+    slab: the C2 drops, their mechanical readings, a slab series per kernel and a mean-field
+    curve per kernel, each curve that kernel's theory."""
+    from spam_analysis import figures, theory
+    from spam_analysis.reproduce import report
+    from spam_analysis.reproduce.analysis import Analysis
+    drawn = {}
+    monkeypatch.setattr(figures, "fig6_surface_tension",
+                        lambda path, series, theory, **kw: drawn.update(series=series, theory=theory) or path)
+    c2 = "wendland/c2"
+    drop = {"series": "fig6_drop", "kernel": c2, "h": 5.0, "T": 0.9, "gamma": 1.2, "gamma_h5": 1.2,
+            "gamma_err_h5": 0.01, "gamma_mech_h5": 1.1, "gamma_mech_err_h5": 0.02, "gamma_jump_h5": 1.2,
+            "gamma_jump_err_h5": 0.002}
+    slab = lambda kernel, g: {"T_set": 0.9, "gamma_excess": g, "gamma_excess_err": 0.01,  # noqa: E731
+                              "model": {"h": 5.0, "H": 10.0, "dim": 2, "kernel": kernel}}
+    S = {"slab": {"slab_T0.9": slab("lucy", 1.34)},
+         "fig6": {"drops": {"0.9, wendland/c2": drop}, "oscillation": {}, "slabs": {"fig6_slab_T0.9": slab(c2, 1.2)}}}
+    report.surface_tension_figures(tmp_path, Analysis([], {}, {}, [], 0, S, []), [])
+    labels = [s[0] for s in drawn["series"]]
+    assert [s[2] for s in drawn["series"]] == [[1.2], [1.1], [1.2], [1.34], [1.2]]
+    assert all(c2 in label for label in labels[:3]) and labels[3].startswith("lucy slab") and \
+        labels[4].startswith(f"{c2} slab")
+    assert [c[0] for c in drawn["theory"]] == ["mean-field theory (planar), lucy", f"mean-field theory (planar), {c2}"]
+    for (_, T, gamma), kernel in zip(drawn["theory"], ("lucy", c2)):
+        assert gamma[T.index(0.9)] == pytest.approx(theory.surface_tension(0.9, h=5.0, H=10.0, dim=2, kernel=kernel))

@@ -12,9 +12,9 @@ from spam_analysis import vdw
 NEEDS_LAMMPS = False    # pure Python: runs without build/lmp (conftest.py)
 
 
-def _drop(T, gamma, state="circular drop", R=21.0, h=5.0, series="fig6_drop"):
+def _drop(T, gamma, state="circular drop", R=21.0, h=5.0, series="fig6_drop", kernel="lucy"):
     c = vdw.coexistence(T)
-    return {"series": series, "T_set": T, "T": T, "h": h, "H": 2 * h, "dim": 2, "kernel": "lucy", "m": 1.0,
+    return {"series": series, "T_set": T, "T": T, "h": h, "H": 2 * h, "dim": 2, "kernel": kernel, "m": 1.0,
             "state": state, "gamma": gamma, "R": R, "rho_l": c.rho_liquid, "rho_g": c.rho_gas,
             "p_l": c.p_sat + gamma / R, "p_g": c.p_sat}
 
@@ -60,15 +60,33 @@ def test_fig6_drops_of_half_the_h_in_units_of_h_5():
     assert 2 * S["gamma_theory"] == pytest.approx(analysis_fig6.theory_gamma(0.8)[0], rel=1e-3)
 
 
-def test_fig6_rows_compare_drops_with_the_slab_in_the_units_of_h_5():
+def test_fig6_rows_compare_drops_with_the_slab_of_their_kernel_in_the_units_of_h_5():
+    """Each drop series is compared with the slab of its own kernel at its T: the Lucy drops
+    with the slab group's, the C2 drops (Laplace and jump) with the fig6 group's wide C2 slab,
+    which has rows of its own against its mean field; the jump at the surface of tension is
+    compared with the theory's gamma(R)."""
     from spam_analysis.reproduce import analysis_fig6
-    S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 1.1, R=10.5, h=2.5)])
-    slab = {"slab_T0.8": {"T_set": 0.8, "gamma_excess": 2.1}}
-    rows = analysis_fig6.rows({"drops": S, "oscillation": {}}, slab)
-    vs_slab = [r[1:3] for r in rows if "slab" in r[0]]
-    assert sorted(vs_slab) == [(2.1, pytest.approx(2.1)), (2.1, pytest.approx(2.2))]
-    vs_theory = [r[1] for r in rows if "planar mean field" in r[0]]
-    assert vs_theory == [pytest.approx(analysis_fig6.theory_gamma(0.8)[0])] * 2
+    c2 = "wendland/c2"
+    S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 1.1, R=10.5, h=2.5)] +
+                                      [_mechanical(_drop(0.8, g, R=38.0, kernel=c2), 1.8, 1.6, gamma_jump=j)
+                                       for g, j in ((1.5, 1.85), (1.7, 1.87))])
+    assert set(S) == {"0.8", "0.8, h = 2.5", "0.8, wendland/c2"}
+    lucy_slab = {"slab_T0.8": {"T_set": 0.8, "gamma_excess": 2.1, "model": {"kernel": "lucy"}}}
+    c2_slab = {"fig6_slab_T0.8": {"T_set": 0.8, "gamma_excess": 1.9, "gamma_theory": 1.887, "p_sat": 0.049,
+                                  "p_normal": 0.05, "model": {"kernel": c2}}}
+    rows = analysis_fig6.rows({"drops": S, "oscillation": {}, "slabs": c2_slab}, lucy_slab)
+    vs_slab = [r[1:3] for r in rows if "vs the slab" in r[0]]
+    assert sorted(vs_slab) == [(1.9, pytest.approx(1.6)), (1.9, pytest.approx(1.86)),
+                               (2.1, pytest.approx(2.1)), (2.1, pytest.approx(2.2))]
+    vs_theory = [r[1] for r in rows if r[0].startswith("Fig. 6: drops' Laplace γ") and "planar mean field" in r[0]]
+    assert vs_theory == [pytest.approx(analysis_fig6.theory_gamma(0.8)[0])] * 2 + \
+        [pytest.approx(analysis_fig6.theory_gamma(0.8, kernel=c2)[0])]
+    own = {r[0]: r[1:3] for r in rows if "slab's" in r[0] and "drops'" not in r[0]}
+    assert own == {"Fig. 6: wendland/c2 slab's γ_excess at T = 0.8 (L_x = 80) vs its mean field": (1.887, 1.9),
+                   "Fig. 6: wendland/c2 slab's P_N at T = 0.8 (L_x = 80) vs p_sat": (0.049, 0.05)}
+    s = S["0.8, wendland/c2"]
+    at_R = [r[1:3] for r in rows if "jump at the surface of tension" in r[0]]
+    assert at_R == [(pytest.approx(s["gamma_theory_R"]), pytest.approx(1.86 * (1 - s["delta"] / 38.0)))]
 
 
 def test_fig6_series_are_summarised_apart_with_their_mechanical_gammas():

@@ -164,36 +164,47 @@ def test_the_job_description_round_trips(tmp_path):
 
 def test_fig6_jobs_are_independent_histories_in_vapour_at_coexistence():
     """Full mode's fig6 group: three seeds per temperature, each in vapour at the Maxwell rho_g,
-    each drop a disc at the liquid's density whose radius is five of the mean field's interface
-    widths, in a box whose cell leaves two widths and two ranges H of vapour around it; at
-    T = 0.7 half the particle mass, so that a lone particle's density is below rho_g."""
+    each drop a Wendland C2 disc at the liquid's density whose radius is five of C2's mean-field
+    interface widths, in a box whose cell leaves two widths and two ranges H of vapour around it;
+    at T = 0.8 half the particle mass, so that a lone particle's density is below rho_g; beside
+    them a wide C2 slab per T of the same particle mass and time step."""
     import math
     from spam_analysis import theory, vdw
     from spam_analysis.reproduce import cli as reproduce
+    c2 = "wendland/c2"
     fig6 = reproduce.selected("full", {"fig6"})
     drops = [j for j in fig6 if j.tag.startswith("fig6_drop_")]
     by_T = {}
     for j in drops:
         by_T.setdefault(float(j.vars["T"]), []).append(j)
     assert sorted(by_T) == [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05]
+    slabs = {float(j.vars["T"]): j for j in fig6 if j.tag.startswith("fig6_slab_")}
+    assert sorted(slabs) == sorted(by_T)
+    w0 = theory.smoothing_kernel(0.0, 5.0, kernel=c2)
     for T, js in by_T.items():
-        c, w = vdw.coexistence(T), theory.planar_interface(T).width
+        c, w = vdw.coexistence(T), theory.planar_interface(T, kernel=c2).width
+        # particles of mass 1, or 1/2 where only that represents the vapour (m w_h(0) <= rho_g)
+        m = 1.0 if w0 <= c.rho_gas or w0 / 2 > c.rho_gas else 0.5
+        # the time step of that mass (the heat-conduction limit), the same in the slab
+        dt = 0.08 if m == 1.0 else 0.04
         for j in js:
+            assert j.var("kernel") == c2
             assert float(j.vars["rhog"]) == c.rho_gas
             assert (j.var("start"), float(j.var("rho0"))) == ("disc", c.rho_liquid)
-            # particles of mass 1, or 1/2 where only that represents the vapour (m w_h(0) <= rho_g)
-            m = float(j.var("M")) / float(j.var("N"))
-            w0 = theory.smoothing_kernel(0.0, 5.0)
-            assert m == pytest.approx(1.0 if w0 <= c.rho_gas or w0 / 2 > c.rho_gas else 0.5, rel=1e-3)
-            # t = 300 + 600, at the time step of that mass (the heat-conduction limit)
-            dt = float(j.var("dt"))
-            assert dt == (0.1 if m > 0.75 else 0.04)
+            assert float(j.var("M")) / float(j.var("N")) == pytest.approx(m, rel=1e-3)
+            # t = 300 + 600
+            assert float(j.var("dt")) == dt
             assert (int(j.var("nprep")) * dt, int(j.var("nrun")) * dt) == (pytest.approx(300), pytest.approx(600))
             R = math.sqrt(float(j.var("M")) / (math.pi * c.rho_liquid))
             assert R == pytest.approx(5 * w, abs=0.05)
             assert 0 <= float(j.var("L")) / 2 - (R + 2 * w + 2 * float(j.var("H"))) < 1
+        s = slabs[T]
+        assert (s.var("kernel"), float(s.var("m")), float(s.var("dt"))) == (c2, m, dt)
+        assert (float(s.var("rhol")), float(s.var("rhog"))) == (c.rho_liquid, c.rho_gas)
+        assert (int(s.var("Lx")), int(s.var("Lnormal")), int(s.var("width"))) == (80, 240, 100)
+        assert int(s.var("nrun")) * dt == pytest.approx(800)
     assert all(len({j.vars["seed"] for j in js}) == 3 for js in by_T.values())
-    assert {float(j.var("T")) for j in drops if j.var("N") != j.var("M")} == {0.7}
+    assert {float(j.var("T")) for j in drops if j.var("N") != j.var("M")} == {0.8}
     # beside them the paper's drops, the validation page's table: N = 2500 from in.drops's
     # square in its box, the same vapour, seeds and stages
     paper = [j for j in fig6 if j.tag.startswith("fig6_n2500_")]

@@ -16,7 +16,7 @@ ANALYSES = sorted(PKG.glob("reproduce/analysis*.py")) + [PKG / "reproduce" / "re
                                                          PKG / "reproduce" / "droppressure.py", PKG / "slab.py"]
 PARAMETERS = {"h", "H", "dim", "kernel", "m", "theta", "dimension"}
 COMPARED = {"h", "H", "m", "theta"}     # a run picked by a literal h or H
-JOB_DEFINITIONS = {"jobs", "rotation_steps", "drop_size"}
+JOB_DEFINITIONS = {"jobs", "rotation_steps", "drop_size", "stage_steps"}
 # (file, function, what): why that literal is right
 ALLOWED = {
     ("analysis_fig6.py", "theory_gamma", "dim=2"): "default: Fig. 6 is the paper's 2d figure",

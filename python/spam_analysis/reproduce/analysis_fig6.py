@@ -1,14 +1,17 @@
 """The fig6 group of the reproduction driver: Fig. 6 redone.  Drops five interface widths in
-radius (drop_size), started as discs at the liquid's density with their vapour seeded at the
-coexistence density, and beside them the paper's drops of 2500 particles in the same vapour,
-three independent histories (seeds) per temperature each, and oscillating drops at two more
-temperatures (Sec. IV's at T = 0.54 is the third), against the slab (analysis_slab) and the
-mean-field gamma of the model (theory.surface_tension), planar and at the drop's radius.
+radius (drop_size) with the Wendland C2 kernel, whose liquid flows, started as discs at the
+liquid's density with their vapour seeded at the coexistence density, and a wide C2 slab beside
+them; the paper's drops of 2500 particles with the paper's kernel in the same vapour; three
+independent histories (seeds) per temperature of each drop series; and oscillating drops at two
+more temperatures (Sec. IV's at T = 0.54 is the third).  Each drop series is compared with the
+slab of its own kernel (the fig6 group's, or the slab group's: analysis_slab) and with the
+mean-field gamma of its model (theory.surface_tension), planar and at the drop's radius.
 
 The Laplace gamma (p_l - p_g) R_e with the equimolar radius estimates the planar gamma to first
 order in 1/R (doc/theory.md, section 7: gamma (1 - delta/R)(1 + delta/R)), so that is the theory
 it is compared with; the theory's Tolman length delta is reported beside it.  With the lammps
-module at hand, the circular drops also get their mechanical pressures (droppressure).
+module at hand, the circular drops also get their mechanical pressures (droppressure), among
+them the Laplace jump through the interface from the per-atom stresses (gamma_jump).
 """
 import functools
 import importlib.util
@@ -21,7 +24,7 @@ from . import droppressure
 from ..lammpsio import read_log
 from ..slab import block_average
 from .analysis2d import analyse_drop, analyse_oscillation, run_outputs
-from .analysis_slab import SLAB_T_FULL
+from .analysis_slab import SLAB_T_FULL, analyse_slab
 from .running import finished
 from .scripts import full_vars
 
@@ -36,17 +39,28 @@ UNITS_H = 5.0
 OSC_T = (0.6, 0.7)
 # t = 300 thermostatted, 600 microcanonical, the last 300 averaged, a snapshot every 150
 DROP_TIMES = dict(nprep=300.0, nrun=600.0, nave=300.0, ndump=150.0)
-# the time step by particle mass: fix spam/rk4's heat-conduction estimate is 0.126 at m = 1
-# (T = 1.05) and 0.048 at m = 1/2 (T = 0.7)
-TIME_STEP = {1.0: 0.1, 0.5: 0.04}
+# the kernel of the drops sized in interface widths and of the group's slabs: Wendland C2, whose
+# liquid flows; Lucy's pairs, and near T_c its sized drops' mechanical gamma fell 22-26 % below
+# its mean field (doc/notes/reproduce.md).  The paper's drops keep the paper's kernel.
+SIZED_KERNEL = "wendland/c2"
+# the time step by kernel and particle mass, 0.7-0.8 of fix spam/rk4's estimate (its heat-
+# conduction limit): Lucy 0.126 at m = 1 (T = 1.05) and 0.048 at m = 1/2 (T = 0.7), C2 0.112 at
+# m = 1 (T = 1.0) and 0.052 at m = 1/2 (T = 0.8)
+TIME_STEP = {("lucy", 1.0): 0.1, ("lucy", 0.5): 0.04, ("wendland/c2", 1.0): 0.08, ("wendland/c2", 0.5): 0.04}
 # the drop's radius in planar interface widths (10-90 %, the mean field's), and the vapour
 # between the drop's surface and the edge of its periodic cell, in widths and in ranges H
 RADIUS_IN_WIDTHS = 5.0
 GAP_IN_WIDTHS, GAP_IN_H = 2.0, 2.0
 # the particle masses a drop may have, the cheapest first: the largest whose lone particle's
 # density m w_h(0) is at most rho_g represents the vapour (the slab's criterion, doc/notes/slab.md);
-# where none is (T <= 0.6: m = 0.25 would cost 6 times per atom and 4 times the atoms) m = 1
+# where none is, m = 1 (C2 at T <= 0.7: m = 1/4 at T = 0.7 takes 1.7 s per step, about 21 hours
+# per history on one core, against 0.2 hours at m = 1)
 PARTICLE_MASSES = (1.0, 0.5)
+# the wide planar slab beside the sized drops, at their kernel and particle mass: L_x = 80 along
+# the interface, 240 normal to it, a liquid 100 wide; stage 2 t = 800 in profile blocks of t = 200
+SLAB_BOX = dict(Lx=80, Lnormal=240, width=100)
+SLAB_TIMES = dict(nprep=100.0, nrun=800.0, nprofile=200.0)
+SLAB = "fig6_slab"
 # the averaging window is cut into this many consecutive blocks for the error within a history
 BLOCKS = 3
 # the drop series, by the prefix of their tags, and what their keys in the summary add to T: the
@@ -84,31 +98,50 @@ def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H, kernel="lucy"):
     return dict(M=M, N=round(M / m), m=m, rho0=float(c.rho_liquid), L=L, R=R)
 
 
-def drop_steps(m):
-    """The time step of particles of mass m and the stages of DROP_TIMES in its steps."""
-    dt = TIME_STEP[m]
-    return dict(dt=dt, **{k: round(t / dt) for k, t in DROP_TIMES.items()})
+def stage_steps(times, m, kernel="lucy", dt=None):
+    """The time step dt (TIME_STEP's for the kernel and particle mass m unless given) and the
+    stages of times ({name: t}) in its steps."""
+    dt = TIME_STEP[(kernel, m)] if dt is None else dt
+    return dict(dt=dt, **{k: round(t / dt) for k, t in times.items()})
+
+
+def drop_vars(T, seed, kernel=SIZED_KERNEL, dt=None):
+    """The -var settings of the sized drop at T: a disc of R = RADIUS_IN_WIDTHS w of the kernel's
+    mean field in vapour seeded at Maxwell's rho_g, the stages of DROP_TIMES."""
+    size = drop_size(T, kernel=kernel)
+    return dict(T=T, N=size["N"], M=size["M"], L=size["L"], rho0=repr(size["rho0"]), start="disc",
+                rhog=repr(float(vdw.coexistence(T).rho_gas)), seed=seed, kernel=kernel,
+                **stage_steps(DROP_TIMES, size["m"], kernel, dt))
+
+
+def slab_vars(T, kernel=SIZED_KERNEL, dt=None):
+    """The -var settings of the wide slab at T beside the sized drops: their kernel and particle
+    mass, the coexistence densities, SLAB_BOX and the stages of SLAB_TIMES."""
+    c, m = vdw.coexistence(T), drop_size(T, kernel=kernel)["m"]
+    return dict(T=T, rhol=repr(float(c.rho_liquid)), rhog=repr(float(c.rho_gas)), m=m, kernel=kernel,
+                **SLAB_BOX, **stage_steps(SLAB_TIMES, m, kernel, dt))
 
 
 def jobs(mode, add):
     """Adds the fig6 jobs (full mode only) with add(tag, example, what, **vars)."""
     if mode != "full":
         return
-    # Each T's drop starts as a disc at the liquid's density in vapour seeded at Maxwell's rho_g,
-    # with R five interface widths (drop_size): R = 25 at T = 0.5, 84 at T = 1.05 (the paper's
-    # 2500 particles give R = 22-26.5, 1.6 widths at T = 1.05).  A square of that
-    # size would not round off within the run.  The seed picks the vapour and the disc's jitter.
+    # Each T's sized drop starts as a disc at the liquid's density in vapour seeded at Maxwell's
+    # rho_g, with R five interface widths of C2's mean field (drop_size): R = 22 at T = 0.5, 74 at
+    # T = 1.05 (the paper's 2500 particles give R = 22-26.5, 1.6 Lucy widths at T = 1.05).  A
+    # square of that size would not round off within the run.  The seed picks the vapour and the
+    # disc's jitter.  The paper's drops run with the paper's kernel, time step and square start.
     for T in FIG6_T:
         rhog = vdw.coexistence(T).rho_gas
-        size = drop_size(T)
+        R = drop_size(T, kernel=SIZED_KERNEL)["R"]
         for seed in SEEDS:
             add(f"{SIZED}_T{T:g}_s{seed}", "drops",
-                f"drop of R = {size['R']:.0f} at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
-                T=T, N=size["N"], M=size["M"], L=size["L"], rho0=repr(size["rho0"]), start="disc",
-                rhog=repr(float(rhog)), seed=seed, **drop_steps(size["m"]))
+                f"C2 drop of R = {R:.0f} at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
+                **drop_vars(T, seed))
             add(f"{PAPER_SIZE}_T{T:g}_s{seed}", "drops",
                 f"drop of {PAPER_N} particles at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
-                T=T, N=PAPER_N, rhog=repr(float(rhog)), seed=seed, **drop_steps(1.0))
+                T=T, N=PAPER_N, rhog=repr(float(rhog)), seed=seed, **stage_steps(DROP_TIMES, 1.0))
+        add(f"{SLAB}_T{T:g}", "slab", f"C2 slab at T = {T:g}, L_x = {SLAB_BOX['Lx']}", **slab_vars(T))
     for T in OSC_T:
         add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
             T=T, **full_vars("oscillation"))
@@ -176,10 +209,10 @@ def summarise_drops(drops):
     gamma_mech_h5, ... likewise): the same drop's values in the units of h = 5 (similarity)."""
     from .. import theory
     out = {}
-    for series, T, h in sorted({(d["series"], d["T_set"], d["h"]) for d in drops}):
-        ds = [d for d in drops if (d["series"], d["T_set"], d["h"]) == (series, T, h)]
+    for series, T, h, kernel in sorted({(d["series"], d["T_set"], d["h"], d["kernel"]) for d in drops}):
+        ds = [d for d in drops if (d["series"], d["T_set"], d["h"], d["kernel"]) == (series, T, h, kernel)]
         ok = [d for d in ds if d.get("state") == "circular drop" and "gamma" in d]
-        s = {"series": series, "T_set": T, "h": h, "histories": len(ds), "circular": len(ok),
+        s = {"series": series, "T_set": T, "h": h, "kernel": kernel, "histories": len(ds), "circular": len(ok),
              "gammas": [d["gamma"] for d in ok], "states": [d.get("state") for d in ds]}
         if ok:
             s["gamma"], s["gamma_err"] = mean_and_error(s["gammas"])
@@ -207,13 +240,22 @@ def summarise_drops(drops):
             R_s = s["R"] - s["delta"]
             s["gamma_s"] = float(np.mean([d["gamma"] * (1.0 - s["delta"] / d["R"]) for d in ok]))
             s["gamma_theory_R"] = float(theory.gamma_of_radius(s["gamma_theory"], s["delta"], R_s, run["dim"]))
+            if "gamma_jump" in s:       # the jump's Delta p R_e likewise at R_s
+                s["gamma_jump_s"] = float(np.mean([d["gamma_jump"] * (1.0 - s["delta"] / d["R"]) for d in ok]))
             for k in ("gamma", "gamma_err", "R", "gamma_mech", "gamma_mech_err", "gamma_mech_interface",
                       "gamma_jump", "gamma_jump_err", "gamma_stress", "gamma_stress_err",
-                      "gamma_spread", "gamma_block_err", "gamma_s", "gamma_theory_R", "width"):
+                      "gamma_jump_s", "gamma_spread", "gamma_block_err", "gamma_s", "gamma_theory_R", "width"):
                 if k in s:
                     s[k + "_h5"] = UNITS_H / h * s[k]
-        out[f"{T:g}" + ("" if h == UNITS_H else f", h = {h:g}") + DROP_SERIES[series]] = s
+        out[series_key(T, h, kernel, series)] = s
     return out
+
+
+def series_key(T, h, kernel, series):
+    """A drop series' key in the summary and its rows: T, then what differs from the paper's
+    model and the sized drops (h, the kernel, the paper's size)."""
+    return f"{T:g}" + ("" if h == UNITS_H else f", h = {h:g}") + ("" if kernel == "lucy" else f", {kernel}") + \
+        DROP_SERIES[series]
 
 
 def gamma_tau_error(o):
@@ -260,26 +302,41 @@ def analyse(by_tag, slab_summary=None):
     """The fig6 results from {tag: Result} and the slab group's summary (analysis_slab):
     (summary for results.json, report rows).  Runs that have neither finished (LAMMPS's closing
     "Total wall time") nor stopped with an error count as histories that were not run."""
-    drops, oscs = [], []
+    drops, oscs, slabs = [], [], {}
     for t, r in by_tag.items():
         ran = finished(r.dir)
         series = drop_series(t)
         if series:
             d = with_blocks(with_mechanical_pressure(analyse_drop(r), r), r) if ran else \
-                {"T_set": float(r.job.var("T")), "h": float(r.job.var("h")), "state": "not run"}
+                {"T_set": float(r.job.var("T")), "h": float(r.job.var("h")), "kernel": r.job.var("kernel"),
+                 "state": "not run"}
             drops.append(dict(d, series=series))
         elif t.startswith("fig6_osc") and ran:
             oscs.append(dict(analyse_oscillation(r), T_set=float(r.job.var("T"))))
-    S = {"drops": summarise_drops(drops), "oscillation": summarise_oscillations(oscs)}
+        elif t.startswith(SLAB + "_"):
+            slabs[t] = {k: v for k, v in analyse_slab(r).items() if k != "tag"}
+    S = {"drops": summarise_drops(drops), "oscillation": summarise_oscillations(oscs), "slabs": slabs}
     return S, rows(S, slab_summary)
+
+
+def slab_of(slab_summaries):
+    """{(T, kernel): slab} of the slabs that measured gamma_excess, from the summaries given in
+    turn (a later one's slab replaces an earlier one's at the same T and kernel)."""
+    return {(d["T_set"], d["model"]["kernel"]): d for summary in slab_summaries for d in summary.values()
+            if "gamma_excess" in d}
 
 
 def rows(S, slab_summary=None):
     """The report rows: per T the drops' Laplace gamma (in the units of h = 5) against the slab's
     gamma_excess (when the slab group ran) and against the planar theory, the mechanical gamma,
     the vapour against coexistence; gamma_tau against the oscillating drop's own Laplace gamma."""
-    slab = {d["T_set"]: d for d in (slab_summary or {}).values() if "gamma_excess" in d}
+    slab = slab_of([slab_summary or {}, S.get("slabs", {})])
     R = []
+    for d in sorted((d for d in S.get("slabs", {}).values() if "gamma_excess" in d), key=lambda d: d["T_set"]):
+        what = f"{d['model']['kernel']} slab's {{}} at T = {d['T_set']:g} (L_x = {SLAB_BOX['Lx']})"
+        R.append((f"Fig. 6: {what.format('γ_excess')} vs its mean field", d["gamma_theory"], d["gamma_excess"],
+                  "fig6"))
+        R.append((f"Fig. 6: {what.format('P_N')} vs p_sat", d["p_sat"], d["p_normal"], "fig6"))
     for key, s in S["drops"].items():
         if "gamma" not in s:
             R.append((f"Fig. 6: drops at T = {key}", "circular drops", ", ".join(map(str, s["states"])), "fig6"))
@@ -287,9 +344,9 @@ def rows(S, slab_summary=None):
         n = f"{s['circular']} histories, ±{s['gamma_err_h5']:.2g}" if s["circular"] > 1 else "one history"
         what = f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, {n}; in the units of h = 5)"
         theory = UNITS_H / s["h"] * s["gamma_theory"]
-        if s["T_set"] in slab:
-            R.append((f"Fig. 6: {what} vs the slab's γ_excess", slab[s["T_set"]]["gamma_excess"],
-                      s["gamma_h5"], "fig6"))
+        its_slab = slab.get((s["T_set"], s["kernel"]))
+        if its_slab:
+            R.append((f"Fig. 6: {what} vs the slab's γ_excess", its_slab["gamma_excess"], s["gamma_h5"], "fig6"))
         R.append((f"Fig. 6: {what} vs the planar mean field (Tolman δ = {s['delta']:.2f})", theory,
                   s["gamma_h5"], "fig6"))
         R.append((f"Fig. 6: drops' γ at the surface of tension R_e − δ at T = {key} vs the theory's "
@@ -312,9 +369,15 @@ def rows(S, slab_summary=None):
                           f"(∫(P_rr − P_θθ)/r dr = {s['interior_anisotropy']:.2g})", theory,
                           s["gamma_mech_interface_h5"], "fig6"))
             err = f", ±{s['gamma_jump_err_h5']:.2g}" if s["circular"] > 1 else ""
-            R.append((f"Fig. 6: drops' Laplace jump through the interface at T = {key} (R ∫(P_rr − P_θθ)/r dr "
-                      f"from the liquid to the vapour{err}) vs the planar mean field", theory, s["gamma_jump_h5"],
-                      "fig6"))
+            jump = f"drops' Laplace jump through the interface at T = {key} (R ∫(P_rr − P_θθ)/r dr " \
+                   f"from the liquid to the vapour{err})"
+            R.append((f"Fig. 6: {jump} vs the planar mean field", theory, s["gamma_jump_h5"], "fig6"))
+            if its_slab:
+                R.append((f"Fig. 6: {jump} vs the slab's γ_excess", its_slab["gamma_excess"], s["gamma_jump_h5"],
+                          "fig6"))
+            R.append((f"Fig. 6: drops' Laplace jump at the surface of tension R_e − δ at T = {key} vs the "
+                      f"theory's γ(R)",
+                      UNITS_H / s["h"] * s["gamma_theory_R"], s["gamma_jump_s_h5"], "fig6"))
             err = f", ±{s['gamma_stress_err_h5']:.2g}" if s["circular"] > 1 else ""
             R.append((f"Fig. 6: drops' interfacial stress ∫(P_rr − P_θθ) dr of the per-atom stresses at "
                       f"T = {key} (not γ at R ~ 5w: it depends on how a pair's virial is placed{err}) vs "

@@ -116,21 +116,24 @@ def surface_tension_figures(out, a, drop_points):
     drops = [d for d in F6.get("drops", {}).values() if "gamma" in d]
     no_bar = lambda e: 0.0 if e is None or math.isnan(e) else e      # noqa: E731 (one history, one block)
     series = []
-    for kind, h in sorted({(d["series"], d["h"]) for d in drops}, key=lambda k: (k[0], -k[1])):
-        dh = [d for d in drops if (d["series"], d["h"]) == (kind, h)]
+    for kind, kernel, h in sorted({(d["series"], d["kernel"], d["h"]) for d in drops},
+                                  key=lambda k: (k[0], k[1], -k[2])):
+        dh = [d for d in drops if (d["series"], d["kernel"], d["h"]) == (kind, kernel, h)]
         size = f"R = {RADIUS_IN_WIDTHS:g} interface widths" if kind == SIZED else f"{PAPER_N} particles"
-        label = f"drops of {size}" + (" in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H
-                                      else f" with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})")
+        label = f"{kernel} drops of {size}" + (
+            " in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H
+            else f" with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})")
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
                        [no_bar(d["gamma_err_h5"]) for d in dh]))
     # the mechanical readings of the drops of R = RADIUS_IN_WIDTHS w only: the figure stays readable
     mech = [d for d in drops if "gamma_mech_h5" in d and d["series"] == SIZED]
-    if mech:
-        series.append(("drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in mech],
-                       [d["gamma_mech_h5"] for d in mech], [no_bar(d["gamma_mech_err_h5"]) for d in mech]))
-        series.append(("drops, Laplace jump through the interface (R ∫(P_rr − P_θθ)/r dr; γ × 5/h)",
-                       [d["T"] for d in mech], [d["gamma_jump_h5"] for d in mech],
-                       [no_bar(d["gamma_jump_err_h5"]) for d in mech]))
+    for kernel in sorted({d["kernel"] for d in mech}):
+        dk = [d for d in mech if d["kernel"] == kernel]
+        series.append((f"{kernel} drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in dk],
+                       [d["gamma_mech_h5"] for d in dk], [no_bar(d["gamma_mech_err_h5"]) for d in dk]))
+        series.append((f"{kernel} drops, Laplace jump through the interface (R ∫(P_rr − P_θθ)/r dr; γ × 5/h)",
+                       [d["T"] for d in dk], [d["gamma_jump_h5"] for d in dk],
+                       [no_bar(d["gamma_jump_err_h5"]) for d in dk]))
     if not drops and drop_points:
         series.append((DROPS_GROUP_FIG6, [d["T"] for d in drop_points],
                        [d["gamma"] for d in drop_points], None))
@@ -141,23 +144,30 @@ def surface_tension_figures(out, a, drop_points):
     if osc:
         series.append(("oscillation γ_τ (± fit error)", [o["T"] for o in osc],
                        [o["gamma_tau"] for o in osc], [o["gamma_tau_err"] for o in osc]))
-    slab = sorted((d for d in slabs.values() if "gamma_excess" in d), key=lambda d: d["T_set"])
-    if slab:
-        series.append(("slab γ_excess (± spread of blocks)", [d["T_set"] for d in slab],
-                       [d["gamma_excess"] for d in slab], [no_bar(d.get("gamma_excess_err")) for d in slab]))
+    # the slab group's (L_x = 10, Lucy) and the fig6 group's wide slabs, by kernel
+    slab = [d for d in list(slabs.values()) + list(F6.get("slabs", {}).values()) if "gamma_excess" in d]
+    for kernel in sorted({d["model"]["kernel"] for d in slab}):
+        dk = sorted((d for d in slab if d["model"]["kernel"] == kernel), key=lambda d: d["T_set"])
+        series.append((f"{kernel} slab γ_excess (± spread of blocks)", [d["T_set"] for d in dk],
+                       [d["gamma_excess"] for d in dk], [no_bar(d.get("gamma_excess_err")) for d in dk]))
     figs = {}
     if not series:
         return figs
-    theory = None
+    theory = []
     if slab or drops:
         Ts = sorted({round(t, 3) for _, T, _, _ in series for t in T if t < 1.18} | {1.1, 1.15})
-        # the paper's 2d model (h = 5, H = 10: the units of Fig. 6, analysis_fig6.UNITS_H)
-        theory = (Ts, [surface_tension(t, h=SETUP["drop"]["h"], H=PAPER_H, dim=2) for t in Ts])
+        # the paper's 2d model (h = 5, H = 10: the units of Fig. 6, analysis_fig6.UNITS_H), with each
+        # kernel that ran
+        kernels = sorted({d["kernel"] for d in drops} | {d["model"]["kernel"] for d in slab},
+                         key=lambda k: (k != "lucy", k))
+        theory = [(f"mean-field theory (planar), {k}", Ts,
+                   [surface_tension(t, h=SETUP["drop"]["h"], H=PAPER_H, dim=2, kernel=k) for t in Ts]) for k in kernels]
     title = "Fig. 6: surface tension" + ("" if drops else " (one drop per T, empty box)")
     figs["fig6"] = figures.fig6_surface_tension(out / "fig6.png", series, theory,
                                                 paper=([0.54], [PAPER["sec4_gamma"]["value"]]),
                                                 title=title)
-    with_profile = [d for d in slab if "profile" in d]
+    with_profile = sorted((d for d in slabs.values() if "gamma_excess" in d and "profile" in d),
+                          key=lambda d: d["T_set"])
     if with_profile:
         curves = []
         for d in with_profile[::max(1, len(with_profile) // 3)]:

@@ -45,11 +45,11 @@ MEASURED = {
                "about 20 CPU hours (doc/reproduce.md, the groups' table), and the two oscillations "
                "with fix spam/rk4 fluctuations run by hand: 723 s on 1 rank (T = 0.6), 2 x 2102 s "
                "on 2 ranks (T = 0.8)"),
-        "fig6": (37600 + 4100, 269500 + 189000,
-                 "not measured as a whole: the drops of R = 5 w at T = 1.0 and 1.05 took 1415 s and "
-                 "2100 s on 1 rank each beside another run, the others scaled by their atoms x "
-                 "neighbours x steps, the two oscillations 15 min; the 21 drops of N = 2500 at the "
-                 "drops group's 0.018 CPU s per step x 1.2 for their vapour"),
+        "fig6": (37800 + 4100 + 900, 589000,
+                 "not measured as a whole: the C2 drops and slabs scaled by their atoms x neighbours x "
+                 "steps from a C2 drop at T = 0.8, m = 1/2 (0.18 s per step, 15446 atoms), about 10.5 CPU "
+                 "hours, half of it at T = 0.8; the 21 drops of N = 2500 at the drops group's 0.018 CPU s "
+                 "per step x 1.2 for their vapour; the two oscillations 15 min"),
         "wetting": (4217, 105600, "not measured: the quick group's CPU time per step (the same drops), "
                                   "in 2d and in 3d, x the steps of the four full-mode jobs of each"),
     },
