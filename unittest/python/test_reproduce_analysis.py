@@ -71,9 +71,9 @@ def test_fig6_rows_compare_drops_with_the_slab_of_their_kernel_in_the_units_of_h
                                       [_mechanical(_drop(0.8, g, R=38.0, kernel=c2), 1.8, 1.6, gamma_jump=j)
                                        for g, j in ((1.5, 1.85), (1.7, 1.87))])
     assert set(S) == {"0.8", "0.8, h = 2.5", "0.8, wendland/c2"}
-    lucy_slab = {"slab_T0.8": {"T_set": 0.8, "gamma_excess": 2.1, "model": {"kernel": "lucy"}}}
+    lucy_slab = {"slab_T0.8": {"T_set": 0.8, "gamma_excess": 2.1, "rho_g": 0.07, "model": {"kernel": "lucy"}}}
     c2_slab = {"fig6_slab_T0.8": {"T_set": 0.8, "gamma_excess": 1.9, "gamma_theory": 1.887, "p_sat": 0.049,
-                                  "p_normal": 0.05, "model": {"kernel": c2}}}
+                                  "p_normal": 0.05, "rho_g": 0.075, "model": {"kernel": c2}}}
     rows = analysis_fig6.rows({"drops": S, "oscillation": {}, "slabs": c2_slab}, lucy_slab)
     vs_slab = [r[1:3] for r in rows if "vs the slab" in r[0]]
     assert sorted(vs_slab) == [(1.9, pytest.approx(1.6)), (1.9, pytest.approx(1.86)),
@@ -84,7 +84,14 @@ def test_fig6_rows_compare_drops_with_the_slab_of_their_kernel_in_the_units_of_h
     own = {r[0]: r[1:3] for r in rows if "slab's" in r[0] and "drops'" not in r[0]}
     assert own == {"Fig. 6: wendland/c2 slab's γ_excess at T = 0.8 (L_x = 80) vs its mean field": (1.887, 1.9),
                    "Fig. 6: wendland/c2 slab's P_N at T = 0.8 (L_x = 80) vs p_sat": (0.049, 0.05)}
+    # the vapour against Kelvin's, a drop of R = 38 in C2's mean field, and against the slab's
+    # vapour raised as much
     s = S["0.8, wendland/c2"]
+    kelvin = vdw.drop_coexistence(0.8, analysis_fig6.theory_gamma(0.8, kernel=c2)[0] / 38.0).rho_gas
+    assert kelvin > 1.01 * vdw.coexistence(0.8).rho_gas
+    vapour = [r[1] for r in rows if r[0].startswith("Fig. 6: drops' ρ_g at T = 0.8, wendland/c2")]
+    assert vapour == [vdw.coexistence(0.8).rho_gas, pytest.approx(kelvin),
+                      pytest.approx(0.075 * kelvin / vdw.coexistence(0.8).rho_gas)]
     at_R = [r[1:3] for r in rows if "jump at the surface of tension" in r[0]]
     assert at_R == [(pytest.approx(s["gamma_theory_R"]), pytest.approx(1.86 * (1 - s["delta"] / 38.0)))]
 

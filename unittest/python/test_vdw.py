@@ -162,6 +162,29 @@ def test_coexistence_curve_and_errors():
             vdw.coexistence(0.8, theta=theta)
 
 
+@pytest.mark.parametrize("T", [0.6, 0.9, 1.05])
+def test_drop_coexistence_is_kelvins_equilibrium(T):
+    """Across a Laplace jump the two phases keep equal chemical potentials with pressures the
+    jump apart; the vapour's pressure rises by rho_g jump / (rho_l - rho_g) to first order
+    (Gibbs-Duhem), the error second order in the jump; no jump is Maxwell's coexistence."""
+    flat = vdw.coexistence(T)
+    assert vdw.drop_coexistence(T, 0.0) == flat
+    errors = []
+    for jump in (0.004, 0.002):
+        c = vdw.drop_coexistence(T, jump)
+        assert float(vdw.pressure(c.rho_liquid, T) - vdw.pressure(c.rho_gas, T)) == pytest.approx(jump, rel=1e-9)
+        assert float(vdw.pressure(c.rho_gas, T)) == pytest.approx(c.p_sat, rel=1e-12)
+        assert vdw.chemical_potential(c.rho_liquid, T) == pytest.approx(vdw.chemical_potential(c.rho_gas, T),
+                                                                        abs=1e-12)
+        assert c.rho_gas > flat.rho_gas and c.rho_liquid > flat.rho_liquid
+        errors.append(c.p_sat - flat.p_sat - flat.rho_gas * jump / (flat.rho_liquid - flat.rho_gas))
+    assert errors[0] / errors[1] == pytest.approx(4.0, rel=0.05)
+    with pytest.raises(ValueError, match="jump"):
+        vdw.drop_coexistence(T, -0.001)
+    with pytest.raises(ValueError, match="spinodal"):
+        vdw.drop_coexistence(T, 10.0)
+
+
 def test_laplace_and_rayleigh():
     assert vdw.gamma_laplace(0.19, 0.0, 22.2) == pytest.approx(4.218)
     for R, rho, g in [(22.2, 1.69, 4.2), (10.0, 1.0, 0.5)]:

@@ -235,6 +235,9 @@ def summarise_drops(drops):
                 s["self_density"] = float(run["m"] * theory.smoothing_kernel(0.0, h, run["dim"], run["kernel"]))
                 s["vapour_represented"] = s["self_density"] <= s["maxwell_rho_g"]
             s["gamma_theory"], s["delta"] = theory_gamma(T, h, run["H"], run["dim"], run["kernel"])
+            # the vapour of a drop of that R in equilibrium (Kelvin): above Maxwell's by the
+            # theory's Laplace jump
+            s["kelvin_rho_g"] = float(vdw.drop_coexistence(T, (run["dim"] - 1) * s["gamma_theory"] / s["R"]).rho_gas)
             # at the surface of tension R_s = R_e - delta: the drops' Delta p R_s against the
             # theory's gamma(R_s) (Tolman, to first order in delta/R)
             R_s = s["R"] - s["delta"]
@@ -385,6 +388,11 @@ def rows(S, slab_summary=None):
         lone = "" if s.get("vapour_represented", True) else \
             f"; not represented: a lone particle's m w_h(0) = {s['self_density']:.3f}"
         R.append((f"Fig. 6: drops' ρ_g at T = {key} (Maxwell{lone})", s["maxwell_rho_g"], s["rho_g"], "fig6"))
+        R.append((f"Fig. 6: drops' ρ_g at T = {key} (Kelvin's: Maxwell's across the theory's Laplace jump)",
+                  s["kelvin_rho_g"], s["rho_g"], "fig6"))
+        if its_slab:
+            R.append((f"Fig. 6: drops' ρ_g at T = {key} (their slab's vapour × Kelvin's rise)",
+                      its_slab["rho_g"] * s["kelvin_rho_g"] / s["maxwell_rho_g"], s["rho_g"], "fig6"))
         R.append((f"Fig. 6: drops' p_g at T = {key} (p_sat)", s["p_sat"], s["p_g"], "fig6"))
     for key, o in S["oscillation"].items():
         R.append((f"Fig. 6: γ_τ of the l = 2 oscillation at T = {key} (its Laplace γ)",
