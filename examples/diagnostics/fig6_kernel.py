@@ -46,7 +46,8 @@ def main(argv=None):
     temps, seeds = [float(t) for t in a.T.split(",")], [int(s) for s in a.seeds.split(",")]
     untimed = sorted({T for T in temps if (a.kernel, fig6.drop_size(T, kernel=a.kernel)["m"]) not in fig6.TIME_STEP})
     if a.dt is None and untimed:
-        ap.error(f"--dt is needed: the fig6 group has no time step for {a.kernel} at T = {untimed}")
+        ap.error(f"--dt is needed: the fig6 group has no time step for {a.kernel} at T = "
+                 + ", ".join(f"{T:g}" for T in untimed))
     jobs = [drop_job(T, s, a.kernel, a.dt) for T in temps for s in seeds] + [slab_job(T, a.kernel, a.dt) for T in temps]
     for j in jobs:
         j.steps = total_steps(j)

@@ -130,6 +130,8 @@ def fig6_surface_tension(path, series, theory=(), paper=None, Tc=None,
     drawn as lines (the mean field of each kernel); paper = (T, gamma) points to overlay; T is
     plotted as T/T_c if Tc is given; title says what the points are when the labels alone would
     not."""
+    if any(len(curve) != 3 for curve in theory):
+        raise ValueError("fig6_surface_tension: theory takes (label, T, gamma) curves")
     scale = 1.0 if Tc is None else 1.0 / Tc
     fig, ax = plt.subplots(figsize=(5.5, 4))
     for (label, T, gamma), style in zip(theory, itertools.cycle(("-", "--", ":", "-."))):

@@ -26,6 +26,7 @@ from scipy.optimize import brentq
 A, B, K = 2.0, 0.5, 1.0
 
 Coexistence = namedtuple("Coexistence", "rho_gas rho_liquid p_sat")
+DropCoexistence = namedtuple("DropCoexistence", "rho_gas rho_liquid p_gas")
 CriticalPoint = namedtuple("CriticalPoint", "T rho p")
 
 
@@ -170,14 +171,14 @@ def drop_coexistence(T, jump, a=A, b=B, k=K, theta=0.0):
     p_l - p_g is jump >= 0 (a drop's Laplace jump (d - 1) gamma / R): equal chemical potentials,
     pressures jump apart (Kelvin's equation in the van der Waals fluid; jump = 0 is Maxwell's
     coexistence).  To first order the vapour's pressure rises by rho_g jump / (rho_l - rho_g)
-    (Gibbs-Duhem: dp = rho dmu in each phase).  Returns Coexistence(rho_gas, rho_liquid, p_gas):
-    p_gas is the vapour's pressure, above p_sat.  Raises ValueError where the vapour would be
-    past its spinodal."""
+    (Gibbs-Duhem: dp = rho dmu in each phase).  Returns DropCoexistence(rho_gas, rho_liquid,
+    p_gas), p_gas the vapour's pressure (p_sat at jump = 0).  Raises ValueError where the vapour
+    would be past its spinodal."""
     if jump < 0.0:
         raise ValueError(f"drop_coexistence: jump = {jump:g} < 0 (a bubble's vapour is not on the gas branch)")
     flat = coexistence(T, a, b, k, theta)
     if jump == 0.0:
-        return flat
+        return DropCoexistence(*flat)
     rho_1, rho_2 = spinodal(T, a, b, k, theta)
     p_hi = float(pressure(rho_1, T, a, b, k, theta))
 
@@ -190,8 +191,8 @@ def drop_coexistence(T, jump, a=A, b=B, k=K, theta=0.0):
         raise ValueError(f"drop_coexistence: no vapour at T = {T:g} across a jump of {jump:g} "
                          f"(its pressure would pass the gas spinodal's {p_hi:g})")
     pg = math.exp(brentq(dg, math.log(flat.p_sat), math.log(p_hi), xtol=1e-15, rtol=1e-15))
-    return Coexistence(_gas_density(pg, T, rho_1, a, b, k, theta),
-                       _liquid_density(pg + jump, T, rho_2, a, b, k, theta), pg)
+    return DropCoexistence(_gas_density(pg, T, rho_1, a, b, k, theta),
+                           _liquid_density(pg + jump, T, rho_2, a, b, k, theta), pg)
 
 
 def coexistence_curve(Ts, a=A, b=B, k=K):

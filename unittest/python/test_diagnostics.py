@@ -134,3 +134,19 @@ def test_fig6_kernel_plans_the_groups_drops_with_the_kernels_own_size(tmp_path):
     R = math.sqrt(float(drop["M"]) / (math.pi * float(drop["rho0"])))
     assert R == pytest.approx(5 * w, abs=0.05) and w < 0.8 * theory.planar_interface(1.0).width
     assert (drop["start"], drop["dt"], drop["nrun"], jobs["slab_T1"]["nrun"]) == ("disc", "0.05", "12000", "16000")
+
+
+def test_fig6_kernel_takes_the_groups_time_steps_or_asks_for_one(tmp_path):
+    """By default fig6_kernel.py plans Lucy's drops (the series that left the group) at the
+    group's Lucy time step; for a kernel the group has no time step for it asks for --dt."""
+    import json
+    from spam_analysis.reproduce import analysis_fig6
+    run = lambda *a: subprocess.run([sys.executable, str(DIAG / "fig6_kernel.py"), str(tmp_path), "--T", "1.0", *a],  # noqa: E731
+                                    env=lammpsrun.lmprun_env(), capture_output=True, text=True, timeout=120)
+    proc = run()
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    jobs = {j["tag"]: j["vars"] for j in json.loads((tmp_path / "jobs.json").read_text())["jobs"]}
+    assert {v["kernel"] for v in jobs.values()} == {"lucy"}
+    assert {v["dt"] for v in jobs.values()} == {str(analysis_fig6.TIME_STEP[("lucy", 1.0)])}
+    proc = run("--kernel", "wendland/c4")
+    assert proc.returncode == 2 and "--dt is needed" in proc.stderr and "T = 1" in proc.stderr

@@ -376,3 +376,30 @@ def test_fig6_drop_size_follows_the_kernels_own_interface():
         assert size["R"] == pytest.approx(5 * theory.planar_interface(1.0, kernel=kernel).width)
         assert size["m"] == 1.0 and size["N"] == size["M"]
     assert analysis_fig6.drop_size(1.0, kernel="wendland/c4")["R"] < 0.8 * analysis_fig6.drop_size(1.0)["R"]
+
+
+def test_fig6_analysis_of_runs_that_did_not_run_or_stopped_early(tmp_path):
+    """A fig6 slab or drop that has not run is listed as such (drops by their kernel), and a drop
+    that stopped before its pair_style (no h or kernel in its log) is summarised with its job's
+    h and kernel beside its seeds: the report goes on."""
+    from spam_analysis.reproduce import analysis_fig6 as f6
+    from spam_analysis.reproduce.jobs import Job
+    from spam_analysis.reproduce.running import NOT_FINISHED, Result
+    c2 = "wendland/c2"
+    (tmp_path / "stopped").mkdir()
+    (tmp_path / "stopped" / "screen.txt").write_text("ERROR: Unknown command: pair_stile (in.drops:1)\n")
+    (tmp_path / "stopped" / "log.lammps").write_text("dimension 2\nERROR: Unknown command: pair_stile\n")
+    by_tag = {
+        "fig6_slab_T0.8": Result(Job("fig6_slab_T0.8", "slab", {"T": "0.8", "kernel": c2}), tmp_path / "none", 1,
+                                 0.0, NOT_FINISHED),
+        "fig6_drop_T0.8_s4928": Result(Job("fig6_drop_T0.8_s4928", "drops", {"T": "0.8", "kernel": c2}),
+                                       tmp_path / "none", 1, 0.0, NOT_FINISHED),
+        "fig6_drop_T0.8_s1234": Result(Job("fig6_drop_T0.8_s1234", "drops", {"T": "0.8", "kernel": c2}),
+                                       tmp_path / "stopped", 1, 0.0, "ERROR: Unknown command: pair_stile"),
+    }
+    S, rows = f6.analyse(by_tag)
+    assert S["slabs"]["fig6_slab_T0.8"]["status"] == NOT_FINISHED
+    assert ("Fig. 6: slab fig6_slab_T0.8", "γ_excess", NOT_FINISHED, "fig6") in rows
+    s = S["drops"]["0.8, wendland/c2"]
+    assert (s["histories"], s["circular"], s["kernel"], s["h"]) == (2, 0, c2, 5.0)
+    assert sorted(s["states"]) == ["not run", "stopped"]

@@ -168,16 +168,16 @@ def test_drop_coexistence_is_kelvins_equilibrium(T):
     jump apart; the vapour's pressure rises by rho_g jump / (rho_l - rho_g) to first order
     (Gibbs-Duhem), the error second order in the jump; no jump is Maxwell's coexistence."""
     flat = vdw.coexistence(T)
-    assert vdw.drop_coexistence(T, 0.0) == flat
+    assert tuple(vdw.drop_coexistence(T, 0.0)) == tuple(flat)
     errors = []
     for jump in (0.004, 0.002):
         c = vdw.drop_coexistence(T, jump)
         assert float(vdw.pressure(c.rho_liquid, T) - vdw.pressure(c.rho_gas, T)) == pytest.approx(jump, rel=1e-9)
-        assert float(vdw.pressure(c.rho_gas, T)) == pytest.approx(c.p_sat, rel=1e-12)
+        assert float(vdw.pressure(c.rho_gas, T)) == pytest.approx(c.p_gas, rel=1e-12)
         assert vdw.chemical_potential(c.rho_liquid, T) == pytest.approx(vdw.chemical_potential(c.rho_gas, T),
                                                                         abs=1e-12)
         assert c.rho_gas > flat.rho_gas and c.rho_liquid > flat.rho_liquid
-        errors.append(c.p_sat - flat.p_sat - flat.rho_gas * jump / (flat.rho_liquid - flat.rho_gas))
+        errors.append(c.p_gas - flat.p_sat - flat.rho_gas * jump / (flat.rho_liquid - flat.rho_gas))
     assert errors[0] / errors[1] == pytest.approx(4.0, rel=0.05)
     with pytest.raises(ValueError, match="jump"):
         vdw.drop_coexistence(T, -0.001)

@@ -46,10 +46,14 @@ def analyse_drop(res):
     """Numbers of one drops run: averages of drops.laplace, the profile, the last snapshot
     and its classification (drop / bridged to its periodic images / stopped)."""
     out = run_outputs(res)
-    # h and H of the run's own pair_style (the job's settings for a run that has no log)
-    h, H = (out.setup.h, out.setup.H) if out else (float(res.job.var("h")), float(res.job.var("H")))
+    # h, H and the kernel of the run's own pair_style (the job's settings for a run whose log
+    # has none: no log, or an error before pair_style)
+    setup = out.setup if out else None
+    ran = lambda k: getattr(setup, k, None) is not None      # noqa: E731
+    h, H = (setup.h, setup.H) if ran("h") else (float(res.job.var("h")), float(res.job.var("H")))
     d = {"tag": res.job.tag, "T_set": float(res.job.var("T")), "L": float(res.job.var("L")),
-         "h": h, "H": H, "dim": out.setup.dimension if out else None, "kernel": out.setup.kernel if out else None,
+         "h": h, "H": H, "dim": setup.dimension if out else None,
+         "kernel": setup.kernel if ran("kernel") else res.job.var("kernel"),
          "m": out.setup.mass if out and out.setup.masses else None,
          "variant": variant(res.job), "status": res.status, "error": res.error}
     snaps = read_dump(res.dir / "drops.dump") if (res.dir / "drops.dump").exists() else []

@@ -43,7 +43,7 @@ DROP_TIMES = dict(nprep=300.0, nrun=600.0, nave=300.0, ndump=150.0)
 # liquid flows; Lucy's pairs, and near T_c its sized drops' mechanical gamma fell 22-26 % below
 # its mean field (doc/notes/reproduce.md).  The paper's drops keep the paper's kernel.
 SIZED_KERNEL = "wendland/c2"
-# the time step by kernel and particle mass, 0.7-0.8 of fix spam/rk4's estimate (its heat-
+# the time step by kernel and particle mass, 0.7-0.83 of fix spam/rk4's estimate (its heat-
 # conduction limit): Lucy 0.126 at m = 1 (T = 1.05) and 0.048 at m = 1/2 (T = 0.7), C2 0.112 at
 # m = 1 (T = 1.0) and 0.052 at m = 1/2 (T = 0.8)
 TIME_STEP = {("lucy", 1.0): 0.1, ("lucy", 0.5): 0.04, ("wendland/c2", 1.0): 0.08, ("wendland/c2", 0.5): 0.04}
@@ -79,8 +79,8 @@ MECHANICAL = MECHANICAL_GAMMAS + MECHANICAL_MEANS + ("core_clear",)
 
 @functools.lru_cache(maxsize=None)     # a planar solve (about 1 s) per T, for every job list
 def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H, kernel="lucy"):
-    """The fig6 drop at T, sized by the mean field's planar interface width w (10-90 %, with
-    the kernel's theory) so that
+    """The sized drop at T, by the mean field's planar interface width w (10-90 %, with the
+    kernel's theory: Lucy's unless given; the group's drops are SIZED_KERNEL's) so that
     its radius R is RADIUS_IN_WIDTHS w: its mass M, its number of particles N (of mass m, the
     first of PARTICLE_MASSES whose lone particle's density m w_h(0) is at most rho_g, else the
     first), the liquid density rho0 it starts at (a disc), the box side L (the cell's half
@@ -101,6 +101,8 @@ def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H, kernel="lucy"):
 def stage_steps(times, m, kernel="lucy", dt=None):
     """The time step dt (TIME_STEP's for the kernel and particle mass m unless given) and the
     stages of times ({name: t}) in its steps."""
+    if dt is None and (kernel, m) not in TIME_STEP:
+        raise ValueError(f"fig6: no time step for {kernel} at particle mass {m:g} (TIME_STEP); give dt")
     dt = TIME_STEP[(kernel, m)] if dt is None else dt
     return dict(dt=dt, **{k: round(t / dt) for k, t in times.items()})
 
@@ -136,12 +138,13 @@ def jobs(mode, add):
         R = drop_size(T, kernel=SIZED_KERNEL)["R"]
         for seed in SEEDS:
             add(f"{SIZED}_T{T:g}_s{seed}", "drops",
-                f"C2 drop of R = {R:.0f} at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
+                f"{SIZED_KERNEL} drop of R = {R:.0f} at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
                 **drop_vars(T, seed))
             add(f"{PAPER_SIZE}_T{T:g}_s{seed}", "drops",
                 f"drop of {PAPER_N} particles at T = {T:g} in vapour seeded at rho_g = {rhog:.4f}, seed {seed}",
                 T=T, N=PAPER_N, rhog=repr(float(rhog)), seed=seed, **stage_steps(DROP_TIMES, 1.0))
-        add(f"{SLAB}_T{T:g}", "slab", f"C2 slab at T = {T:g}, L_x = {SLAB_BOX['Lx']}", **slab_vars(T))
+        add(f"{SLAB}_T{T:g}", "slab", f"{SIZED_KERNEL} slab at T = {T:g}, L_x = {SLAB_BOX['Lx']}",
+            **slab_vars(T))
     for T in OSC_T:
         add(f"fig6_osc_T{T:g}", "oscillation", f"l = 2 oscillation of a drop at T = {T:g}",
             T=T, **full_vars("oscillation"))
@@ -200,9 +203,10 @@ def interface_width(d):
 
 
 def summarise_drops(drops):
-    """Per series (DROP_SERIES), temperature and smoothing length h: the circular drops' Laplace gamma (mean and
-    standard error over the histories), R, the drop-centre T, rho_g and p_g against
-    coexistence, the planar theory, the mechanical gamma where measured, the spread of the
+    """Per series (DROP_SERIES), temperature, smoothing length h and kernel (series_key): the circular
+    drops' Laplace gamma (mean and standard error over the histories), R, the drop-centre T, rho_g
+    and p_g against coexistence and against Kelvin's vapour of a drop of that R (kelvin_rho_g), the
+    planar theory, the mechanical gamma where measured, the spread of the
     histories (gamma_spread) and the mean standard error of the blocks within one
     (gamma_block_err), the measured interface width, gamma at the surface of tension against the
     theory's gamma(R) (gamma_s, gamma_theory_R), and gamma_h5 = gamma 5/h (gamma_err_h5, R_h5,
@@ -237,7 +241,11 @@ def summarise_drops(drops):
             s["gamma_theory"], s["delta"] = theory_gamma(T, h, run["H"], run["dim"], run["kernel"])
             # the vapour of a drop of that R in equilibrium (Kelvin): above Maxwell's by the
             # theory's Laplace jump
-            s["kelvin_rho_g"] = float(vdw.drop_coexistence(T, (run["dim"] - 1) * s["gamma_theory"] / s["R"]).rho_gas)
+            jump = (run["dim"] - 1) * s["gamma_theory"] / s["R"]
+            try:
+                s["kelvin_rho_g"] = float(vdw.drop_coexistence(T, jump).rho_gas)
+            except ValueError:      # a drop too small to have a vapour on the gas branch
+                s["kelvin_rho_g"] = float("nan")
             # at the surface of tension R_s = R_e - delta: the drops' Delta p R_s against the
             # theory's gamma(R_s) (Tolman, to first order in delta/R)
             R_s = s["R"] - s["delta"]
@@ -302,8 +310,9 @@ def with_blocks(d, res):
 
 
 def analyse(by_tag, slab_summary=None):
-    """The fig6 results from {tag: Result} and the slab group's summary (analysis_slab):
-    (summary for results.json, report rows).  Runs that have neither finished (LAMMPS's closing
+    """The fig6 results from {tag: Result} (drops, oscillations and the group's slabs, which
+    analysis_slab analyses) and the slab group's summary: (summary for results.json, report
+    rows).  Runs that have neither finished (LAMMPS's closing
     "Total wall time") nor stopped with an error count as histories that were not run."""
     drops, oscs, slabs = [], [], {}
     for t, r in by_tag.items():
@@ -330,11 +339,16 @@ def slab_of(slab_summaries):
 
 
 def rows(S, slab_summary=None):
-    """The report rows: per T the drops' Laplace gamma (in the units of h = 5) against the slab's
-    gamma_excess (when the slab group ran) and against the planar theory, the mechanical gamma,
-    the vapour against coexistence; gamma_tau against the oscillating drop's own Laplace gamma."""
+    """The report rows: the group's slabs against their mean field (or what stopped them); per T
+    and drop series the drops' Laplace gamma (in the units of h = 5) against the gamma_excess of
+    the slab of their kernel (slab_of: the group's, or the slab group's when it ran) and against
+    the planar theory, the mechanical gammas, the vapour against Maxwell's, Kelvin's and the
+    slab's; gamma_tau against the oscillating drop's own Laplace gamma."""
     slab = slab_of([slab_summary or {}, S.get("slabs", {})])
     R = []
+    for tag, d in S.get("slabs", {}).items():
+        if "gamma_excess" not in d:
+            R.append((f"Fig. 6: slab {tag}", "γ_excess", d["status"], "fig6"))
     for d in sorted((d for d in S.get("slabs", {}).values() if "gamma_excess" in d), key=lambda d: d["T_set"]):
         what = f"{d['model']['kernel']} slab's {{}} at T = {d['T_set']:g} (L_x = {SLAB_BOX['Lx']})"
         R.append((f"Fig. 6: {what.format('γ_excess')} vs its mean field", d["gamma_theory"], d["gamma_excess"],
