@@ -78,6 +78,12 @@ MECHANICAL = MECHANICAL_GAMMAS + MECHANICAL_MEANS + ("core_clear",)
 
 
 @functools.lru_cache(maxsize=None)     # a planar solve (about 1 s) per T, for every job list
+def planar_width(T, h, H, kernel):
+    """The mean field's planar 10-90 % interface width at T."""
+    from .. import theory
+    return float(theory.planar_interface(T, h=h, H=H, kernel=kernel).width)
+
+
 def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H, kernel="lucy"):
     """The sized drop at T, by the mean field's planar interface width w (10-90 %, with the
     kernel's theory: Lucy's unless given; the group's drops are SIZED_KERNEL's) so that
@@ -87,7 +93,7 @@ def drop_size(T, h=UNITS_H, H=2.0 * UNITS_H, kernel="lucy"):
     width is R + GAP_IN_WIDTHS w + GAP_IN_H H: the drop sees neither its images nor their
     vapour tails), and R.  summarise_drops says whether the run's m represents its vapour."""
     from .. import theory
-    w = float(theory.planar_interface(T, h=h, H=H, kernel=kernel).width)
+    w = planar_width(T, h, H, kernel)
     c = vdw.coexistence(T)
     R = RADIUS_IN_WIDTHS * w
     M = round(math.pi * R * R * c.rho_liquid)
