@@ -20,7 +20,7 @@ def _save(fig, path):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")      # a legend outside the axes stays in
     plt.close(fig)
     return path
 
@@ -133,7 +133,7 @@ def fig6_surface_tension(path, series, theory=(), paper=None, Tc=None,
     if any(len(curve) != 3 for curve in theory):
         raise ValueError("fig6_surface_tension: theory takes (label, T, gamma) curves")
     scale = 1.0 if Tc is None else 1.0 / Tc
-    fig, ax = plt.subplots(figsize=(5.5, 4))
+    fig, ax = plt.subplots(figsize=(6, 6.5))
     for (label, T, gamma), style in zip(theory, itertools.cycle(("-", "--", ":", "-."))):
         ax.plot(np.asarray(T) * scale, gamma, style, color="gray", lw=1.5, label=label)
     for i, (label, T, gamma, err) in enumerate(series):
@@ -145,7 +145,8 @@ def fig6_surface_tension(path, series, theory=(), paper=None, Tc=None,
     ax.axhline(0.0, color="k", lw=0.5)
     ax.set_xlabel("T" if Tc is None else r"$T/T_c$")
     ax.set_ylabel(r"$\gamma$")
-    ax.legend(fontsize=8)
+    # below the axes: the reproduction's Fig. 6 has a dozen series
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12))
     ax.set_title(title)
     return _save(fig, path)
 

@@ -121,7 +121,7 @@ def surface_tension_figures(out, a, drop_points):
         dh = [d for d in drops if (d["series"], d["kernel"], d["h"]) == (kind, kernel, h)]
         size = f"R = {RADIUS_IN_WIDTHS:g} interface widths" if kind == SIZED else f"{PAPER_N} particles"
         label = f"{kernel} drops of {size}" + (
-            " in vapour at coexistence, Laplace (± s.e. over histories)" if h == UNITS_H
+            " in vapour, Laplace (EOS; ± s.e. over histories)" if h == UNITS_H
             else f" with R/h × {UNITS_H / h:g} (h = {h:g}; γ × {UNITS_H / h:g})")
         series.append((label, [d["T"] for d in dh], [d["gamma_h5"] for d in dh],
                        [no_bar(d["gamma_err_h5"]) for d in dh]))
@@ -129,9 +129,9 @@ def surface_tension_figures(out, a, drop_points):
     mech = [d for d in drops if "gamma_mech_h5" in d and d["series"] == SIZED]
     for kernel in sorted({d["kernel"] for d in mech}):
         dk = [d for d in mech if d["kernel"] == kernel]
-        series.append((f"{kernel} drops, mechanical Laplace (core virial pressure; γ × 5/h)", [d["T"] for d in dk],
+        series.append((f"{kernel} drops, core virial pressure (γ × 5/h)", [d["T"] for d in dk],
                        [d["gamma_mech_h5"] for d in dk], [no_bar(d["gamma_mech_err_h5"]) for d in dk]))
-        series.append((f"{kernel} drops, Laplace jump through the interface (R ∫(P_rr − P_θθ)/r dr; γ × 5/h)",
+        series.append((f"{kernel} drops, jump through the interface (γ × 5/h)",
                        [d["T"] for d in dk], [d["gamma_jump_h5"] for d in dk],
                        [no_bar(d["gamma_jump_err_h5"]) for d in dk]))
     if not drops and drop_points:
@@ -148,7 +148,7 @@ def surface_tension_figures(out, a, drop_points):
     slab = [d for d in list(slabs.values()) + list(F6.get("slabs", {}).values()) if "gamma_excess" in d]
     for kernel in sorted({d["model"]["kernel"] for d in slab}):
         dk = sorted((d for d in slab if d["model"]["kernel"] == kernel), key=lambda d: d["T_set"])
-        series.append((f"{kernel} slab γ_excess (± spread of blocks)", [d["T_set"] for d in dk],
+        series.append((f"{kernel} slab γ_excess (± spread of its blocks)", [d["T_set"] for d in dk],
                        [d["gamma_excess"] for d in dk], [no_bar(d.get("gamma_excess_err")) for d in dk]))
     figs = {}
     if not series:
