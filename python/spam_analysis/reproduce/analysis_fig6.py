@@ -241,6 +241,7 @@ def summarise_drops(drops):
             c = vdw.coexistence(T)
             s["maxwell_rho_g"], s["p_sat"] = float(c.rho_gas), float(c.p_sat)
             run = ok[0]     # the model the drops ran (their logs): h, H, dimension, kernel, m
+            s["m"] = run.get("m")
             if run.get("m"):    # a lone particle's density against the vapour's
                 s["self_density"] = float(run["m"] * theory.smoothing_kernel(0.0, h, run["dim"], run["kernel"]))
                 s["vapour_represented"] = s["self_density"] <= s["maxwell_rho_g"]
@@ -338,10 +339,11 @@ def analyse(by_tag, slab_summary=None):
 
 
 def slab_of(slab_summaries):
-    """{(T, kernel): slab} of the slabs that measured gamma_excess, from the summaries given in
-    turn (a later one's slab replaces an earlier one's at the same T and kernel)."""
-    return {(d["T_set"], d["model"]["kernel"]): d for summary in slab_summaries for d in summary.values()
-            if "gamma_excess" in d}
+    """{(T, kernel, m): slab} of the slabs that measured gamma_excess, from the summaries given
+    in turn (a later one's slab replaces an earlier one's of the same T, kernel and particle
+    mass m)."""
+    return {(d["T_set"], d["model"]["kernel"], d["m"]): d for summary in slab_summaries
+            for d in summary.values() if "gamma_excess" in d}
 
 
 def rows(S, slab_summary=None):
@@ -367,7 +369,7 @@ def rows(S, slab_summary=None):
         n = f"{s['circular']} histories, ±{s['gamma_err_h5']:.2g}" if s["circular"] > 1 else "one history"
         what = f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, {n}; in the units of h = 5)"
         theory = UNITS_H / s["h"] * s["gamma_theory"]
-        its_slab = slab.get((s["T_set"], s["kernel"]))
+        its_slab = slab.get((s["T_set"], s["kernel"], s.get("m")))
         if its_slab:
             R.append((f"Fig. 6: {what} vs the slab's γ_excess", its_slab["gamma_excess"], s["gamma_h5"], "fig6"))
         R.append((f"Fig. 6: {what} vs the planar mean field (Tolman δ = {s['delta']:.2f})", theory,
