@@ -110,6 +110,8 @@ MUTATIONS = [
      '"kernel": setup.kernel if ran("kernel") else res.job.var("kernel"),', '"kernel": setup.kernel if out else None,'),
     ("fig6: a slab that did not run left out of the rows", FIG6,
      'R.append((f"Fig. 6: slab {tag}", "γ_excess", d["status"], "fig6"))', "pass"),
+    ("slab: rows named by T alone", DRIVER + "analysis_slab.py", 'at = f"T = {d[\'T_set\']:g}{mass_label(d)}"',
+     'at = f"T = {d[\'T_set\']:g}"'),
     ("slab: the resolved T = 0.6 slab at m = 1/2", DRIVER + "analysis_slab.py", "RESOLVED = dict(T=0.6, m=0.25, dt=0.02)",
      "RESOLVED = dict(T=0.6, m=0.5, dt=0.02)", "unittest/python/test_reproduce_resume.py"),
     ("slab: the resolved slab's stage 2 in steps of dt = 0.1", DRIVER + "analysis_slab.py",

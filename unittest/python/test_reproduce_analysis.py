@@ -406,3 +406,16 @@ def test_fig6_analysis_of_runs_that_did_not_run_or_stopped_early(tmp_path):
     s = S["drops"]["0.8, wendland/c2"]
     assert (s["histories"], s["circular"], s["kernel"], s["h"]) == (2, 0, c2, 5.0)
     assert sorted(s["states"]) == ["not run", "stopped"]
+
+
+def test_slab_rows_name_a_slab_of_another_particle_mass():
+    """Two slabs at one T, of mass 1 (in.slab's default) and 1/4, give rows of their own: the
+    second named by its mass."""
+    from spam_analysis.reproduce import analysis_slab
+    slab = lambda m, g: dict(T_set=0.6, m=m, gamma_excess=g, gamma_theory=3.72, p_sat=0.009,  # noqa: E731
+                             p_normal=0.0, gamma_raw=3.5)
+    rows = analysis_slab.slab_rows([slab(1.0, 3.8), slab(0.25, 3.7)])
+    names = [r[0] for r in rows]
+    assert len(set(names)) == len(names) == 6
+    assert [r[2] for r in rows if r[0].startswith("slab: γ_excess")] == [3.8, 3.7]
+    assert "m = 0.25" in names[3] and "m =" not in names[0]

@@ -14,6 +14,7 @@ import numpy as np
 from .. import vdw
 from ..slab import block_average, bulk_densities, gamma_excess, read_run
 from .analysis2d import run_outputs
+from .scripts import script_defaults
 
 SLAB_T_QUICK = (0.8,)
 SLAB_T_FULL = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.05)
@@ -54,8 +55,8 @@ def jobs(mode, add):
 
 
 def mass_label(d):
-    """What a slab's rows add to its T: its particle mass where it is not 1."""
-    return "" if d["m"] == 1.0 else f", m = {d['m']:g}"
+    """What a slab's rows add to its T: its particle mass where it is not in.slab's default."""
+    return "" if d["m"] == float(script_defaults("slab")["m"]) else f", m = {d['m']:g}"
 
 
 def analyse_slab(res):
@@ -91,6 +92,12 @@ def analyse(by_tag):
     slabs = sorted((analyse_slab(r) for t, r in by_tag.items() if t.startswith("slab")),
                    key=lambda d: d["T_set"])
     S = {d["tag"]: {k: v for k, v in d.items() if k != "tag"} for d in slabs}
+    return S, slab_rows(slabs)
+
+
+def slab_rows(slabs):
+    """The report rows of the slabs that measured gamma_excess: it against the mean field, P_N
+    against p_sat, the raw tensor gamma; each named by its T and, where not the default, m."""
     rows = []
     for d in slabs:
         if "gamma_excess" not in d:
@@ -101,4 +108,4 @@ def analyse(by_tag):
         rows.append((f"slab: P_N at {at} (p_sat)", d["p_sat"], d["p_normal"], "slab"))
         rows.append((f"slab: raw (L_y/2)(P_yy − P_xx) at {at} (not a tension: doc/notes/slab.md)",
                      None, d["gamma_raw"], "slab"))
-    return S, rows
+    return rows
