@@ -141,8 +141,9 @@ def test_fig6_kernel_takes_the_groups_time_steps_or_asks_for_one(tmp_path):
     group's Lucy time step; for a kernel the group has no time step for it asks for --dt."""
     import json
     from spam_analysis.reproduce import analysis_fig6
-    run = lambda *a: subprocess.run([sys.executable, str(DIAG / "fig6_kernel.py"), str(tmp_path), "--T", "1.0", *a],  # noqa: E731
-                                    env=lammpsrun.lmprun_env(), capture_output=True, text=True, timeout=120)
+    def run(*args):
+        return subprocess.run([sys.executable, str(DIAG / "fig6_kernel.py"), str(tmp_path), "--T", "1.0", *args],
+                              env=lammpsrun.lmprun_env(), capture_output=True, text=True, timeout=120)
     proc = run()
     assert proc.returncode == 0, proc.stderr[-2000:]
     jobs = {j["tag"]: j["vars"] for j in json.loads((tmp_path / "jobs.json").read_text())["jobs"]}
