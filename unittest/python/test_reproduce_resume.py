@@ -256,22 +256,3 @@ def test_analyse_only_counts_only_finished_runs(driver):
     assert missing.status == "not run, or not finished" and not missing.ok
     (folder / "screen.txt").write_text("ERROR: Lost atoms (src/verlet.cpp:1)\n")
     assert result_of(job, folder, float("nan")).error.startswith("ERROR: Lost atoms")
-
-
-def test_full_mode_runs_a_t06_slab_whose_vapour_is_represented():
-    """Besides the slab group's m = 1 slabs, full mode runs the T = 0.6 slab at m = 1/4, where a
-    lone particle's density m w_h(0) is about rho_g (at m = 1, four times it), with the same box
-    and stages in time as the m = 1 slab at that T, at a time step below fix spam/rk4's estimate
-    for that mass (0.024)."""
-    from spam_analysis import theory, vdw
-    from spam_analysis.reproduce import cli as reproduce
-    slabs = {j.tag: j for j in reproduce.selected("full", {"slab"})}
-    fine, coarse = slabs["slab_T0.6_m0.25"], slabs["slab_T0.6"]
-    m, dt = float(fine.var("m")), float(fine.var("dt"))
-    assert m * theory.smoothing_kernel(0.0, 5.0) == pytest.approx(vdw.coexistence(0.6).rho_gas, rel=0.03)
-    assert dt < 0.024
-    for k in ("nprep", "nrun", "nprofile", "nblock"):
-        assert int(fine.var(k)) * dt == pytest.approx(int(coarse.var(k)) * float(coarse.var("dt")))
-    for k in ("T", "Lx", "Lnormal", "width", "rhol", "rhog", "kernel", "h", "H"):
-        assert fine.var(k) == coarse.var(k)
-    assert not any("_m" in t for t in (j.tag for j in reproduce.selected("quick", {"slab"})))

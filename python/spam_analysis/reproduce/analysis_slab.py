@@ -25,12 +25,6 @@ QUICK_STEPS = dict(nprep=1000, nrun=4000, nprofile=2000)
 FULL_STEPS = dict(nprep=1000, nrun=8000, nprofile=2000)
 WIDE_T = 1.0    # from here the interfaces are 14-17 wide: a longer box, a wider slab
 WIDE = dict(Lnormal=240, width=100)
-# full mode's slab whose vapour is represented at T = 0.6 (a lone particle's m w_h(0) = 0.0159,
-# at m = 1/4, about rho_g = 0.0156; at m = 1 the vapour particles have no neighbours, P_N = 0): the
-# same box and stage lengths in time, at 0.83 of fix spam/rk4's time step estimate (0.024,
-# heat conduction); about an hour on one core
-RESOLVED = dict(T=0.6, m=0.25, dt=0.02)
-STAGE_TIMES = dict(nprep=100.0, nrun=800.0, nprofile=200.0, nblock=50.0)
 
 
 def bulk_margin(T):
@@ -46,12 +40,6 @@ def jobs(mode, add):
         add(f"slab_T{T:g}", "slab", f"2d slab at T = {T:g}, L_x = 10", T=T, Lx=10,
             rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas),
             **(FULL_STEPS if full else QUICK_STEPS), **(WIDE if T >= WIDE_T else {}))
-    if full:
-        T, m, dt = RESOLVED["T"], RESOLVED["m"], RESOLVED["dt"]
-        coex = vdw.coexistence(T)
-        add(f"slab_T{T:g}_m{m:g}", "slab", f"2d slab at T = {T:g}, L_x = 10, m = {m:g} (its vapour represented)",
-            T=T, Lx=10, m=m, dt=dt, rhol=repr(coex.rho_liquid), rhog=repr(coex.rho_gas),
-            **{k: round(t / dt) for k, t in STAGE_TIMES.items()})
 
 
 def mass_label(d):

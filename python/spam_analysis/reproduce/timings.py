@@ -40,10 +40,7 @@ MEASURED = {
         "oscillation": (480, 20000, FULL2D),
         "squeeze": (360, 12745, FULL2D),
         "rotation": (1080, 142760, FULL2D),
-        "slab": (945 + 3150, 63000 + 45000,
-                 "the slabs at m = 1 on 1 rank each: 1.5-3 min each (doc/reproduce.md, the groups' table); "
-                 "the m = 1/4 slab at T = 0.6 not measured: about 0.07 s per step (0.1 in 20 steps on a "
-                 "shared machine)"),
+        "slab": (945, 63000, "the slabs on 1 rank each: 1.5-3 min each (doc/reproduce.md, the groups' table)"),
         "3d": (72000 + 723 + 4204, 153760 + 12800 + 57600,
                "about 20 CPU hours (doc/reproduce.md, the groups' table), and the two oscillations "
                "with fix spam/rk4 fluctuations run by hand: 723 s on 1 rank (T = 0.6), 2 x 2102 s "
