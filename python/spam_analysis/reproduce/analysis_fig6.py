@@ -54,7 +54,8 @@ GAP_IN_WIDTHS, GAP_IN_H = 2.0, 2.0
 # the particle masses a drop may have, the cheapest first: the largest whose lone particle's
 # density m w_h(0) is at most rho_g represents the vapour (the slab's criterion, doc/notes/slab.md);
 # where none is, m = 1 (C2 at T <= 0.7: m = 1/4 at T = 0.7 takes 1.7 s per step, about 21 hours
-# per history on one core, against 0.2 hours at m = 1)
+# per history on one core, against 0.2 hours at m = 1, and a vapour particle of that mass beside
+# the liquid cools below T = 0: doc/notes/slab.md)
 PARTICLE_MASSES = (1.0, 0.5)
 # the wide planar slab beside the sized drops, at their kernel and particle mass: L_x = 80 along
 # the interface, 240 normal to it, a liquid 100 wide; stage 2 t = 800 in profile blocks of t = 200
