@@ -68,13 +68,17 @@ def test_fig6_rows_compare_drops_with_the_slab_of_their_kernel_in_the_units_of_h
     from spam_analysis.reproduce import analysis_fig6
     c2 = "wendland/c2"
     S = analysis_fig6.summarise_drops([_drop(0.8, 2.0), _drop(0.8, 2.2), _drop(0.8, 1.1, R=10.5, h=2.5)] +
-                                      [_mechanical(_drop(0.8, g, R=38.0, kernel=c2), 1.8, 1.6, gamma_jump=j)
+                                      [dict(_mechanical(_drop(0.8, g, R=38.0, kernel=c2), 1.8, 1.6, gamma_jump=j),
+                                            m=0.998)      # a disc start's M/N
                                        for g, j in ((1.5, 1.85), (1.7, 1.87))])
     assert set(S) == {"0.8", "0.8, h = 2.5", "0.8, wendland/c2"}
     # the slab group's Lucy slabs at m = 1 and (listed first) 1/2, the fig6 group's C2 slab
     lucy_slab = {"slab_T0.8_m0.5": {"T_set": 0.8, "m": 0.5, "gamma_excess": 2.0, "rho_g": 0.07,
                                     "model": {"kernel": "lucy"}},
                  "slab_T0.8": {"T_set": 0.8, "m": 1.0, "gamma_excess": 2.1, "rho_g": 0.07, "model": {"kernel": "lucy"}}}
+    # a C2 slab of half the mass among the others, first: not the C2 drops' (m = 1)
+    lucy_slab = {"slab_T0.8_c2_m0.5": {"T_set": 0.8, "m": 0.5, "gamma_excess": 1.5, "rho_g": 0.075,
+                                       "model": {"kernel": c2}}, **lucy_slab}
     c2_slab = {"fig6_slab_T0.8": {"T_set": 0.8, "m": 1.0, "gamma_excess": 1.9, "gamma_theory": 1.887, "p_sat": 0.049,
                                   "p_normal": 0.05, "rho_g": 0.075, "model": {"kernel": c2}}}
     rows = analysis_fig6.rows({"drops": S, "oscillation": {}, "slabs": c2_slab}, lucy_slab)

@@ -347,6 +347,18 @@ def slab_of(slab_summaries):
             for d in summary.values() if "gamma_excess" in d}
 
 
+# a drop's particle mass matches a slab's within this: a disc start's M/N differs from the
+# nominal m by a few tenths of a percent (in.drops fills the disc with a lattice)
+SAME_MASS = 0.05
+
+
+def slab_for(slab, T, kernel, m):
+    """The slab of slab_of's {(T, kernel, m): slab} with the drops' T, kernel and particle mass
+    m (within SAME_MASS), or None."""
+    return next((d for (T_s, k_s, m_s), d in slab.items()
+                 if (T_s, k_s) == (T, kernel) and m is not None and math.isclose(m_s, m, rel_tol=SAME_MASS)), None)
+
+
 def rows(S, slab_summary=None):
     """The report rows: the group's slabs against their mean field (or what stopped them); per T
     and drop series the drops' Laplace gamma (in the units of h = 5) against the gamma_excess of
@@ -370,7 +382,7 @@ def rows(S, slab_summary=None):
         n = f"{s['circular']} histories, ±{s['gamma_err_h5']:.2g}" if s["circular"] > 1 else "one history"
         what = f"drops' Laplace γ at T = {key} (R/h = {s['R'] / s['h']:.1f}, {n}; in the units of h = 5)"
         theory = UNITS_H / s["h"] * s["gamma_theory"]
-        its_slab = slab.get((s["T_set"], s["kernel"], s.get("m")))
+        its_slab = slab_for(slab, s["T_set"], s["kernel"], s.get("m"))
         if its_slab:
             R.append((f"Fig. 6: {what} vs the slab's γ_excess", its_slab["gamma_excess"], s["gamma_h5"], "fig6"))
         R.append((f"Fig. 6: {what} vs the planar mean field (Tolman δ = {s['delta']:.2f})", theory,
