@@ -6,6 +6,7 @@ stopped the run, and the estimate the fix printed.  Not a timing; not run by the
     python3 bench/stability.py RHO N T "PAIR_COEFF" DT1,DT2,... [KERNEL]
     python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0" 0.6,0.8,1.0,1.3      # sound
     python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0 kappa 500.0" 0.05,0.06  # heat
+    python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0 kappa 500.0 conduction pairwise" 0.01,0.012
     python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0 eta 50.0" 0.5,0.7       # viscosity
     python3 bench/stability.py 0.1 8 0.54 "eos vdw a 2.0 b 0.5 kB 1.0 kappa 5.0" 0.3,0.5        # gas
     python3 bench/stability.py 1.69 30 0.54 "eos vdw a 2.0 b 0.5 kB 1.0" 0.8,1.0,1.3 wendland/c2

@@ -58,13 +58,15 @@ const char *const COEFF_NAMES[] = {"a", "b", "A", "s", "kB", "eta", "eta_v", "ka
 
 // the restart record (see write_restart)
 constexpr int RESTART_MAGIC = 0x4d415053;    // "SPAM"
-constexpr int RESTART_VERSION = 4;
-// version 2 ends at RI_KERNEL: its records read as Lucy's kernel, as those of version 1
-enum RestartInt { RI_EOS, RI_CALORIC, RI_WORK, RI_KERNEL, NRESTART_INT };
+constexpr int RESTART_VERSION = 5;
+// version 2 ends at RI_KERNEL: its records read as Lucy's kernel, as those of version 1;
+// versions 3 and 4 end at RI_CONDUCTION: they read as the gradient conduction
+enum RestartInt { RI_EOS, RI_CALORIC, RI_WORK, RI_KERNEL, RI_CONDUCTION, NRESTART_INT };
 enum RestartDouble { RD_CUT_H, RD_CUT_HLONG, RD_COEFF, NRESTART_DOUBLE = RD_COEFF + PairSPAMVdw::NCOEFF };
 
 // communication stages: forward (owners to ghosts) and, with newton on, reverse (ghost sums)
-enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM, COMM_WALL_SUM, COMM_WALL_MIRROR };
+enum { COMM_DENSITY, COMM_FLUX, COMM_DENSITY_SUM, COMM_GRADIENT_SUM, COMM_WALL_SUM, COMM_WALL_MIRROR,
+       COMM_RATE_SUM };
 constexpr int NWALLSUM = 4;      // reverse: the Shepard sums of a wall atom; forward: 3 of them
 constexpr int NDENSITY = 2;     // forward: rho, T; reverse: rho, ecoh
 constexpr int MAXFLUX = 9;      // forward: P/rho^2 (6 in 3d), Q/rho^2 (3 in 3d)
@@ -75,6 +77,9 @@ constexpr int MAXFLUX = 9;      // forward: P/rho^2 (6 in 3d), Q/rho^2 (3 in 3d)
 constexpr double CFL_ACOUSTIC = 0.5;
 constexpr double CFL_VISCOUS = 0.35;
 constexpr double CFL_THERMAL = 0.3;
+// the pairwise conduction: dt < C / max_i sum_j lambda_ij/C_i, with C below 2.785/2, so that RK4
+// is stable for every eigenvalue of its matrix (Gershgorin); measured unstable from 2.3-3.0
+constexpr double CFL_PAIR_THERMAL = 1.2;
 constexpr double CFL_FORCE = 0.25;
 constexpr double BIG = 1.0e300;    // no limit
 
@@ -125,7 +130,7 @@ double PairSPAMVdw::*const PairSPAMVdw::COEFF_MEMBERS[PairSPAMVdw::NCOEFF] = {
 
 PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
     Pair(lmp), dim(2), temperature(nullptr), ecoh(nullptr), gradient(nullptr),
-    ptensor(nullptr), qflux(nullptr), nwall_types(0), wallflag(nullptr), a_wall(nullptr),
+    ptensor(nullptr), qflux(nullptr), pair_rate(nullptr), nwall_types(0), wallflag(nullptr), a_wall(nullptr),
     fluid_numneigh(nullptr), pass_list_build(-1), wall_mirror(nullptr), short_first(nullptr),
     short_num(nullptr), restart_version(0)
 {
@@ -153,6 +158,7 @@ PairSPAMVdw::PairSPAMVdw(LAMMPS *lmp) :
   eta_sph = eta_v_sph = kappa_sph = 0.0;
   caloric = CALORIC_PAIR;
   work_split = WORK_SYMMETRIC;
+  conduction_form = CONDUCTION_GRADIENT;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -164,6 +170,7 @@ PairSPAMVdw::~PairSPAMVdw()
   memory->destroy(gradient);
   memory->destroy(ptensor);
   memory->destroy(qflux);
+  memory->destroy(pair_rate);
   memory->destroy(short_first);
   memory->destroy(short_num);
   memory->destroy(fluid_numneigh);
@@ -1057,7 +1064,7 @@ double PairSPAMVdw::mean_temperature(int groupbit) const
    acceleration (the cohesion and any other force) across h
 ------------------------------------------------------------------------- */
 
-PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits() const
+PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits()
 {
   double local[3] = {0.0, 0.0, -BIG};    // max c, max |a|, -min rho
   for (int ii = 0; ii < list->inum; ii++) {
@@ -1078,9 +1085,58 @@ PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits() const
   limits.acoustic = global[0] > 0.0 ? CFL_ACOUSTIC * h / global[0] : BIG;
   const double viscosity = eta_sph + eta_v_sph;
   limits.viscous = viscosity > 0.0 ? CFL_VISCOUS * rho_min * h * h / viscosity : BIG;
-  limits.thermal = kappa_sph > 0.0 ? CFL_THERMAL * rho_min * kboltz * h * h / kappa_sph : BIG;
+  if (conduction_form == CONDUCTION_PAIRWISE) {
+    const double rate = max_pair_conduction_rate();
+    limits.thermal = rate > 0.0 ? CFL_PAIR_THERMAL / rate : BIG;
+  } else {
+    limits.thermal = kappa_sph > 0.0 ? CFL_THERMAL * rho_min * kboltz * h * h / kappa_sph : BIG;
+  }
   limits.force = global[1] > 0.0 ? CFL_FORCE * sqrt(h / global[1]) : BIG;
   return limits;
+}
+
+/* ----------------------------------------------------------------------
+   the fastest relaxation of the pairwise conduction, max over fluid atoms of
+   sum_j lambda_ij / C_i = (2 kappa / (kB rho_i)) sum_j m_j F(r_ij) / rho_j at
+   the current positions (the state of the last evaluation): it is the
+   Gershgorin radius of the conduction's matrix, and its eigenvalues lie
+   within twice that; a bound from rho_min alone would be far too small
+   for a lone vapour particle, whose few neighbours exchange little heat
+------------------------------------------------------------------------- */
+
+double PairSPAMVdw::max_pair_conduction_rate()
+{
+  if (!(kappa_sph > 0.0)) return 0.0;
+  const double *const *x = atom->x;
+  const double *rho = atom->rho;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double cut_hsq = cut_h * cut_h;
+  const int nsum = nsummed();
+  for (int i = 0; i < nsum; i++) pair_rate[i] = 0.0;
+  for (int ii = 0; ii < pass.inum; ii++) {
+    const int i = pass.ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < pass.numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cut_hsq) continue;
+      const double F = -kernel_h.dw_over_r(sqrt(rsq));
+      pair_rate[i] += mass[type[j]] * F / rho[j];
+      if (newton_pair || j < nlocal) pair_rate[j] += mass[type[i]] * F / rho[i];
+    }
+  }
+  sum_ghost_contributions(COMM_RATE_SUM, 1);
+  double local = 0.0, global;
+  for (int ii = 0; ii < pass.inum; ii++) {
+    const int i = pass.ilist[ii];
+    local = MAX(local, 2.0 * kappa_sph * pair_rate[i] / (kboltz * rho[i]));
+  }
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global;
 }
 
 /* ----------------------------------------------------------------------
@@ -1201,13 +1257,36 @@ template <int DIM> void PairSPAMVdw::flux_from_gradients()
           pt[tensor_index(DIM, a, b)] = ((a == b ? diagonal : 0.0) - sigma) * rhosqinv;
         }
     }
-    for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa_sph * gt[c] * rhosqinv;
+    const double kappa_flux = (conduction_form == CONDUCTION_GRADIENT) ? kappa_sph : 0.0;
+    for (int c = 0; c < DIM; c++) qflux[i][c] = -kappa_flux * gt[c] * rhosqinv;
   }
 }
 
 /* ----------------------------------------------------------------------
+   the heat i gets from j by the pairwise conduction (Cleary & Monaghan,
+   J. Comput. Phys. 148, 227, 1999), c = 2 kappa m_i m_j:
+     q_ij = c F(r_ij) (T_j - T_i) / (rho_i rho_j),  F = -w'(r)/r >= 0,
+   Brookshaw's Laplacian of T: it conserves energy pair by pair, and heat
+   flows only from the hotter particle to the colder, so conduction does
+   not cool a particle below its coldest neighbour (the gradient form can)
+------------------------------------------------------------------------- */
+
+template <int DIM>
+double PairSPAMVdw::pair_heat(int i, int j, const double *gw, double c, const double *x,
+                              const double *rho) const
+{
+  double del[DIM];
+  for (int d = 0; d < DIM; d++) del[d] = x[3 * i + d] - x[3 * j + d];
+  const double rsq = dot<DIM>(del, del);
+  if (rsq == 0.0) return 0.0;    // coincident particles: F cannot be read from grad w = 0
+  // grad_i w = w'(r) del / r, so F = -(grad_i w . del) / r^2
+  const double F = -dot<DIM>(gw, del) / rsq;
+  return c * F * (temperature[j] - temperature[i]) / (rho[i] * rho[j]);
+}
+
+/* ----------------------------------------------------------------------
    pass 3 over the short pairs: pressure-tensor force Eq. (4) and heat flux
-   Eq. (5); the pair's work f_ij.v_ij split half and half as in pass 1, or
+   Eq. (5) or the pairwise conduction; the pair's work f_ij.v_ij split half and half as in pass 1, or
    (work own) by each particle's own P/rho^2.  f_ji = -f_ij and the heat i
    gets is the heat j loses.
 ------------------------------------------------------------------------- */
@@ -1247,10 +1326,13 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
   constexpr int NT = ntensor(DIM);
   const double *_noalias const x = atom->x[0];
   const double *_noalias const v = atom->v[0];
+  const double *_noalias const rho = atom->rho;
   double *_noalias const f = sums.f[0];
   double *_noalias const desph = sums.desph;
   const PassAtoms at = pass_atoms();
   const ShortPairs &pairs = short_pairs[sums.tid];
+  // the pairwise conduction's 2 kappa, 0 with the gradient form (its heat is in Q)
+  const double pair_conduction = (conduction_form == CONDUCTION_PAIRWISE) ? 2.0 * kappa_sph : 0.0;
 
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = at.ilist[ii];
@@ -1280,7 +1362,8 @@ void PairSPAMVdw::short_range_force_pass(int iifrom, int iito, Sums &sums)
       }
       tensor_times<DIM>(psum, gw, fij);
       for (int c = 0; c < DIM; c++) fij[c] *= -mimj;
-      const double heat = -mimj * dot<DIM>(qsum, gw);
+      double heat = -mimj * dot<DIM>(qsum, gw);
+      if (pair_conduction > 0.0) heat += pair_heat<DIM>(i, j, gw, mimj * pair_conduction, x, rho);
       const double fdotv = dot<DIM>(fij, dv);
       // the work f.v_ij the pair takes from the internal energy: half each (Eq. 5), or each
       // particle the part of its own P/rho^2 (work own)
@@ -1386,6 +1469,7 @@ void PairSPAMVdw::grow_arrays()
   memory->grow(gradient, nmax, ngradient(), "pair:gradient");
   memory->grow(ptensor, nmax, ntensor(dim), "pair:ptensor");
   memory->grow(qflux, nmax, dim, "pair:qflux");
+  memory->grow(pair_rate, nmax, "pair:pair_rate");
   memory->grow(short_first, nmax, "pair:short_first");
   memory->grow(short_num, nmax, "pair:short_num");
   if (nwall_types) grow_wall_arrays();
@@ -1495,6 +1579,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
   int neos = -1;
   int ncaloric = CALORIC_PAIR;
   int nwork = WORK_SYMMETRIC;
+  int nconduction = CONDUCTION_GRADIENT;
   double values[NCOEFF];
   bool given[NCOEFF];
   for (int k = 0; k < NCOEFF; k++) {
@@ -1525,6 +1610,10 @@ void PairSPAMVdw::coeff(int narg, char **arg)
     }
     if (strcmp(arg[iarg], "work") == 0) {
       nwork = choice(iarg, "symmetric", "own");
+      continue;
+    }
+    if (strcmp(arg[iarg], "conduction") == 0) {
+      nconduction = choice(iarg, "gradient", "pairwise");
       continue;
     }
     int k = 0;
@@ -1558,7 +1647,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
           (j >= ilo && j <= ihi && i >= jlo && i <= jhi);
       if (setflag[i][j] && !covered && !wallflag[i][j]) others = true;
     }
-  if (others && !same_fluid(neos, ncaloric, nwork, values))
+  if (others && !same_fluid(neos, ncaloric, nwork, nconduction, values))
     error->all(FLERR,
                "Pair_coeff spam/vdw {} {}: the parameters differ from those of an earlier "
                "pair_coeff; all types of the fluid share one set (change them with * *)",
@@ -1567,6 +1656,7 @@ void PairSPAMVdw::coeff(int narg, char **arg)
   eos = neos;
   caloric = ncaloric;
   work_split = nwork;
+  conduction_form = nconduction;
   for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = values[k];
 
   int count = 0;
@@ -1650,9 +1740,11 @@ void PairSPAMVdw::check_walls()
 
 /* ---------------------------------------------------------------------- */
 
-bool PairSPAMVdw::same_fluid(int neos, int ncaloric, int nwork, const double *values) const
+bool PairSPAMVdw::same_fluid(int neos, int ncaloric, int nwork, int nconduction,
+                             const double *values) const
 {
   if (neos != eos || ncaloric != caloric || nwork != work_split) return false;
+  if (nconduction != conduction_form) return false;
   for (int k = 0; k < NCOEFF; k++)
     if (values[k] != this->*COEFF_MEMBERS[k]) return false;
   return true;
@@ -1738,13 +1830,14 @@ void PairSPAMVdw::print_fluid() const
   utils::logmesg(lmp,
                  "Pair spam/vdw: kernel {}, h = {}, H = {}, self-density w(0) h^{} = {:.4g}\n"
                  "Pair spam/vdw: fluid of {}: {}, s = {}, kB = {}, caloric {}, work {}\n"
-                 "Pair spam/vdw: {}, {}, {}{}\n",
+                 "Pair spam/vdw: {}, {}, {}{}{}\n",
                  kernel_h.name(), cut_h, cut_H, dim, kernel_h.w(0.0) * pow(cut_h, dim), types,
                  state, sattr, kboltz, caloric == CALORIC_PAIR ? "pair" : "local",
                  work_split == WORK_SYMMETRIC ? "symmetric" : "own",
                  transport("eta", eta, "shear viscosity"),
                  transport("eta_v", eta_v, "bulk viscosity"),
                  transport("kappa", kappa, "heat conduction"),
+                 conduction_form == CONDUCTION_PAIRWISE ? " (conduction pairwise)" : "",
                  zero ? "; a keyword left out of pair_coeff is 0" : "");
   for (int w = 1; w < (int) wall.size(); w++) {
     if (!wall[w]) continue;
@@ -1787,13 +1880,14 @@ double PairSPAMVdw::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   restart record, version 4: RESTART_MAGIC, the version, the counts of the
+   restart record, version 5: RESTART_MAGIC, the version, the counts of the
    integer and the floating-point fields, then the fields in the order of
-   RestartInt and RestartDouble (the settings record, as in version 3).
+   RestartInt and RestartDouble (the settings record; versions 3 and 4 lack
+   the conduction form, and read as the gradient form).
    Version 2 (the same without the kernel) and version 1 (13 doubles, no
    header: h, H, eos, a, b, A, s, kB, eta, eta_v, kappa, caloric, work)
    are still read, with Lucy's kernel.  The settings record holds the one
-   fluid's coefficients too.  Alone (pair_style spam/vdw), version 4 adds
+   fluid's coefficients too.  Alone (pair_style spam/vdw), version 4 on adds
    for each type pair I <= J setflag, wallflag (2 ints) and a_wall; an older
    record makes all types fluid.  As a sub-style of hybrid only the settings
    are written, and the pair_coeff commands are re-issued.
@@ -1842,6 +1936,7 @@ void PairSPAMVdw::write_restart_settings(FILE *fp)
   ints[RI_CALORIC] = caloric;
   ints[RI_WORK] = work_split;
   ints[RI_KERNEL] = kernel;
+  ints[RI_CONDUCTION] = conduction_form;
   double doubles[NRESTART_DOUBLE];
   doubles[RD_CUT_H] = cut_h;
   doubles[RD_CUT_HLONG] = cut_H;
@@ -1872,6 +1967,7 @@ void PairSPAMVdw::read_restart_settings(FILE *fp)
   caloric = ints[RI_CALORIC];
   work_split = ints[RI_WORK];
   kernel = ints[RI_KERNEL];
+  conduction_form = ints[RI_CONDUCTION];
   cut_h = doubles[RD_CUT_H];
   cut_H = doubles[RD_CUT_HLONG];
   for (int k = 0; k < NCOEFF; k++) this->*COEFF_MEMBERS[k] = doubles[RD_COEFF + k];
@@ -1893,9 +1989,10 @@ int PairSPAMVdw::read_restart_record(FILE *fp, int *ints, double *doubles)
     if (version > RESTART_VERSION) return -(version + 1);
     int counts[2];
     utils::sfread(FLERR, counts, sizeof(int), 2, fp, nullptr, error);
-    const int nints = (version >= 3) ? NRESTART_INT : RI_KERNEL;
+    const int nints = (version >= 5) ? NRESTART_INT : (version >= 3) ? RI_CONDUCTION : RI_KERNEL;
     if (counts[0] != nints || counts[1] != NRESTART_DOUBLE) return -1;
     ints[RI_KERNEL] = SPAM::KERNEL_LUCY;
+    ints[RI_CONDUCTION] = CONDUCTION_GRADIENT;
     utils::sfread(FLERR, ints, sizeof(int), nints, fp, nullptr, error);
     utils::sfread(FLERR, doubles, sizeof(double), NRESTART_DOUBLE, fp, nullptr, error);
   } else {
@@ -1913,7 +2010,10 @@ int PairSPAMVdw::read_restart_record(FILE *fp, int *ints, double *doubles)
       ints[k] = (int) v1_int[k];
     }
     ints[RI_KERNEL] = SPAM::KERNEL_LUCY;
+    ints[RI_CONDUCTION] = CONDUCTION_GRADIENT;
   }
+  if (ints[RI_CONDUCTION] != CONDUCTION_GRADIENT && ints[RI_CONDUCTION] != CONDUCTION_PAIRWISE)
+    return -1;
   if (ints[RI_KERNEL] < 0 || ints[RI_KERNEL] >= SPAM::NKERNEL) return -1;
   if (!(doubles[RD_CUT_H] > 0.0) || !(doubles[RD_CUT_HLONG] >= doubles[RD_CUT_H])) return -1;
   return version;
@@ -1979,6 +2079,8 @@ int PairSPAMVdw::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = ecoh[i];
     } else if (comm_stage == COMM_WALL_SUM) {
       for (int c = 0; c < NWALLSUM; c++) buf[m++] = wall_mirror[i][c];
+    } else if (comm_stage == COMM_RATE_SUM) {
+      buf[m++] = pair_rate[i];
     } else {
       for (int c = 0; c < ngradient(); c++) buf[m++] = gradient[i][c];
     }
@@ -1998,6 +2100,8 @@ void PairSPAMVdw::unpack_reverse_comm(int n, int *list, double *buf)
       ecoh[j] += buf[m++];
     } else if (comm_stage == COMM_WALL_SUM) {
       for (int c = 0; c < NWALLSUM; c++) wall_mirror[j][c] += buf[m++];
+    } else if (comm_stage == COMM_RATE_SUM) {
+      pair_rate[j] += buf[m++];
     } else {
       for (int c = 0; c < ngradient(); c++) gradient[j][c] += buf[m++];
     }
@@ -2027,7 +2131,7 @@ void *PairSPAMVdw::extract_peratom(const char *str, int &ncol)
 
 double PairSPAMVdw::memory_usage()
 {
-  double bytes = (double) nmax * (2 + ngradient() + ntensor(dim) + dim) * sizeof(double);
+  double bytes = (double) nmax * (3 + ngradient() + ntensor(dim) + dim) * sizeof(double);
   bytes += (double) nmax * 2 * sizeof(int);
   if (nwall_types) bytes += (double) nmax * (sizeof(int) + NWALLSUM * sizeof(double));
   for (const auto &pairs : short_pairs)

@@ -32,6 +32,7 @@ class PairSPAMVdw : public Pair {
   enum { EOS_VDW, EOS_QUADRATIC };        // in the order coeff() parses them
   enum { CALORIC_PAIR, CALORIC_LOCAL };
   enum { WORK_SYMMETRIC, WORK_OWN };
+  enum { CONDUCTION_GRADIENT, CONDUCTION_PAIRWISE };
   // the numeric pair_coeff keywords a b A s kB eta eta_v kappa
   enum Coeff { COEFF_A, COEFF_B, COEFF_AQUAD, COEFF_S, COEFF_KB, COEFF_ETA, COEFF_ETA_V, COEFF_KAPPA, NCOEFF };
 
@@ -65,7 +66,7 @@ class PairSPAMVdw : public Pair {
   struct TimestepLimits {
     double acoustic, viscous, thermal, force;
   };
-  TimestepLimits timestep_limits() const;
+  TimestepLimits timestep_limits();
   double mean_temperature(int groupbit) const;
   double internal_energy(int i, double temp) const;
   double pressure(int i) const;
@@ -100,6 +101,7 @@ class PairSPAMVdw : public Pair {
   int eos;                    // EOS_VDW or EOS_QUADRATIC
   int caloric;                // CALORIC_PAIR or CALORIC_LOCAL: which cohesive energy u holds
   int work_split;             // WORK_SYMMETRIC or WORK_OWN: how a pair shares P:grad v
+  int conduction_form;        // CONDUCTION_GRADIENT (Eqs. 5, 9, 10) or CONDUCTION_PAIRWISE
   double avdw, bvdw;          // vdW a and b (per unit mass), Eq. (12)
   double aquad;               // A of p = rho^2 - A, Eq. (A3)
   double sattr;               // s of the extra central attraction, Eq. (A4)
@@ -117,6 +119,7 @@ class PairSPAMVdw : public Pair {
   double **ptensor;           // upper triangle of P_i / rho_i^2 by rows, Eqs. (6)-(7):
                               // 2d (xx, xy, yy), 3d (xx, xy, xz, yy, yz, zz)
   double **qflux;             // Q_i / rho_i^2, Eq. (9)
+  double *pair_rate;          // sum_j m_j F_ij / rho_j of the pairwise conduction's time step
   int comm_stage;             // which fields the pack/unpack functions move
   std::vector<char> fluid;    // per type: 1 if the type is SPAM fluid (pair_coeff I I given)
   std::vector<char> wall;     // per type: 1 if a wall type (in a pair_coeff F W wall)
@@ -251,6 +254,10 @@ class PairSPAMVdw : public Pair {
   template <int DIM> void short_range_force_pass(int iifrom, int iito, Sums &sums);
   template <int DIM, int EVFLAG, int NEWTON_PAIR, int WORK_OWN_PRESSURE>
   void short_range_force_pass(int iifrom, int iito, Sums &sums);
+  double max_pair_conduction_rate();
+  template <int DIM>
+  double pair_heat(int i, int j, const double *gw, double c, const double *x,
+                   const double *rho) const;
   // fij and del have 3 components (z = 0 in 2d)
   virtual void tally_pair(int i, int j, int nlocal, int newton_pair, const double *fij,
                           const double *del, int tid);
@@ -259,7 +266,7 @@ class PairSPAMVdw : public Pair {
   int read_restart_record(FILE *fp, int *ints, double *doubles);
   int restart_version;    // of the record read_restart_settings() read last
   void coeff_wall(int narg, char **arg, int ilo, int ihi, int jlo, int jhi);
-  bool same_fluid(int neos, int ncaloric, int nwork, const double *values) const;
+  bool same_fluid(int neos, int ncaloric, int nwork, int nconduction, const double *values) const;
   double thermal_energy(int i) const;
   double potential_energy(int i) const;
   double cold_energy(double rho) const;

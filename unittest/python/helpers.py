@@ -21,6 +21,16 @@ def lucy_w(r, h):
     return np.where(q < 1.0, 5.0 / (np.pi * h * h) * (1.0 + 3.0 * q) * (1.0 - q) ** 3, 0.0)
 
 
+def square_lattice(h):
+    """The unit square lattice around an atom at the origin, out to h + 1: x, y, r and the
+    atom's density with Lucy's kernel (m = 1)."""
+    n = int(h) + 1
+    g = np.arange(-n, n + 1, dtype=float)
+    x, y = (a.ravel() for a in np.meshgrid(g, g))
+    r = np.hypot(x, y)
+    return x, y, r, lucy_w(r, h).sum()
+
+
 # ---- runs sampled at equal intervals
 
 def sampled_run(lmp, dt, t_end, nout, sample):

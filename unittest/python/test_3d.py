@@ -1,6 +1,7 @@
 """pair_style spam/vdw and fix spam/rk4 with dimension 3.
 
-- conservation: linear momentum to round-off; total energy with an RK4 drift ~ dt^4; with
+- conservation: linear momentum to round-off; total energy with an RK4 drift ~ dt^4 (and with
+  conduction pairwise); with
   eta = 0 all three components of L conserved to the integration error (~ dt^4), with eta > 0
   they decay
 - exact discrete identities on a simple cubic lattice (as test_gradients.py in 2d): grad v and
@@ -11,7 +12,7 @@
 import numpy as np
 import pytest
 
-from conftest import commands, gather, new_lammps, run_lmp, system3d, thermo_table
+from conftest import VDW, commands, gather, new_lammps, run_lmp, system3d, thermo_table
 from helpers import SPIN, lucy3_w, run_cube
 
 H3 = 2.5
@@ -71,6 +72,14 @@ def test_total_energy_drift_scales_as_dt4(energy_runs):
     assert drift < 1e-6
     assert np.ptp(energy_runs[0.05][:, 0]) > 1e4 * max_drift(energy_runs[0.05], 2)
     assert 3.5 < convergence_order(energy_runs, 2) < 4.5
+
+
+def test_pairwise_conduction_conserves_energy():
+    """conduction pairwise in 3d: the kicked cube's energy to the RK4 error, as the gradient
+    form's; its internal energy moves by far more"""
+    data = run_cube(0.05, coeff=VDW + " conduction pairwise", kick=0.2)
+    assert max_drift(data, 2) / abs(data[0, 2]) < 1e-6
+    assert np.ptp(data[:, 1]) > 1e4 * max_drift(data, 2)
 
 
 INVISCID = "eos vdw a 2.0 b 0.5 kB 1.0 eta 0.0 eta_v 0.1 kappa 5.0"

@@ -56,6 +56,8 @@ CASES = {
                         r"Unknown pair_coeff spam/vdw caloric lokal: use pair or local"),
     "unknown work": (base_with("kappa 5.0", "kappa 5.0 work half"),
                      r"Unknown pair_coeff spam/vdw work half: use symmetric or own"),
+    "unknown conduction": (base_with("kappa 5.0", "kappa 5.0 conduction implicit"),
+                           r"Unknown pair_coeff spam/vdw conduction implicit: use gradient or pairwise"),
     "eos missing": (base_with("eos vdw ", ""), r"needs the keyword eos"),
     "vdw without b": (base_with(" b 0.5", ""), r"eos vdw needs a and b"),
     "quadratic without A": (base_with("eos vdw a 2.0 b 0.5", "eos quadratic"), r"eos quadratic needs A"),

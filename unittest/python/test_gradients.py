@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps, system
-from helpers import lucy_dw_over_r, lucy_w
+from helpers import lucy_dw_over_r, lucy_w, square_lattice
 
 H_SHORT = 3.0
 G = np.array([[0.013, -0.021], [0.034, 0.008]])    # v_beta = sum_alpha G[alpha, beta] x_alpha
@@ -19,11 +19,7 @@ GRAD_T = np.array([0.0017, -0.0029])
 
 def lattice_sum(h):
     """M = -(m/rho) sum_j x x^T (dw/dr)/r over an infinite unit square lattice (m = 1)."""
-    n = int(h) + 1
-    g = np.arange(-n, n + 1, dtype=float)
-    x, y = (a.ravel() for a in np.meshgrid(g, g))
-    r = np.hypot(x, y)
-    rho = lucy_w(r, h).sum()
+    x, y, r, rho = square_lattice(h)
     f = lucy_dw_over_r(r, h)
     return -np.array([[(f * x * x).sum(), (f * x * y).sum()], [(f * y * x).sum(), (f * y * y).sum()]]) / rho
 

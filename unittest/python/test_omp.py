@@ -45,8 +45,9 @@ def test_omp_equals_serial(serial, tmp_path, nprocs, threads):
     np.testing.assert_allclose(thermo, thermo_ref, rtol=1e-10, atol=1e-12)
 
 
-def test_omp_equals_serial_with_work_own_and_caloric_local(tmp_path):
-    coeff = VDW + " work own caloric local"
+@pytest.mark.parametrize("choices", ["work own caloric local", "conduction pairwise"])
+def test_omp_equals_serial_with_the_other_pair_coeff_choices(tmp_path, choices):
+    coeff = VDW + " " + choices
     (tmp_path / "serial").mkdir()
     (tmp_path / "omp").mkdir()
     state_ref, thermo_ref = evolve(tmp_path / "serial", coeff=coeff)

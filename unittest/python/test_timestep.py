@@ -7,7 +7,8 @@ import re
 import numpy as np
 import pytest
 
-from conftest import REPO, run_lmp, system
+from conftest import REPO, VDW, run_lmp, system
+from helpers import lucy_dw_over_r
 
 ESTIMATE = re.compile(r"Fix spam/rk4 stable timestep estimate (\S+) \(sound (\S+), viscosity (\S+), "
                       r"heat conduction (\S+), acceleration (\S+), thermostat (\S+)\); timestep (\S+)")
@@ -49,6 +50,46 @@ def test_estimate_follows_the_formulas(tmp_path, kernel):
     for name, value in expected.items():
         assert printed[name] == pytest.approx(value, rel=5e-3), name
     assert dtmax == min(printed.values()) and thermostat == np.inf and dt == 0.05
+
+
+SQUARE = "region          square block 10 29.9 10 29.9 -0.5 0.5 units box\ncreate_atoms    1 region square\n"
+# three atoms in a row across the periodic boundary at x = 0 (box 40): the middle one, of the
+# largest rate, reaches its partner at x = 39.5 only through an image, a pair that newton on
+# stores with the partner, so its share comes to the middle atom by the reverse communication
+TRIMER = "".join(f"create_atoms    1 single {x} 20 0 units box\n" for x in (0.1, 0.7, 39.5))
+
+
+def pairwise_rates(tmp_path, box=40.0, kappa=5.0):
+    """sum_j 2 kappa m_j F(r_ij) / (kB rho_i rho_j) of each atom, over all pairs of the dumped
+    state (minimum images), Lucy's kernel at h = 3, kB = 1"""
+    _, mass, rho, *_ = np.loadtxt(tmp_path / "state.dump", skiprows=9, ndmin=2).T
+    xy = np.loadtxt(tmp_path / "pos.dump", skiprows=9, ndmin=2)[:, 1:]
+    d = xy[:, None, :] - xy[None, :, :]
+    d -= box * np.round(d / box)
+    F = -lucy_dw_over_r(np.linalg.norm(d, axis=-1), 3.0)
+    np.fill_diagonal(F, 0.0)
+    return 2.0 * kappa / rho * (F * (mass / rho)[None, :]).sum(axis=1), rho
+
+
+@pytest.mark.parametrize("layout", ["square", "trimer"])
+@pytest.mark.parametrize("nprocs,newton", [(1, "on"), (1, "off"), (2, "on"), (2, "off")])
+def test_pairwise_conduction_estimate_is_the_largest_row_sum(tmp_path, nprocs, newton, layout):
+    """conduction pairwise: 1.2 / max_i sum_j 2 kappa m_j F(r_ij) / (kB rho_i rho_j), summed here
+    over all pairs from the dumped positions; the pairs through ghosts (periodic images, other
+    ranks) count with newton on and off"""
+    script = system(newton=newton, coeff=VDW + " conduction pairwise")
+    if layout == "trimer":
+        assert SQUARE in script
+        script = script.replace(SQUARE, TRIMER)
+    script += (SETUP_TEXT.format(dt=0.05)
+               + "write_dump all custom pos.dump id x y modify sort id format float %.17g\n")
+    thermal = estimate(run_lmp(script, tmp_path, nprocs=nprocs).stdout)[3]
+    rate, rho = pairwise_rates(tmp_path)
+    assert thermal == pytest.approx(1.2 / rate.max(), rel=5e-3)
+    if layout == "trimer":
+        assert rate.argmax() == 0                 # the middle atom
+    else:    # a fifth or so of the gradient form's limit (doc/fix_spam_rk4.rst)
+        assert 0.1 < thermal / (0.3 * rho.min() * 9.0 / 5.0) < 0.5
 
 
 def test_warning_only_when_the_timestep_exceeds_the_estimate(tmp_path):

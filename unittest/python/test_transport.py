@@ -4,7 +4,9 @@ A periodic perfect lattice with eos quadratic (p = rho^2 - A does not depend on 
 uniform, so no force acts) carries a sinusoidal temperature profile: only heat conduction acts,
 and each Fourier mode decays exactly as exp(-lambda t) with lambda = kappa g^2 / (rho kB), where
 g = -(m/rho) sum_j sin(k x_j) (dw/dr)/r x_j is the lattice's version of the wavenumber k
-(derivation in doc/pair_spam_vdw.rst).  A small transverse shear wave v_y = d sin(k x) decays
+(derivation in doc/pair_spam_vdw.rst); with *conduction pairwise* it is
+lambda = (2 kappa / (kB rho^2)) sum_j F(r_j) (1 - cos(k x_j)), F = -(dw/dr)/r, which tends to
+kappa k^2 / (rho kB) as well.  A small transverse shear wave v_y = d sin(k x) decays
 likewise with lambda = eta g^2 / rho; there A = 1 makes p ~ 0, because a pressure acting on
 the slowly shearing lattice adds a restoring force of its own (with A = 0 the fitted rate comes
 out 3 % high and drifts).  Both rates fail if a sign or factor of kappa, eta or the
@@ -14,7 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import commands, gather, new_lammps
-from helpers import lucy_dw_over_r, lucy_w
+from helpers import lucy_dw_over_r, square_lattice
 
 L, H_SHORT = 40, 3.0
 K = 2.0 * np.pi / L
@@ -37,11 +39,7 @@ timestep 0.05
 
 
 def lattice_wavenumber():
-    n = int(H_SHORT) + 1
-    g = np.arange(-n, n + 1, dtype=float)
-    x, y = (a.ravel() for a in np.meshgrid(g, g))
-    r = np.hypot(x, y)
-    rho = lucy_w(r, H_SHORT).sum()
+    x, _, r, rho = square_lattice(H_SHORT)
     return -(np.sin(K * x) * lucy_dw_over_r(r, H_SHORT) * x).sum() / rho, rho
 
 
@@ -78,6 +76,29 @@ def test_heat_conduction_rate():
     assert amps[0] == pytest.approx(0.1, rel=1e-12)
     assert rate == pytest.approx(kappa * g * g / rho, rel=1e-5)
     assert g == pytest.approx(K, rel=0.02)
+
+
+def pairwise_lattice_rate(kappa):
+    """The decay rate of sin(kx) under the pairwise conduction on the unit lattice (kB = 1)."""
+    x, _, r, rho = square_lattice(H_SHORT)
+    near = (r > 0) & (r < H_SHORT)
+    F = -lucy_dw_over_r(r[near], H_SHORT)
+    return 2.0 * kappa / rho**2 * (F * (1.0 - np.cos(K * x[near]))).sum(), rho
+
+
+def test_pairwise_heat_conduction_rate():
+    """Brookshaw's pair Laplacian: the exact lattice rate, within 2 % of the continuum's."""
+    kappa = 5.0
+    expected, rho = pairwise_lattice_rate(kappa)
+
+    def init(lmp, x, n):
+        lmp.numpy.extract_atom("esph")[:n] = 0.5 + 0.1 * np.sin(K * x) + rho
+
+    rate, amps = decay_rate(f"eos quadratic A 0.0 kB 1.0 kappa {kappa} conduction pairwise", init,
+                            lambda lmp: gather(lmp, "c_spam", 10)[:, 1])
+    assert amps[0] == pytest.approx(0.1, rel=1e-12)
+    assert rate == pytest.approx(expected, rel=1e-5)
+    assert expected == pytest.approx(kappa * K * K / rho, rel=0.02)
 
 
 def test_shear_viscosity_rate():
