@@ -954,10 +954,19 @@ void PairSPAMVdw::check_state()
   MPI_Allreduce(MPI_IN_PLACE, state, 2, MPI_DOUBLE, MPI_SUM, world);
 
   std::string cause;
-  if (!at_setup)
+  if (!at_setup) {
     cause = fmt::format("a likely cause is a timestep (now {:.6g}) above the stability limit "
                         "printed at the start of the run", update->dt);
-  else if (!(state[1] * bmax < 1.0) || !std::isfinite(state[1]))
+    // the documented cases where the equations, not the step, take a particle below T = 0
+    std::string remedies;
+    if (conduction_form == CONDUCTION_GRADIENT && kappa_sph > 0.0)
+      remedies = "conduction pairwise (a light vapour particle beside a liquid)";
+    if (work_split == WORK_SYMMETRIC)
+      remedies += std::string(remedies.empty() ? "" : " or ") + "work own (a cold dense interface)";
+    if (state[0] < 0.0 && !remedies.empty())
+      cause += "; if a smaller timestep fails at the same time, the equations drained the atom, "
+               "and pair_coeff spam/vdw " + remedies + " can keep T >= 0";
+  } else if (!(state[1] * bmax < 1.0) || !std::isfinite(state[1]))
     cause = fmt::format("no step has been taken yet, so the cause is the starting density, not "
                         "the timestep: the particles start too close for b = {} (pair_coeff); "
                         "start from a lower density, e.g. a larger lattice spacing", bvdw);

@@ -44,6 +44,10 @@ def test_gradient_form_cools_a_light_vapour_particle_below_zero(tmp_path):
     proc, _ = light_vapour_run(tmp_path, "gradient")
     assert proc.returncode != 0
     assert "is unphysical at step 80: T = -" in proc.stdout, proc.stdout[-2000:]
+    error = next(line for line in proc.stdout.splitlines() if line.startswith("ERROR"))
+    assert ("if a smaller timestep fails at the same time, the equations drained the atom, and "
+            "pair_coeff spam/vdw conduction pairwise (a light vapour particle beside a liquid) or "
+            "work own (a cold dense interface) can keep T >= 0") in error, error
 
 
 def test_pairwise_form_keeps_the_light_vapour_warm(tmp_path):

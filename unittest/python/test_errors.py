@@ -163,6 +163,7 @@ run 400
     assert proc.returncode != 0 and errors, proc.stdout[-2000:]
     assert re.search(r"Pair spam/vdw: atom \d+ is unphysical at step [1-9]\d*: .*rho\*b = 1.*; a likely cause is a "
                      r"timestep \(now 0.05\) above the stability limit", errors[0]), errors[0]
+    assert "conduction pairwise" not in errors[0]    # a density, not a temperature, went wrong
 
 
 def test_error_on_four_ranks_names_the_same_atom(tmp_path):
