@@ -77,9 +77,11 @@ constexpr int MAXFLUX = 9;      // forward: P/rho^2 (6 in 3d), Q/rho^2 (3 in 3d)
 constexpr double CFL_ACOUSTIC = 0.5;
 constexpr double CFL_VISCOUS = 0.35;
 constexpr double CFL_THERMAL = 0.3;
-// the pairwise conduction: dt < C / max_i sum_j lambda_ij/C_i, with C below 2.785/2, so that RK4
-// is stable for every eigenvalue of its matrix (Gershgorin); measured unstable from 2.3-3.0
-constexpr double CFL_PAIR_THERMAL = 1.2;
+// the pairwise conduction: dt < C / max_i d_i, d_i = sum_j lambda_ij/C_i.  At C = 1 every
+// coefficient of RK4's update of the temperatures is >= 0 (its polynomial's derivatives are at
+// -1), so a step makes each T a weighted mean of old ones, and the step is stable (Gershgorin:
+// the eigenvalues lie in [-2 d, 0], RK4's interval is 2.785); measured stable up to C = 2.3-2.5
+constexpr double CFL_PAIR_THERMAL = 1.0;
 constexpr double CFL_FORCE = 0.25;
 constexpr double BIG = 1.0e300;    // no limit
 
@@ -965,7 +967,7 @@ void PairSPAMVdw::check_state()
       remedies += std::string(remedies.empty() ? "" : " or ") + "work own (a cold dense interface)";
     if (state[0] < 0.0 && !remedies.empty())
       cause += "; if a smaller timestep fails at the same time, the equations drained the atom, "
-               "and pair_coeff spam/vdw " + remedies + " can keep T >= 0";
+               "and pair_coeff spam/vdw " + remedies + " may keep T >= 0";
   } else if (!(state[1] * bmax < 1.0) || !std::isfinite(state[1]))
     cause = fmt::format("no step has been taken yet, so the cause is the starting density, not "
                         "the timestep: the particles start too close for b = {} (pair_coeff); "
@@ -1108,8 +1110,8 @@ PairSPAMVdw::TimestepLimits PairSPAMVdw::timestep_limits()
    the fastest relaxation of the pairwise conduction, max over fluid atoms of
    sum_j lambda_ij / C_i = (2 kappa / (kB rho_i)) sum_j m_j F(r_ij) / rho_j at
    the current positions (the state of the last evaluation): it is the
-   Gershgorin radius of the conduction's matrix, and its eigenvalues lie
-   within twice that; a bound from rho_min alone would be far too small
+   Gershgorin radius of the conduction's matrix (see CFL_PAIR_THERMAL); a
+   bound from rho_min alone would be far too small
    for a lone vapour particle, whose few neighbours exchange little heat
 ------------------------------------------------------------------------- */
 
@@ -1983,7 +1985,7 @@ void PairSPAMVdw::read_restart_settings(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   rank 0: the fields of a version 3, 2 or 1 record; returns the
+   rank 0: the fields of a version 5, 4, 3, 2 or 1 record; returns the
    version, -1 for a record it cannot recognise, -(v + 1) for a version
    v newer than RESTART_VERSION
 ------------------------------------------------------------------------- */

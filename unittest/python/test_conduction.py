@@ -5,7 +5,7 @@
 The case that needs the pairwise form: a drop of 400 particles of mass 1/4 in its T = 0.7
 vapour (examples/drops/in.drops with the Wendland C2 kernel).  With the gradient form, a vapour
 particle 2.6 from the drop's edge is cooled by conduction and the viscous work it shares below
-T = 0 at step 80 (t = 1.6, at any time step: doc/notes/slab.md); with the pairwise form its
+T = 0 at step 159 (t = 1.6, at any time step: doc/notes/slab.md); with the pairwise form its
 temperature dips to 0.47 and recovers.  The exact decay rate of the pairwise form:
 test_transport.py; its restart record: test_restart.py; the bad value: test_errors.py.
 """
@@ -15,12 +15,13 @@ import pytest
 from conftest import VDW, run_lmp, system
 from helpers import DUMP, DYNAMICS, EXAMPLES, TOL, final_state
 
+# at dt = 0.01, below both forms' time step estimates (0.0264 gradient, 0.0127 pairwise)
 LIGHT_VAPOUR = {"T": 0.7, "N": 400, "M": 100, "L": 128, "rho0": 1.5508, "start": "disc", "rhog": 0.0367,
-                "kernel": "wendland/c2", "dt": 0.02, "nprep": 160, "nrun": 10, "nave": 10, "ndump": 10}
+                "kernel": "wendland/c2", "dt": 0.01, "nprep": 320, "nrun": 20, "nave": 20, "ndump": 20}
 
 
 def light_vapour_run(tmp_path, form):
-    """in.drops with the light vapour for 170 steps; the stdout and the per-atom T of the dumps."""
+    """in.drops with the light vapour for 340 steps; the stdout and the per-atom T of the dumps."""
     script = (EXAMPLES / "drops" / "in.drops").read_text()
     old = "caloric ${caloric} work ${work}\n"
     assert script.count(old) == 1
@@ -43,20 +44,21 @@ def test_gradient_form_cools_a_light_vapour_particle_below_zero(tmp_path):
     notes on it are out of date."""
     proc, _ = light_vapour_run(tmp_path, "gradient")
     assert proc.returncode != 0
-    assert "is unphysical at step 80: T = -" in proc.stdout, proc.stdout[-2000:]
+    assert "is unphysical at step 159: T = -" in proc.stdout, proc.stdout[-2000:]
     error = next(line for line in proc.stdout.splitlines() if line.startswith("ERROR"))
     assert ("if a smaller timestep fails at the same time, the equations drained the atom, and "
             "pair_coeff spam/vdw conduction pairwise (a light vapour particle beside a liquid) or "
-            "work own (a cold dense interface) can keep T >= 0") in error, error
+            "work own (a cold dense interface) may keep T >= 0") in error, error
 
 
 def test_pairwise_form_keeps_the_light_vapour_warm(tmp_path):
     proc, temps = light_vapour_run(tmp_path, "pairwise")
     assert proc.returncode == 0, proc.stdout[-2000:]
-    assert len(temps) == 18                       # steps 0, 10, ..., 170
+    assert "WARNING: Fix spam/rk4: timestep" not in proc.stdout    # within the estimate throughout
+    assert len(temps) == 18                       # steps 0, 20, ..., 340
     coldest = np.array([t.min() for t in temps])
     assert coldest[0] == pytest.approx(0.7, abs=1e-6)
-    assert coldest.min() > 0.4                    # measured 0.47 at step 140
+    assert coldest.min() > 0.4                    # measured 0.471 at step 260
     assert coldest[-1] > coldest.min()            # and recovering
 
 

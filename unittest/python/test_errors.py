@@ -166,6 +166,28 @@ run 400
     assert "conduction pairwise" not in errors[0]    # a density, not a temperature, went wrong
 
 
+REMEDIES = {"conduction pairwise": "conduction pairwise (a light vapour particle beside a liquid)",
+            "work own": "work own (a cold dense interface)"}
+
+
+@pytest.mark.parametrize("given", ["", "conduction pairwise", "work own"])
+def test_negative_temperature_during_a_run_names_the_remedies_not_given(tmp_path, given):
+    """A square at T = 0.001 given random velocities: the expansion takes an atom below T = 0
+    at step 1; the message names the keywords that keep T >= 0 where the equations drain a
+    particle, those the pair_coeff does not give already."""
+    script = BASE.replace("kappa 5.0\n", f"kappa 5.0 {given}\n") + """
+fix int all spam/rk4 temp 0.001
+velocity all create 0.5 4928 dist gaussian loop geom
+run 50
+"""
+    proc = run_lmp(script, tmp_path, check=False)
+    error = next((line for line in proc.stdout.splitlines() if line.startswith("ERROR")), "")
+    assert re.search(r"is unphysical at step [1-9]\d*: T = -", error), proc.stdout[-2000:]
+    named = [text for keyword, text in REMEDIES.items() if keyword != given]
+    assert ("the equations drained the atom, and pair_coeff spam/vdw " + " or ".join(named)
+            + " may keep T >= 0") in error, error
+
+
 def test_error_on_four_ranks_names_the_same_atom(tmp_path):
     proc = run_lmp(BASE + "spam_temp all 0.54\nset atom 17 sph/e -100.0\nrun 0\n", tmp_path, nprocs=4, check=False)
     assert proc.returncode != 0

@@ -92,9 +92,9 @@ def write_v3(tmp_path):
     return (data[:end] + data[end + PAIR_TABLE:]).replace(magic4, struct.pack("<ii", 0x4D415053, 3))
 
 
-def fresh_run(tmp_path):
+def fresh_run(tmp_path, setup=LEGACY_SETUP):
     (tmp_path / "fresh").mkdir()
-    run_lmp(LEGACY_SETUP.replace("fix             int all spam/rk4 temp 0.54\nrun             0\n", "")
+    run_lmp(setup.replace("fix             int all spam/rk4 temp 0.54\nrun             0\n", "")
             + CONTINUE.replace("comm_modify     vel yes\nneighbor        1.0 bin\n", ""), tmp_path / "fresh")
     return final_state(tmp_path / "fresh/final.dump")
 
@@ -118,6 +118,8 @@ def test_version_5_record_keeps_the_pairwise_conduction(tmp_path):
     assert ints[4] == 1
     run_lmp("read_restart v5.restart\n" + CONTINUE, tmp_path)
     assert "kappa = 5 (conduction pairwise)" in (tmp_path / "log.lammps").read_text()
+    np.testing.assert_allclose(final_state(tmp_path / "final.dump"), fresh_run(tmp_path, pairwise),
+                               rtol=1e-10, atol=1e-11)
 
 
 def test_version_4_record_reads_as_the_gradient_conduction(tmp_path):

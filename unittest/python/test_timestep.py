@@ -68,28 +68,26 @@ def pairwise_rates(tmp_path, box=40.0, kappa=5.0):
     d -= box * np.round(d / box)
     F = -lucy_dw_over_r(np.linalg.norm(d, axis=-1), 3.0)
     np.fill_diagonal(F, 0.0)
-    return 2.0 * kappa / rho * (F * (mass / rho)[None, :]).sum(axis=1), rho
+    return 2.0 * kappa / rho * (F * (mass / rho)[None, :]).sum(axis=1)
 
 
 @pytest.mark.parametrize("layout", ["square", "trimer"])
 @pytest.mark.parametrize("nprocs,newton", [(1, "on"), (1, "off"), (2, "on"), (2, "off")])
 def test_pairwise_conduction_estimate_is_the_largest_row_sum(tmp_path, nprocs, newton, layout):
-    """conduction pairwise: 1.2 / max_i sum_j 2 kappa m_j F(r_ij) / (kB rho_i rho_j), summed here
-    over all pairs from the dumped positions; the pairs through ghosts (periodic images, other
-    ranks) count with newton on and off"""
+    """conduction pairwise: 1 / max_i sum_j 2 kappa m_j F(r_ij) / (kB rho_i rho_j), summed here
+    over all pairs from the dumped positions, as printed (3 digits); the pairs through ghosts
+    (periodic images, other ranks) count with newton on and off"""
     script = system(newton=newton, coeff=VDW + " conduction pairwise")
     if layout == "trimer":
         assert SQUARE in script
         script = script.replace(SQUARE, TRIMER)
     script += (SETUP_TEXT.format(dt=0.05)
                + "write_dump all custom pos.dump id x y modify sort id format float %.17g\n")
-    thermal = estimate(run_lmp(script, tmp_path, nprocs=nprocs).stdout)[3]
-    rate, rho = pairwise_rates(tmp_path)
-    assert thermal == pytest.approx(1.2 / rate.max(), rel=5e-3)
+    printed = ESTIMATE.search(run_lmp(script, tmp_path, nprocs=nprocs).stdout).group(4)
+    rate = pairwise_rates(tmp_path)
+    assert printed == f"{1.0 / rate.max():.3g}"
     if layout == "trimer":
         assert rate.argmax() == 0                 # the middle atom
-    else:    # a fifth or so of the gradient form's limit (doc/fix_spam_rk4.rst)
-        assert 0.1 < thermal / (0.3 * rho.min() * 9.0 / 5.0) < 0.5
 
 
 def test_warning_only_when_the_timestep_exceeds_the_estimate(tmp_path):

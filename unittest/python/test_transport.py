@@ -5,7 +5,7 @@ uniform, so no force acts) carries a sinusoidal temperature profile: only heat c
 and each Fourier mode decays exactly as exp(-lambda t) with lambda = kappa g^2 / (rho kB), where
 g = -(m/rho) sum_j sin(k x_j) (dw/dr)/r x_j is the lattice's version of the wavenumber k
 (derivation in doc/pair_spam_vdw.rst); with *conduction pairwise* it is
-lambda = (2 kappa / (kB rho^2)) sum_j F(r_j) (1 - cos(k x_j)), F = -(dw/dr)/r, which tends to
+lambda = (2 kappa m / (kB rho^2)) sum_j F(r_j) (1 - cos(k x_j)), F = -(dw/dr)/r, which tends to
 kappa k^2 / (rho kB) as well.  A small transverse shear wave v_y = d sin(k x) decays
 likewise with lambda = eta g^2 / rho; there A = 1 makes p ~ 0, because a pressure acting on
 the slowly shearing lattice adds a restoring force of its own (with A = 0 the fitted rate comes

@@ -65,11 +65,11 @@ def wall_system(newton="on", coeff=VDW, a_wall=2.0, dt=0.05):
     return WALL_SYSTEM.format(newton=newton, coeff=coeff, a_wall=a_wall, dt=dt)
 
 
-def run_film(dt, t_end=20.0, nout=40, a_wall=2.0):
+def run_film(dt, t_end=20.0, nout=40, a_wall=2.0, coeff=VDW):
     """Returns per output time: E_kin + E_int of the fluid, E_kin, the fluid's momentum (x, y),
     the total force on the fluid and on the wall (x, y each), and sum |f| over the wall atoms."""
     lmp = new_lammps()
-    commands(lmp, wall_system(dt=dt, a_wall=a_wall) + MOTION)
+    commands(lmp, wall_system(dt=dt, a_wall=a_wall, coeff=coeff) + MOTION)
 
     def sample(lmp, n, types):
         fluid = types == 1
@@ -114,6 +114,31 @@ def test_wall_takes_up_the_fluid_momentum_change(film_runs):
     drift = data[:, 2] / NFLUID
     assert drift[0] == pytest.approx(0.05, rel=1e-12)
     assert drift[-1] < 0.8 * drift[0]
+
+
+def test_pairwise_conduction_against_a_fixed_wall_conserves_energy():
+    """The walls exchange no heat with either conduction form."""
+    data = run_film(0.05, coeff=VDW + " conduction pairwise")
+    assert max_drift(data, 0) / abs(data[0, 0]) < 2e-7
+    assert np.ptp(data[:, 1]) > 1e5 * max_drift(data, 0)
+
+
+def test_pairwise_conduction_estimate_counts_the_fluid_pairs_only(tmp_path):
+    """fix spam/rk4's heat conduction entry, 1 / max_i sum_j 2 kappa m_j F(r_ij)/(kB rho_i rho_j),
+    over fluid atoms i and their fluid neighbours j (the wall atoms carry no heat), as printed"""
+    script = (wall_system(coeff=VDW + " conduction pairwise") + MOTION
+              + "compute s fluid spam/atom rho\nrun 0\n"
+              + "write_dump fluid custom fluid.dump id x y c_s modify sort id format float %.17g\n")
+    out = run_lmp(script, tmp_path).stdout
+    printed = re.search(r"stable timestep estimate \S+ \(sound \S+, viscosity \S+, heat conduction (\S+),",
+                        out).group(1)
+    _, x, y, rho = np.loadtxt(tmp_path / "fluid.dump", skiprows=9).T
+    dx = x[:, None] - x[None, :]
+    dx -= 20.0 * np.round(dx / 20.0)    # periodic along the wall
+    F = -lucy_dw_over_r(np.hypot(dx, y[:, None] - y[None, :]), 3.0)
+    np.fill_diagonal(F, 0.0)
+    rate = 2.0 * 5.0 / rho * (F / rho[None, :]).sum(axis=1)
+    assert printed == f"{1.0 / rate.max():.3g}"
 
 
 def evolve(tmp_path, nprocs=1, newton="on", args=()):
